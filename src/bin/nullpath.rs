@@ -1,0 +1,284 @@
+//! `nullpath`: run a task, check gradients, benchmark, serve the HTTP API.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::{bail, Context, Result};
+use clap::{Parser, Subcommand};
+
+use nullpath::control::{Controller, GradientMode};
+use nullpath::math::VecN;
+use nullpath::sim::{self, GradcheckOptions, RunOutput};
+use nullpath::task::{self, Limits, Task, TaskSpec};
+
+#[derive(Parser)]
+#[command(
+    name = "nullpath",
+    version,
+    about = "Collision-aware task-priority trajectories for redundant arms"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a scenario (default: the embedded study) and print a summary.
+    Run {
+        /// Scenario file (JSON task spec) or embedded name; default: study.
+        scenario: Option<String>,
+        /// Print the full result (samples + report) as JSON on stdout.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Compare analytic and numeric grad V at random collision-free configurations.
+    Gradcheck {
+        /// Scenario file or embedded name (its robot and obstacles); default: study.
+        scenario: Option<String>,
+        /// Number of configurations.
+        #[arg(short = 'n', long, default_value_t = 100)]
+        samples: usize,
+        /// RNG seed.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+    },
+    /// Time the control step on a scenario: us per step and steps/s.
+    Bench {
+        /// Scenario file or embedded name; default: study.
+        scenario: Option<String>,
+        /// Control steps to time (per gradient mode).
+        #[arg(long, default_value_t = 80_000)]
+        steps: u64,
+    },
+}
+
+fn load(scenario: Option<&str>) -> Result<Task> {
+    let name = scenario.unwrap_or("study");
+    let text = match task::scenario(name) {
+        Some(text) if !std::path::Path::new(name).exists() => text.to_string(),
+        _ => {
+            let path = PathBuf::from(name);
+            std::fs::read_to_string(&path)
+                .with_context(|| format!("cannot read scenario file {}", path.display()))?
+        }
+    };
+    let spec = TaskSpec::from_json(&text).map_err(|e| anyhow::anyhow!("scenario {name}: {e}"))?;
+    Task::from_spec(&spec, &Limits::default()).map_err(|e| anyhow::anyhow!("scenario {name}: {e}"))
+}
+
+fn mm(x: f64) -> String {
+    format!("{:.4} mm", x * 1e3)
+}
+
+fn print_summary(task: &Task, out: &RunOutput) {
+    let r = &out.report;
+    println!(
+        "nullpath: scenario '{}' on {} ({} joints)",
+        r.scenario,
+        r.robot,
+        r.joint_names.len()
+    );
+    println!(
+        "  start: {} (converged {}, residual {:.2e} m, {} iterations)",
+        r.start.method, r.start.converged, r.start.residual_m, r.start.iterations
+    );
+    println!(
+        "  run: {:.1} s at dt = {} ms: {} steps, {} samples every {} ms",
+        r.timing.duration_s,
+        r.timing.dt_s * 1e3,
+        r.timing.steps,
+        out.samples.len(),
+        r.timing.sample_dt_s * 1e3
+    );
+    let t = &r.tracking;
+    println!(
+        "  tracking error: max {} at t = {:.3} s, mean {}, rms {}",
+        mm(t.max_error_m),
+        t.max_error_t_s,
+        mm(t.mean_error_m),
+        mm(t.rms_error_m)
+    );
+    let c = &r.clearance;
+    match (c.min_m, c.min_t_s, &c.min_pair) {
+        (Some(m), Some(ts), Some(p)) => println!(
+            "  minimum clearance: {} at t = {:.3} s between {} and {} (collision: {})",
+            mm(m),
+            ts,
+            p.link,
+            p.obstacle,
+            c.collision
+        ),
+        _ => println!("  minimum clearance: no obstacles"),
+    }
+    for l in &c.per_link {
+        if let (Some(m), Some(ts), Some(o)) = (l.min_m, l.t_s, &l.obstacle) {
+            println!(
+                "    {:<10} min {:>10} at t = {:>7.2} s ({o})",
+                l.link,
+                mm(m),
+                ts
+            );
+        }
+    }
+    println!(
+        "  safety margin {}: {} interval(s) below, {:.3} s in total; closest pair switched {} times",
+        mm(c.safety_margin_m),
+        c.below_margin.len(),
+        c.time_below_margin_s,
+        c.closest_pair_switches
+    );
+    for j in &r.joints {
+        let flag = if j.position_limit_violated || j.velocity_limit_exceeded {
+            "  LIMIT"
+        } else {
+            ""
+        };
+        println!(
+            "    {:<7} range [{:+.4}, {:+.4}] rad, max |q_dot| {:.4} rad/s{flag}",
+            j.name, j.min_rad, j.max_rad, j.max_abs_velocity_rad_s
+        );
+    }
+    println!(
+        "  compute: {:.3} s, {:.3} us per step ({} gradient)",
+        r.timing.compute_s,
+        r.timing.us_per_step,
+        match task.control.gradient {
+            GradientMode::Analytic => "analytic",
+            GradientMode::Numeric => "numeric",
+        }
+    );
+}
+
+fn bench(task: &Task, steps: u64) -> Result<()> {
+    let robot = &task.robot;
+    let q0 = match &task.start {
+        task::Start::Exact(q) => q.clone(),
+        task::Start::Seed(seed, ik) => {
+            let target = task.trajectory.desired(task.t_start).position;
+            nullpath::control::solve_position_ik(robot, seed, &target, ik).q
+        }
+    };
+    println!(
+        "nullpath bench: scenario '{}', {} obstacles, {} steps per mode",
+        task.name,
+        task.world.len(),
+        steps
+    );
+    for gradient in [GradientMode::Analytic, GradientMode::Numeric] {
+        let mut options = task.control;
+        options.gradient = gradient;
+        let mut ctrl = Controller::new(robot, options);
+        let mut q = q0.clone();
+        let mut q_dot = VecN::zeros(robot.dof());
+        let n = if gradient == GradientMode::Numeric {
+            steps / 10
+        } else {
+            steps
+        }
+        .max(1);
+        let start = Instant::now();
+        for k in 0..n {
+            let t = task.t_start + k as f64 * options.dt;
+            let desired = task.trajectory.desired(t);
+            ctrl.step(robot, &task.world, &q, &desired, &mut q_dot)?;
+            for (qi, vi) in q.iter_mut().zip(q_dot.iter()) {
+                *qi += options.dt * vi;
+            }
+        }
+        let secs = start.elapsed().as_secs_f64();
+        println!(
+            "  {:<8} gradient: {:>9.3} us per control step, {:>12.0} steps/s ({} steps)",
+            format!("{gradient:?}").to_lowercase(),
+            secs * 1e6 / n as f64,
+            n as f64 / secs,
+            n
+        );
+    }
+    let start = Instant::now();
+    let out = sim::run(task)?;
+    let secs = start.elapsed().as_secs_f64();
+    println!(
+        "  whole run (IK, loop, samples, report): {:.3} s for {} steps = {:.3} us per step",
+        secs,
+        out.report.timing.steps,
+        secs * 1e6 / out.report.timing.steps as f64
+    );
+    Ok(())
+}
+
+fn main() -> Result<()> {
+    let cli = Cli::parse();
+    match cli.command {
+        Command::Run { scenario, json } => {
+            let task = load(scenario.as_deref())?;
+            let out = sim::run(&task).map_err(|e| anyhow::anyhow!("run failed: {e}"))?;
+            if json {
+                let stdout = std::io::stdout().lock();
+                serde_json::to_writer(std::io::BufWriter::new(stdout), &out)?;
+                println!();
+            } else {
+                print_summary(&task, &out);
+            }
+        }
+        Command::Gradcheck {
+            scenario,
+            samples,
+            seed,
+        } => {
+            let task = load(scenario.as_deref())?;
+            if task.world.is_empty() {
+                bail!("gradcheck needs a scenario with obstacles");
+            }
+            let options = GradcheckOptions {
+                samples,
+                seed,
+                ..Default::default()
+            };
+            let report = sim::gradcheck(&task.robot, &task.world, &options);
+            for tie in &report.excluded_ties {
+                println!(
+                    "  excluded (tie of the min): {}-{} {:.6} m vs {}-{} {:.6} m",
+                    tie.first.0, tie.first.1, tie.first.2, tie.second.0, tie.second.1, tie.second.2
+                );
+            }
+            let worst = report
+                .checked
+                .iter()
+                .max_by(|a, b| a.rel_diff.total_cmp(&b.rel_diff));
+            println!(
+                "gradcheck: {} random collision-free configurations ({} redrawn in collision, {} ties excluded), central differences h = {:e} rad",
+                report.checked.len(),
+                report.redrawn_in_collision,
+                report.excluded_ties.len(),
+                options.step
+            );
+            if let Some(w) = worst {
+                println!(
+                    "  largest relative difference |analytic - numeric| / max(|analytic|, |numeric|) = {:.3e} (at V = {:.4} m, {}-{})",
+                    report.max_rel_diff, w.clearance_m, w.link, w.obstacle
+                );
+            }
+            let target = 1e-6;
+            println!(
+                "  target < {target:e}: {}",
+                if report.max_rel_diff < target {
+                    "met"
+                } else {
+                    "MISSED"
+                }
+            );
+            if report.checked.len() < samples {
+                bail!(
+                    "only {} of {samples} configurations could be checked",
+                    report.checked.len()
+                );
+            }
+        }
+        Command::Bench { scenario, steps } => {
+            let task = load(scenario.as_deref())?;
+            bench(&task, steps)?;
+        }
+    }
+    Ok(())
+}

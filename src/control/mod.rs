@@ -1,0 +1,11 @@
+//! Control laws: task-priority null-space control with the clearance
+//! gradient, and damped-least-squares inverse kinematics for the start.
+
+mod ik;
+mod law;
+
+pub use ik::{solve_position_ik, IkOptions, IkResult};
+pub use law::{
+    ClearanceEval, ControlMode, ControlOptions, Controller, ControllerError, GradientMode,
+    StepOutput,
+};

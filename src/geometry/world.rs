@@ -1,0 +1,603 @@
+//! The obstacle scene and link-obstacle clearance queries.
+
+use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, SharedShape};
+use rapier3d_f64::geometry::{ColliderBuilder, ColliderHandle, ColliderSet};
+
+use super::convert::{from_glam, pose_to_glam, to_glam};
+use super::exact::{distance_capsule_core, lower_bound_capsule_core, Core, Proximity};
+use crate::math::{Rot3, Vec3};
+
+/// Errors while building a scene.
+#[derive(Debug, thiserror::Error, PartialEq)]
+#[non_exhaustive]
+pub enum GeometryError {
+    /// A size is zero, negative or not finite.
+    #[error("obstacle {index}: {what} must be finite and > 0")]
+    BadSize {
+        /// Obstacle index.
+        index: usize,
+        /// The offending quantity.
+        what: &'static str,
+    },
+    /// A position or direction is not finite, or an axis is zero.
+    #[error("obstacle {index}: {what} must be finite (and non-zero for an axis)")]
+    BadVector {
+        /// Obstacle index.
+        index: usize,
+        /// The offending quantity.
+        what: &'static str,
+    },
+}
+
+/// Typed index of an obstacle in a [`World`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct ObstacleId(pub usize);
+
+/// Shape and placement of an obstacle (world frame, metres).
+#[derive(Clone, Debug, PartialEq)]
+pub enum ObstacleShape {
+    /// Solid finite cylinder.
+    Cylinder {
+        /// Centre [m].
+        center: Vec3,
+        /// Axis direction (normalised on construction).
+        axis: Vec3,
+        /// Radius [m].
+        radius: f64,
+        /// Full height along the axis [m].
+        height: f64,
+    },
+    /// Ball.
+    Sphere {
+        /// Centre [m].
+        center: Vec3,
+        /// Radius [m].
+        radius: f64,
+    },
+    /// Capsule around the segment from-to.
+    Capsule {
+        /// First axis endpoint [m].
+        from: Vec3,
+        /// Second axis endpoint [m].
+        to: Vec3,
+        /// Radius [m].
+        radius: f64,
+    },
+    /// Oriented box.
+    Box {
+        /// Centre [m].
+        center: Vec3,
+        /// Half extents along the box's own axes [m].
+        half_extents: Vec3,
+        /// Orientation: p_world = rotation * p_box + center.
+        rotation: Rot3,
+    },
+}
+
+/// A named obstacle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Obstacle {
+    /// Name used in reports.
+    pub name: String,
+    /// Shape and placement.
+    pub shape: ObstacleShape,
+}
+
+/// The closest link-obstacle pair.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClosestPair {
+    /// Index of the link capsule (into `Robot::capsules`).
+    pub capsule: usize,
+    /// The obstacle.
+    pub obstacle: ObstacleId,
+    /// Distance, witnesses and normal.
+    pub proximity: Proximity,
+}
+
+/// The scene: obstacles as parry shapes in a rapier collider set, plus their
+/// exact "core + radius" description used by the exact distance routines.
+pub struct World {
+    obstacles: Vec<Obstacle>,
+    colliders: ColliderSet,
+    handles: Vec<ColliderHandle>,
+    cores: Vec<(Core, f64)>,
+}
+
+impl std::fmt::Debug for World {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("World")
+            .field("obstacles", &self.obstacles)
+            .finish()
+    }
+}
+
+fn finite(v: &Vec3) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+fn positive(x: f64) -> bool {
+    x.is_finite() && x > 0.0
+}
+
+impl Obstacle {
+    /// Check sizes and vectors; returns the shape with a unit cylinder axis.
+    fn validated(&self, index: usize) -> Result<Obstacle, GeometryError> {
+        let bad_size = |what| Err(GeometryError::BadSize { index, what });
+        let bad_vec = |what| Err(GeometryError::BadVector { index, what });
+        let shape = match &self.shape {
+            ObstacleShape::Cylinder {
+                center,
+                axis,
+                radius,
+                height,
+            } => {
+                if !finite(center) {
+                    return bad_vec("center");
+                }
+                let n = axis.norm();
+                if !finite(axis) || n.is_nan() || n <= 1e-12 {
+                    return bad_vec("axis");
+                }
+                if !positive(*radius) {
+                    return bad_size("radius");
+                }
+                if !positive(*height) {
+                    return bad_size("height");
+                }
+                ObstacleShape::Cylinder {
+                    center: *center,
+                    axis: axis / n,
+                    radius: *radius,
+                    height: *height,
+                }
+            }
+            ObstacleShape::Sphere { center, radius } => {
+                if !finite(center) {
+                    return bad_vec("center");
+                }
+                if !positive(*radius) {
+                    return bad_size("radius");
+                }
+                self.shape.clone()
+            }
+            ObstacleShape::Capsule { from, to, radius } => {
+                if !finite(from) {
+                    return bad_vec("from");
+                }
+                if !finite(to) {
+                    return bad_vec("to");
+                }
+                if !positive(*radius) {
+                    return bad_size("radius");
+                }
+                self.shape.clone()
+            }
+            ObstacleShape::Box {
+                center,
+                half_extents,
+                rotation,
+            } => {
+                if !finite(center) {
+                    return bad_vec("center");
+                }
+                if !half_extents.iter().all(|h| positive(*h)) {
+                    return bad_size("half_extents");
+                }
+                if !rotation.matrix().iter().all(|v| v.is_finite()) {
+                    return bad_vec("rpy");
+                }
+                self.shape.clone()
+            }
+        };
+        Ok(Obstacle {
+            name: self.name.clone(),
+            shape,
+        })
+    }
+
+    /// The exact core and its radius.
+    fn core(&self) -> (Core, f64) {
+        match &self.shape {
+            ObstacleShape::Cylinder {
+                center,
+                axis,
+                radius,
+                height,
+            } => (
+                Core::Cylinder {
+                    center: *center,
+                    axis: *axis,
+                    radius: *radius,
+                    half_height: height / 2.0,
+                },
+                0.0,
+            ),
+            ObstacleShape::Sphere { center, radius } => (Core::Point(*center), *radius),
+            ObstacleShape::Capsule { from, to, radius } => {
+                (Core::Segment { a: *from, b: *to }, *radius)
+            }
+            ObstacleShape::Box {
+                center,
+                half_extents,
+                rotation,
+            } => (
+                Core::Cuboid {
+                    center: *center,
+                    rotation: *rotation.matrix(),
+                    half_extents: *half_extents,
+                },
+                0.0,
+            ),
+        }
+    }
+
+    /// The parry shape and its world pose.
+    fn collider(&self, index: usize) -> ColliderBuilder {
+        let (shape, rotation, translation) = match &self.shape {
+            ObstacleShape::Cylinder {
+                center,
+                axis,
+                radius,
+                height,
+            } => {
+                // parry's cylinder runs along its local y axis.
+                let rot = Rot3::rotation_between(&Vec3::y(), axis).unwrap_or_else(|| {
+                    Rot3::from_axis_angle(&Vec3::x_axis(), std::f64::consts::PI)
+                });
+                (
+                    SharedShape::new(Cylinder::new(height / 2.0, *radius)),
+                    rot,
+                    *center,
+                )
+            }
+            ObstacleShape::Sphere { center, radius } => (
+                SharedShape::new(Ball::new(*radius)),
+                Rot3::identity(),
+                *center,
+            ),
+            ObstacleShape::Capsule { from, to, radius } => (
+                SharedShape::new(Capsule::new(to_glam(from), to_glam(to), *radius)),
+                Rot3::identity(),
+                Vec3::zeros(),
+            ),
+            ObstacleShape::Box {
+                center,
+                half_extents,
+                rotation,
+            } => (
+                SharedShape::new(Cuboid::new(to_glam(half_extents))),
+                *rotation,
+                *center,
+            ),
+        };
+        ColliderBuilder::new(shape)
+            .position(pose_to_glam(&rotation, &translation))
+            .user_data(index as u128)
+    }
+}
+
+impl World {
+    /// Build a scene; every obstacle is validated (sizes > 0, finite values).
+    pub fn new(obstacles: &[Obstacle]) -> Result<Self, GeometryError> {
+        let obstacles = obstacles
+            .iter()
+            .enumerate()
+            .map(|(i, o)| o.validated(i))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut colliders = ColliderSet::new();
+        let handles = obstacles
+            .iter()
+            .enumerate()
+            .map(|(i, o)| colliders.insert(o.collider(i)))
+            .collect();
+        let cores = obstacles.iter().map(Obstacle::core).collect();
+        Ok(Self {
+            obstacles,
+            colliders,
+            handles,
+            cores,
+        })
+    }
+
+    /// The obstacles, validated (cylinder axes normalised).
+    pub fn obstacles(&self) -> &[Obstacle] {
+        &self.obstacles
+    }
+
+    /// Number of obstacles.
+    pub fn len(&self) -> usize {
+        self.obstacles.len()
+    }
+
+    /// True when there are no obstacles.
+    pub fn is_empty(&self) -> bool {
+        self.obstacles.is_empty()
+    }
+
+    /// Name of an obstacle.
+    pub fn name(&self, id: ObstacleId) -> &str {
+        &self.obstacles[id.0].name
+    }
+
+    /// Signed distance, witnesses and normal between a link capsule (axis
+    /// a_w-b_w [m], radius [m]) and one obstacle.
+    ///
+    /// Exact (closed form or a converged 1-D convex minimisation) unless the
+    /// capsule's axis segment touches the obstacle's core; only then the
+    /// penetration depth comes from parry's GJK/EPA.
+    pub fn proximity(&self, a_w: &Vec3, b_w: &Vec3, radius: f64, id: ObstacleId) -> Proximity {
+        let (core, core_radius) = &self.cores[id.0];
+        distance_capsule_core(a_w, b_w, radius, core, *core_radius)
+            .unwrap_or_else(|| self.proximity_parry(a_w, b_w, radius, id))
+    }
+
+    /// Deep-penetration fallback through parry's contact query.
+    fn proximity_parry(&self, a_w: &Vec3, b_w: &Vec3, radius: f64, id: ObstacleId) -> Proximity {
+        let collider = &self.colliders[self.handles[id.0]];
+        let capsule = Capsule::new(to_glam(a_w), to_glam(b_w), radius);
+        let identity = parry3d_f64::math::Pose::IDENTITY;
+        let contact = parry3d_f64::query::contact(
+            &identity,
+            &capsule,
+            collider.position(),
+            collider.shape(),
+            0.0,
+        )
+        .ok()
+        .flatten();
+        match contact {
+            Some(c) => {
+                let point_on_link = from_glam(c.point1);
+                let axis = b_w - a_w;
+                let len2 = axis.norm_squared();
+                let link_param = if len2 > 0.0 {
+                    ((point_on_link - a_w).dot(&axis) / len2).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                Proximity {
+                    // The axis touches the core, so the depth is at least the
+                    // capsule radius; EPA can return 0 in symmetric cases.
+                    distance: c.dist.min(-radius),
+                    point_on_link,
+                    point_on_obstacle: from_glam(c.point2),
+                    // parry's normal1 points from the capsule to the obstacle.
+                    normal: -from_glam(c.normal1),
+                    link_param,
+                }
+            }
+            // Unreachable for supported shapes (they penetrate, so parry
+            // reports a contact); keep a conservative answer anyway.
+            None => Proximity {
+                distance: -radius,
+                point_on_link: *a_w,
+                point_on_obstacle: *a_w,
+                normal: Vec3::z(),
+                link_param: 0.0,
+            },
+        }
+    }
+
+    /// The closest pair over all capsules (segments `segments_w[i]`, radii
+    /// `radii[i]`) and obstacles, or `None` without obstacles or capsules.
+    ///
+    /// Exact: a pair is skipped only when a lower bound of its distance is
+    /// not below the best exact distance found so far. `hint` (the previous
+    /// closest pair) is evaluated first so the bound prunes early.
+    pub fn closest_pair(
+        &self,
+        segments_w: &[(Vec3, Vec3)],
+        radii: &[f64],
+        hint: Option<(usize, ObstacleId)>,
+    ) -> Option<ClosestPair> {
+        let mut best: Option<ClosestPair> = None;
+        if let Some((c, o)) = hint {
+            if c < segments_w.len() && o.0 < self.len() {
+                let (a, b) = &segments_w[c];
+                best = Some(ClosestPair {
+                    capsule: c,
+                    obstacle: o,
+                    proximity: self.proximity(a, b, radii[c], o),
+                });
+            }
+        }
+        for (c, (a, b)) in segments_w.iter().enumerate() {
+            for (o, (core, core_radius)) in self.cores.iter().enumerate() {
+                let id = ObstacleId(o);
+                if let Some(best) = &best {
+                    if hint == Some((c, id)) {
+                        continue;
+                    }
+                    if lower_bound_capsule_core(a, b, radii[c], core, *core_radius)
+                        >= best.proximity.distance
+                    {
+                        continue;
+                    }
+                }
+                let proximity = self.proximity(a, b, radii[c], id);
+                if best.is_none_or(|b| proximity.distance < b.proximity.distance) {
+                    best = Some(ClosestPair {
+                        capsule: c,
+                        obstacle: id,
+                        proximity,
+                    });
+                }
+            }
+        }
+        best
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn cylinder(name: &str, x: f64, y: f64) -> Obstacle {
+        Obstacle {
+            name: name.into(),
+            shape: ObstacleShape::Cylinder {
+                center: Vec3::new(x, y, 0.4),
+                axis: Vec3::z(),
+                radius: 0.05,
+                height: 0.8,
+            },
+        }
+    }
+
+    #[test]
+    fn zero_sizes_are_rejected_with_the_quantity() {
+        let mut o = cylinder("c", 0.3, 0.0);
+        if let ObstacleShape::Cylinder { radius, .. } = &mut o.shape {
+            *radius = 0.0;
+        }
+        assert_eq!(
+            World::new(&[o]).unwrap_err(),
+            GeometryError::BadSize {
+                index: 0,
+                what: "radius"
+            }
+        );
+        let s = Obstacle {
+            name: "s".into(),
+            shape: ObstacleShape::Sphere {
+                center: Vec3::new(f64::NAN, 0.0, 0.0),
+                radius: 1.0,
+            },
+        };
+        assert_eq!(
+            World::new(&[s]).unwrap_err(),
+            GeometryError::BadVector {
+                index: 0,
+                what: "center"
+            }
+        );
+    }
+
+    #[test]
+    fn pruned_closest_pair_equals_brute_force() {
+        let world = World::new(&[
+            cylinder("a", 0.3, -0.2),
+            cylinder("b", 0.3, 0.2),
+            cylinder("c", -0.5, 0.0),
+        ])
+        .unwrap();
+        let mut rng = crate::test_support::Lcg::new(3);
+        for _ in 0..500 {
+            let segs: Vec<(Vec3, Vec3)> = (0..5)
+                .map(|_| {
+                    let a = Vec3::new(
+                        rng.uniform(-0.8, 0.8),
+                        rng.uniform(-0.8, 0.8),
+                        rng.uniform(0.0, 1.0),
+                    );
+                    let b = a + Vec3::new(
+                        rng.uniform(-0.3, 0.3),
+                        rng.uniform(-0.3, 0.3),
+                        rng.uniform(-0.3, 0.3),
+                    );
+                    (a, b)
+                })
+                .collect();
+            let radii = vec![0.063; 5];
+            let mut brute = f64::INFINITY;
+            for (c, (a, b)) in segs.iter().enumerate() {
+                for o in 0..world.len() {
+                    brute = brute.min(world.proximity(a, b, radii[c], ObstacleId(o)).distance);
+                }
+            }
+            let hint = Some((
+                rng.next_u64() as usize % 5,
+                ObstacleId(rng.next_u64() as usize % 3),
+            ));
+            let got = world.closest_pair(&segs, &radii, hint).unwrap();
+            assert_eq!(got.proximity.distance, brute);
+        }
+    }
+
+    #[test]
+    fn deep_penetration_falls_back_to_parry() {
+        let world = World::new(&[cylinder("a", 0.0, 0.0)]).unwrap();
+        // Axis segment crossing the cylinder off its axis: escape along +y.
+        let p = world.proximity(
+            &Vec3::new(-0.2, 0.01, 0.41),
+            &Vec3::new(0.2, 0.013, 0.42),
+            0.063,
+            ObstacleId(0),
+        );
+        assert!(p.distance < -0.1 && p.distance > -0.11, "{p:?}");
+        // Exactly through the axis: EPA degenerates; the bound keeps it a penetration.
+        let p = world.proximity(
+            &Vec3::new(-0.2, 0.0, 0.4),
+            &Vec3::new(0.2, 0.0, 0.4),
+            0.063,
+            ObstacleId(0),
+        );
+        assert!(p.distance <= -0.063, "{p:?}");
+    }
+
+    #[test]
+    fn deep_cases_agree_with_the_numeric_oracle() {
+        let path = crate::test_support::reference_path("clearance_cases.json");
+        let data: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+        let v = |x: &serde_json::Value| {
+            Vec3::new(
+                x[0].as_f64().unwrap(),
+                x[1].as_f64().unwrap(),
+                x[2].as_f64().unwrap(),
+            )
+        };
+        let mut worst = 0.0_f64;
+        let mut count = 0;
+        for case in data["capsule_cylinder"].as_array().unwrap() {
+            if case["exact"].as_bool().unwrap() {
+                continue;
+            }
+            let (cap, cyl) = (&case["capsule"], &case["cylinder"]);
+            let world = World::new(&[Obstacle {
+                name: "c".into(),
+                shape: ObstacleShape::Cylinder {
+                    center: v(&cyl["center"]),
+                    axis: v(&cyl["axis"]),
+                    radius: cyl["radius"].as_f64().unwrap(),
+                    height: 2.0 * cyl["half_height"].as_f64().unwrap(),
+                },
+            }])
+            .unwrap();
+            let p = world.proximity(
+                &v(&cap["a"]),
+                &v(&cap["b"]),
+                cap["radius"].as_f64().unwrap(),
+                ObstacleId(0),
+            );
+            let want = case["distance_numeric"].as_f64().unwrap();
+            worst = worst.max((p.distance - want).abs());
+            count += 1;
+        }
+        println!("deep capsule-cylinder cases: {count}, max |parry EPA - numeric oracle| = {worst:.2e} m");
+        assert_eq!(count, 20);
+        assert!(worst < 1e-5, "{worst}");
+    }
+
+    #[test]
+    fn box_obstacle_distance() {
+        let b = Obstacle {
+            name: "box".into(),
+            shape: ObstacleShape::Box {
+                center: Vec3::new(0.0, 0.0, 0.0),
+                half_extents: Vec3::new(0.1, 0.2, 0.3),
+                rotation: Rot3::identity(),
+            },
+        };
+        let world = World::new(&[b]).unwrap();
+        let p = world.proximity(
+            &Vec3::new(0.5, -0.1, 0.0),
+            &Vec3::new(0.5, 0.1, 0.0),
+            0.05,
+            ObstacleId(0),
+        );
+        assert_relative_eq!(p.distance, 0.5 - 0.1 - 0.05, epsilon = 1e-12);
+        assert_relative_eq!(p.normal, Vec3::x(), epsilon = 1e-12);
+    }
+}

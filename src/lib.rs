@@ -1,0 +1,22 @@
+#![doc = include_str!("../README.md")]
+//!
+//! # Where things are
+//! - [`robot`]: URDF model, forward kinematics, position Jacobians.
+//! - [`geometry`]: obstacles (parry shapes in a rapier collider set) and
+//!   exact clearance queries.
+//! - [`trajectory`]: the quintic time law and paths.
+//! - [`control`]: the task-priority null-space law and the start IK.
+//! - [`task`]: the JSON task spec and its validation.
+//! - [`sim`]: the stepping loop, samples and reports.
+//! - [`service`]: the axum HTTP API.
+
+pub mod control;
+pub mod geometry;
+pub mod math;
+pub mod robot;
+pub mod sim;
+pub mod task;
+pub mod trajectory;
+
+#[cfg(test)]
+pub(crate) mod test_support;

@@ -1,0 +1,197 @@
+//! The stepping loop: start (exact or IK), control steps with explicit
+//! Euler integration, output samples and the run report.
+
+mod gradcheck;
+mod report;
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+use serde::Serialize;
+
+pub use gradcheck::{gradcheck, GradcheckOptions, GradcheckOutcome, GradcheckReport};
+pub use report::{
+    BelowMargin, ClearanceReport, JointReport, LinkMin, PairName, Report, Sample, StartReport,
+    TimingReport, TrackingReport,
+};
+
+use crate::control::{solve_position_ik, ClearanceEval, Controller, ControllerError};
+use crate::math::VecN;
+use crate::task::{Start, Task};
+
+/// Errors of a run. Each names the spec field it concerns, if any.
+#[derive(Debug, thiserror::Error, PartialEq)]
+#[non_exhaustive]
+pub enum SimError {
+    /// The IK did not reach p_d(t_start).
+    #[error("IK could not reach the path start: residual {residual_m:.3e} m after {iterations} iterations")]
+    IkFailed {
+        /// Remaining distance [m].
+        residual_m: f64,
+        /// Iterations used.
+        iterations: usize,
+    },
+    /// The start configuration is outside the joint limits.
+    #[error("start: joint {joint} = {value} rad is outside [{min}, {max}] rad")]
+    JointLimit {
+        /// Joint name.
+        joint: String,
+        /// Its value [rad].
+        value: f64,
+        /// Lower limit [rad].
+        min: f64,
+        /// Upper limit [rad].
+        max: f64,
+    },
+    /// The start configuration is in collision.
+    #[error("the start configuration is in collision: link {link} and obstacle {obstacle} at {distance_m:.4} m")]
+    StartInCollision {
+        /// Link name.
+        link: String,
+        /// Obstacle name.
+        obstacle: String,
+        /// Signed distance [m] (negative = penetration depth).
+        distance_m: f64,
+    },
+    /// The pseudo-inverse failed.
+    #[error("at t = {t_s} s: {source}")]
+    Controller {
+        /// Run time [s].
+        t_s: f64,
+        /// The cause.
+        source: ControllerError,
+    },
+    /// A NaN or infinity appeared.
+    #[error("at t = {t_s} s: {what} is not finite")]
+    NonFinite {
+        /// Run time [s].
+        t_s: f64,
+        /// What went non-finite.
+        what: &'static str,
+    },
+    /// The run was cancelled from outside (time limit, client gone).
+    #[error("cancelled at t = {t_s} s")]
+    Cancelled {
+        /// Run time reached [s].
+        t_s: f64,
+    },
+}
+
+impl SimError {
+    /// The spec field the error concerns ("" if none).
+    pub fn field(&self) -> &'static str {
+        match self {
+            SimError::IkFailed { .. }
+            | SimError::JointLimit { .. }
+            | SimError::StartInCollision { .. } => "start",
+            SimError::Controller { .. } => "control.damping",
+            _ => "",
+        }
+    }
+}
+
+/// A whole run: samples and report.
+#[derive(Clone, Debug, Serialize)]
+pub struct RunOutput {
+    /// Output samples, every `report.timing.sample_dt_s`.
+    pub samples: Vec<Sample>,
+    /// The report.
+    pub report: Report,
+}
+
+/// Run a task to the end.
+pub fn run(task: &Task) -> Result<RunOutput, SimError> {
+    run_with(task, None, &mut |_, _| {})
+}
+
+/// Run a task; `cancel` is polled every 1000 steps, `progress(step, steps)`
+/// is called at the same rate.
+pub fn run_with(
+    task: &Task,
+    cancel: Option<&AtomicBool>,
+    progress: &mut dyn FnMut(u64, u64),
+) -> Result<RunOutput, SimError> {
+    let robot = &task.robot;
+    let world = &task.world;
+    let n = robot.dof();
+    let dt = task.control.dt;
+
+    // Start: exact or IK onto p_d(t_start).
+    let target = task.trajectory.desired(task.t_start).position;
+    let (mut q, start_report) = match &task.start {
+        Start::Exact(q) => (q.clone(), StartReport::exact(q)),
+        Start::Seed(seed, ik) => {
+            let r = solve_position_ik(robot, seed, &target, ik);
+            if !r.converged {
+                return Err(SimError::IkFailed {
+                    residual_m: r.residual_m,
+                    iterations: r.iterations,
+                });
+            }
+            let rep = StartReport::ik(&r);
+            (r.q, rep)
+        }
+    };
+    for (joint, value) in robot.joints.iter().zip(&q) {
+        if *value < joint.lower || *value > joint.upper {
+            return Err(SimError::JointLimit {
+                joint: joint.name.clone(),
+                value: *value,
+                min: joint.lower,
+                max: joint.upper,
+            });
+        }
+    }
+    let mut eval = ClearanceEval::new(robot);
+    eval.update(robot, &q);
+    if let Some(pair) = eval.closest(world, None) {
+        if pair.proximity.distance < 0.0 {
+            return Err(SimError::StartInCollision {
+                link: robot.capsules[pair.capsule].link.clone(),
+                obstacle: world.name(pair.obstacle).to_string(),
+                distance_m: pair.proximity.distance,
+            });
+        }
+    }
+
+    let mut controller = Controller::new(robot, task.control);
+    let mut q_dot = VecN::zeros(n);
+    let mut acc = report::Accumulator::new(task, start_report);
+    let capacity = (task.steps / task.sample_every + 1) as usize;
+    let mut samples = Vec::with_capacity(capacity);
+    let started = Instant::now();
+    for k in 0..=task.steps {
+        let t = k as f64 * dt;
+        if k % 1000 == 0 {
+            if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                return Err(SimError::Cancelled { t_s: t });
+            }
+            progress(k, task.steps);
+        }
+        let desired = task.trajectory.desired(task.t_start + t);
+        let out = controller
+            .step(robot, world, &q, &desired, &mut q_dot)
+            .map_err(|source| SimError::Controller { t_s: t, source })?;
+        if !q_dot.iter().all(|v| v.is_finite()) {
+            return Err(SimError::NonFinite {
+                t_s: t,
+                what: "q_dot",
+            });
+        }
+        acc.step(t, &q, &q_dot, &out);
+        if k % task.sample_every == 0 {
+            samples.push(acc.sample(t, &q, &q_dot, &desired, &out, controller.eval(), world));
+        }
+        if k < task.steps {
+            for (qi, vi) in q.iter_mut().zip(q_dot.iter()) {
+                *qi += dt * vi;
+            }
+        }
+    }
+    let elapsed = started.elapsed().as_secs_f64();
+    progress(task.steps, task.steps);
+    Ok(RunOutput {
+        report: acc.finish(elapsed),
+        samples,
+    })
+}

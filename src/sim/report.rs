@@ -1,0 +1,427 @@
+//! Output samples and the run report, and the accumulator that builds them
+//! step by step.
+
+use serde::Serialize;
+
+use crate::control::{ClearanceEval, IkResult, StepOutput};
+use crate::geometry::{ObstacleId, World};
+use crate::math::VecN;
+use crate::task::Task;
+use crate::trajectory::DesiredState;
+
+/// A link-obstacle pair by name.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PairName {
+    /// Link name.
+    pub link: String,
+    /// Obstacle name.
+    pub obstacle: String,
+}
+
+/// One output sample.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Sample {
+    /// Run time [s] (0 at the start; the time law is at t_start + t).
+    pub t: f64,
+    /// Joint angles [rad].
+    pub q: Vec<f64>,
+    /// Joint velocities [rad/s].
+    pub q_dot: Vec<f64>,
+    /// End-effector position [m].
+    pub p: [f64; 3],
+    /// End-effector velocity J q_dot [m/s].
+    pub p_dot: [f64; 3],
+    /// Desired position [m].
+    pub p_desired: [f64; 3],
+    /// Desired velocity [m/s] (analytic).
+    pub p_desired_dot: [f64; 3],
+    /// Desired acceleration [m/s^2] (analytic).
+    pub p_desired_ddot: [f64; 3],
+    /// Task error p_desired - p [m].
+    pub error: [f64; 3],
+    /// |error| [m].
+    pub error_m: f64,
+    /// Smallest clearance V [m] (null without obstacles).
+    pub clearance: Option<f64>,
+    /// The closest pair.
+    pub closest: Option<PairName>,
+    /// Smallest clearance of each link capsule [m], in `report.links` order.
+    pub link_clearance: Vec<Option<f64>>,
+}
+
+/// How the start configuration was obtained.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StartReport {
+    /// "exact" or "ik".
+    pub method: &'static str,
+    /// IK converged (always true for exact).
+    pub converged: bool,
+    /// IK residual [m] (0 for exact).
+    pub residual_m: f64,
+    /// IK iterations.
+    pub iterations: usize,
+    /// The start configuration [rad].
+    pub q: Vec<f64>,
+}
+
+impl StartReport {
+    pub(crate) fn exact(q: &[f64]) -> Self {
+        Self {
+            method: "exact",
+            converged: true,
+            residual_m: 0.0,
+            iterations: 0,
+            q: q.to_vec(),
+        }
+    }
+
+    pub(crate) fn ik(r: &IkResult) -> Self {
+        Self {
+            method: "ik",
+            converged: r.converged,
+            residual_m: r.residual_m,
+            iterations: r.iterations,
+            q: r.q.clone(),
+        }
+    }
+}
+
+/// Tracking error figures over every control step.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TrackingReport {
+    /// Largest |e| [m].
+    pub max_error_m: f64,
+    /// Run time of the largest |e| [s].
+    pub max_error_t_s: f64,
+    /// Mean |e| [m].
+    pub mean_error_m: f64,
+    /// RMS |e| [m].
+    pub rms_error_m: f64,
+}
+
+/// Minimum clearance of one link over the samples.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LinkMin {
+    /// Link name.
+    pub link: String,
+    /// Smallest clearance at the output samples [m].
+    pub min_m: Option<f64>,
+    /// When [s].
+    pub t_s: Option<f64>,
+    /// Against which obstacle.
+    pub obstacle: Option<String>,
+}
+
+/// An interval with clearance below the safety margin.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BelowMargin {
+    /// Start [s].
+    pub t_start_s: f64,
+    /// End [s].
+    pub t_end_s: f64,
+    /// Smallest clearance inside [m].
+    pub min_m: f64,
+}
+
+/// Clearance figures.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ClearanceReport {
+    /// Smallest clearance over every control step [m] (null without obstacles).
+    pub min_m: Option<f64>,
+    /// When [s].
+    pub min_t_s: Option<f64>,
+    /// The pair.
+    pub min_pair: Option<PairName>,
+    /// Per-link minima (at the output samples).
+    pub per_link: Vec<LinkMin>,
+    /// The safety margin [m].
+    pub safety_margin_m: f64,
+    /// Intervals below the margin.
+    pub below_margin: Vec<BelowMargin>,
+    /// Total time below the margin [s].
+    pub time_below_margin_s: f64,
+    /// True when any clearance was negative (penetration).
+    pub collision: bool,
+    /// Number of changes of the closest pair.
+    pub closest_pair_switches: u64,
+}
+
+/// Per-joint figures.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct JointReport {
+    /// Joint name.
+    pub name: String,
+    /// Smallest angle [rad].
+    pub min_rad: f64,
+    /// Largest angle [rad].
+    pub max_rad: f64,
+    /// Largest |q_dot| [rad/s].
+    pub max_abs_velocity_rad_s: f64,
+    /// Position limits [rad].
+    pub limits_rad: [Option<f64>; 2],
+    /// Velocity limit [rad/s].
+    pub velocity_limit_rad_s: Option<f64>,
+    /// The position limits were crossed.
+    pub position_limit_violated: bool,
+    /// The velocity limit was exceeded.
+    pub velocity_limit_exceeded: bool,
+}
+
+/// Timing figures.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TimingReport {
+    /// Control steps integrated.
+    pub steps: u64,
+    /// Control step [s].
+    pub dt_s: f64,
+    /// Run length [s].
+    pub duration_s: f64,
+    /// Output interval [s].
+    pub sample_dt_s: f64,
+    /// Wall time of the loop [s].
+    pub compute_s: f64,
+    /// Wall time per control step [us] (loop incl. sampling).
+    pub us_per_step: f64,
+}
+
+/// The run report.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Report {
+    /// Scenario name.
+    pub scenario: String,
+    /// Robot name.
+    pub robot: String,
+    /// Joint names.
+    pub joint_names: Vec<String>,
+    /// Link capsule names, in `link_clearance` order.
+    pub links: Vec<String>,
+    /// The start.
+    pub start: StartReport,
+    /// Tracking.
+    pub tracking: TrackingReport,
+    /// Clearance.
+    pub clearance: ClearanceReport,
+    /// Joints.
+    pub joints: Vec<JointReport>,
+    /// Timing.
+    pub timing: TimingReport,
+}
+
+fn arr(v: &crate::math::Vec3) -> [f64; 3] {
+    [v.x, v.y, v.z]
+}
+
+fn opt_limit(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+/// Builds the report incrementally (no allocation per step).
+pub(crate) struct Accumulator<'a> {
+    task: &'a Task,
+    start: StartReport,
+    count: u64,
+    err_sum: f64,
+    err_sq_sum: f64,
+    err_max: (f64, f64),
+    min: Option<(f64, f64, usize, ObstacleId)>,
+    last_pair: Option<(usize, ObstacleId)>,
+    switches: u64,
+    below: Vec<BelowMargin>,
+    open_below: Option<BelowMargin>,
+    collision: bool,
+    q_min: Vec<f64>,
+    q_max: Vec<f64>,
+    qd_max: Vec<f64>,
+    link_min: Vec<(Option<f64>, f64, Option<ObstacleId>)>,
+    dt: f64,
+}
+
+impl<'a> Accumulator<'a> {
+    pub(crate) fn new(task: &'a Task, start: StartReport) -> Self {
+        let n = task.robot.dof();
+        Self {
+            task,
+            start,
+            count: 0,
+            err_sum: 0.0,
+            err_sq_sum: 0.0,
+            err_max: (0.0, 0.0),
+            min: None,
+            last_pair: None,
+            switches: 0,
+            below: Vec::new(),
+            open_below: None,
+            collision: false,
+            q_min: vec![f64::INFINITY; n],
+            q_max: vec![f64::NEG_INFINITY; n],
+            qd_max: vec![0.0; n],
+            link_min: vec![(None, 0.0, None); task.robot.capsules.len()],
+            dt: task.control.dt,
+        }
+    }
+
+    pub(crate) fn step(&mut self, t: f64, q: &[f64], q_dot: &VecN, out: &StepOutput) {
+        let e = out.error.norm();
+        self.count += 1;
+        self.err_sum += e;
+        self.err_sq_sum += e * e;
+        if e > self.err_max.0 {
+            self.err_max = (e, t);
+        }
+        for i in 0..q.len() {
+            self.q_min[i] = self.q_min[i].min(q[i]);
+            self.q_max[i] = self.q_max[i].max(q[i]);
+            self.qd_max[i] = self.qd_max[i].max(q_dot[i].abs());
+        }
+        if let Some(pair) = &out.closest {
+            let d = pair.proximity.distance;
+            let key = (pair.capsule, pair.obstacle);
+            if self.last_pair.is_some_and(|p| p != key) {
+                self.switches += 1;
+            }
+            self.last_pair = Some(key);
+            if self.min.is_none_or(|m| d < m.0) {
+                self.min = Some((d, t, pair.capsule, pair.obstacle));
+            }
+            if d < 0.0 {
+                self.collision = true;
+            }
+            if d < self.task.safety_margin {
+                match &mut self.open_below {
+                    Some(b) => {
+                        b.t_end_s = t;
+                        b.min_m = b.min_m.min(d);
+                    }
+                    None => {
+                        self.open_below = Some(BelowMargin {
+                            t_start_s: t,
+                            t_end_s: t,
+                            min_m: d,
+                        })
+                    }
+                }
+            } else if let Some(b) = self.open_below.take() {
+                self.below.push(b);
+            }
+        }
+    }
+
+    pub(crate) fn pair_name(&self, capsule: usize, obstacle: ObstacleId) -> PairName {
+        PairName {
+            link: self.task.robot.capsules[capsule].link.clone(),
+            obstacle: self.task.world.name(obstacle).to_string(),
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn sample(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        q_dot: &VecN,
+        desired: &DesiredState,
+        out: &StepOutput,
+        eval: &ClearanceEval,
+        world: &World,
+    ) -> Sample {
+        let per = eval.per_capsule(world);
+        for (slot, m) in self.link_min.iter_mut().zip(&per) {
+            if let Some((d, o)) = m {
+                if slot.0.is_none_or(|best| *d < best) {
+                    *slot = (Some(*d), t, Some(*o));
+                }
+            }
+        }
+        let robot = &self.task.robot;
+        let mut jac = crate::math::Jac3::zeros(robot.dof());
+        robot.ee_jacobian_into(&eval.poses_w, &mut jac);
+        let p_dot = jac * q_dot;
+        Sample {
+            t,
+            q: q.to_vec(),
+            q_dot: q_dot.iter().copied().collect(),
+            p: arr(&out.position),
+            p_dot: arr(&p_dot),
+            p_desired: arr(&desired.position),
+            p_desired_dot: arr(&desired.velocity),
+            p_desired_ddot: arr(&desired.acceleration),
+            error: arr(&out.error),
+            error_m: out.error.norm(),
+            clearance: out.closest.map(|c| c.proximity.distance),
+            closest: out.closest.map(|c| self.pair_name(c.capsule, c.obstacle)),
+            link_clearance: per.iter().map(|m| m.map(|(d, _)| d)).collect(),
+        }
+    }
+
+    pub(crate) fn finish(mut self, compute_s: f64) -> Report {
+        if let Some(b) = self.open_below.take() {
+            self.below.push(b);
+        }
+        let task = self.task;
+        let robot = &task.robot;
+        let count = self.count.max(1) as f64;
+        let time_below = self
+            .below
+            .iter()
+            .fold(0.0, |acc, b| acc + (b.t_end_s - b.t_start_s + self.dt));
+        let per_link = robot
+            .capsules
+            .iter()
+            .zip(&self.link_min)
+            .map(|(c, (m, t, o))| LinkMin {
+                link: c.link.clone(),
+                min_m: *m,
+                t_s: m.map(|_| *t),
+                obstacle: o.map(|o| task.world.name(o).to_string()),
+            })
+            .collect();
+        let joints = robot
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(i, j)| JointReport {
+                name: j.name.clone(),
+                min_rad: self.q_min[i],
+                max_rad: self.q_max[i],
+                max_abs_velocity_rad_s: self.qd_max[i],
+                limits_rad: [opt_limit(j.lower), opt_limit(j.upper)],
+                velocity_limit_rad_s: opt_limit(j.velocity_limit),
+                position_limit_violated: self.q_min[i] < j.lower || self.q_max[i] > j.upper,
+                velocity_limit_exceeded: self.qd_max[i] > j.velocity_limit,
+            })
+            .collect();
+        Report {
+            scenario: task.name.clone(),
+            robot: robot.name.clone(),
+            joint_names: robot.joint_names(),
+            links: robot.capsules.iter().map(|c| c.link.clone()).collect(),
+            start: self.start.clone(),
+            tracking: TrackingReport {
+                max_error_m: self.err_max.0,
+                max_error_t_s: self.err_max.1,
+                mean_error_m: self.err_sum / count,
+                rms_error_m: (self.err_sq_sum / count).sqrt(),
+            },
+            clearance: ClearanceReport {
+                min_m: self.min.map(|m| m.0),
+                min_t_s: self.min.map(|m| m.1),
+                min_pair: self.min.map(|m| self.pair_name(m.2, m.3)),
+                per_link,
+                safety_margin_m: task.safety_margin,
+                below_margin: self.below.clone(),
+                time_below_margin_s: time_below,
+                collision: self.collision,
+                closest_pair_switches: self.switches,
+            },
+            joints,
+            timing: TimingReport {
+                steps: task.steps,
+                dt_s: task.control.dt,
+                duration_s: task.steps as f64 * task.control.dt,
+                sample_dt_s: task.sample_dt(),
+                compute_s,
+                us_per_step: compute_s * 1e6 / task.steps.max(1) as f64,
+            },
+        }
+    }
+}

@@ -1,0 +1,20 @@
+//! The task spec: the one JSON contract of the CLI and the HTTP API
+//! ([`spec`]), and its validation into a [`Task`] the engine can run.
+
+pub mod spec;
+mod validate;
+
+pub use spec::TaskSpec;
+pub use validate::{Limits, SpecError, SpecErrorKind, Start, Task};
+
+/// The embedded scenarios, by name.
+pub const SCENARIOS: &[(&str, &str)] =
+    &[("study", include_str!("../../assets/scenarios/study.json"))];
+
+/// The JSON text of an embedded scenario.
+pub fn scenario(name: &str) -> Option<&'static str> {
+    SCENARIOS
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, text)| *text)
+}

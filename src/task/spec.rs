@@ -1,0 +1,272 @@
+//! Serde types of a task spec. Every field documents its unit; unknown
+//! fields are rejected. Defaults are the study's parameters.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+use crate::control::{ControlMode, GradientMode, IkOptions};
+
+/// A whole task: robot, start, path, timing, control, obstacles, output.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TaskSpec {
+    /// Scenario name, echoed in reports.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// Free text.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    /// `"xarm7"` (embedded) or an inline URDF.
+    #[serde(default)]
+    pub robot: RobotSpec,
+    /// Exact start configuration or an IK seed; default: IK from the
+    /// robot's ready pose (xArm 7) or from all zeros.
+    #[serde(default)]
+    pub start: StartSpec,
+    /// The end-effector path.
+    pub path: PathSpec,
+    /// Time law and run length.
+    pub timing: TimingSpec,
+    /// Control parameters.
+    #[serde(default)]
+    pub control: ControlSpec,
+    /// Obstacles (world frame).
+    #[serde(default)]
+    pub obstacles: Vec<ObstacleSpec>,
+    /// Radius of every link capsule [m]; default: the robot's capsule data.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub link_radius: Option<f64>,
+    /// Per-link capsule radius [m] by link name, applied after `link_radius`.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub link_radii: BTreeMap<String, f64>,
+    /// Clearance below which the report flags an interval [m].
+    #[serde(default = "default_margin")]
+    pub safety_margin: f64,
+    /// Output sampling.
+    #[serde(default)]
+    pub output: OutputSpec,
+}
+
+fn default_margin() -> f64 {
+    0.02
+}
+
+/// The robot: an embedded name or an inline model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum RobotSpec {
+    /// An embedded robot by name (`"xarm7"`).
+    Named(String),
+    /// A URDF given inline.
+    Inline(InlineRobotSpec),
+}
+
+impl Default for RobotSpec {
+    fn default() -> Self {
+        RobotSpec::Named("xarm7".into())
+    }
+}
+
+/// A robot given as URDF text.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InlineRobotSpec {
+    /// The URDF XML.
+    pub urdf: String,
+    /// Base link (frame 0).
+    pub base_link: String,
+    /// Tip link; its origin is the end-effector point.
+    pub tip_link: String,
+    /// Capsule file JSON (same format as assets/robots/xarm7.capsules.json);
+    /// default: one capsule per segment between joint origins, 0.063 m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub capsules: Option<serde_json::Value>,
+}
+
+/// Start configuration: exactly one of `q` or `seed`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StartSpec {
+    /// Exact start configuration [rad].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub q: Option<Vec<f64>>,
+    /// IK seed [rad]: the start is solved by DLS IK to p_d(t_start).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed: Option<Vec<f64>>,
+    /// IK options (with `seed`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ik: Option<IkOptions>,
+}
+
+/// The geometric path of the end-effector [m].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum PathSpec {
+    /// Straight segment.
+    Line {
+        /// Start point [m].
+        from: [f64; 3],
+        /// End point [m].
+        to: [f64; 3],
+    },
+    /// Polyline through waypoints, by arc length.
+    Polyline {
+        /// Waypoints [m].
+        points: Vec<[f64; 3]>,
+    },
+}
+
+/// Time law and run length.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TimingSpec {
+    /// Half period T of the quintic time law (one stroke) [s].
+    pub half_period: f64,
+    /// Time-law time at which the run starts [s] (T/2 = mid-stroke).
+    #[serde(default)]
+    pub t_start: f64,
+    /// Length of the run [s].
+    pub duration: f64,
+}
+
+/// Task gain K: one value for all axes or one per axis [1/s].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum GainSpec {
+    /// Same gain on x, y, z.
+    Scalar(f64),
+    /// Per-axis gains.
+    PerAxis([f64; 3]),
+}
+
+/// Control parameters.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ControlSpec {
+    /// Control step [s], in (0, 0.1].
+    pub dt: f64,
+    /// Task gain K [1/s].
+    pub k: GainSpec,
+    /// Null-space gain k0 (>= 0).
+    pub k0: f64,
+    /// Control law.
+    pub mode: ControlMode,
+    /// grad V method.
+    pub gradient: GradientMode,
+    /// Pseudo-inverse damping lambda [m] (>= 0).
+    pub damping: f64,
+    /// Step of the numeric gradient [rad].
+    pub numeric_step: f64,
+}
+
+impl Default for ControlSpec {
+    fn default() -> Self {
+        Self {
+            dt: 1e-3,
+            k: GainSpec::Scalar(0.1),
+            k0: 1.0,
+            mode: ControlMode::default(),
+            gradient: GradientMode::default(),
+            damping: 0.0,
+            numeric_step: 1e-6,
+        }
+    }
+}
+
+fn z_axis() -> [f64; 3] {
+    [0.0, 0.0, 1.0]
+}
+
+/// An obstacle, by shape (world frame, metres).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "shape", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ObstacleSpec {
+    /// Solid cylinder.
+    Cylinder {
+        /// Name in reports (default `obstacle<i>`).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        name: Option<String>,
+        /// Centre [m].
+        center: [f64; 3],
+        /// Radius [m].
+        radius: f64,
+        /// Full height [m].
+        height: f64,
+        /// Axis direction, default vertical [0, 0, 1].
+        #[serde(default = "z_axis")]
+        axis: [f64; 3],
+    },
+    /// Sphere.
+    Sphere {
+        /// Name in reports.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        name: Option<String>,
+        /// Centre [m].
+        center: [f64; 3],
+        /// Radius [m].
+        radius: f64,
+    },
+    /// Capsule.
+    Capsule {
+        /// Name in reports.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        name: Option<String>,
+        /// First axis endpoint [m].
+        from: [f64; 3],
+        /// Second axis endpoint [m].
+        to: [f64; 3],
+        /// Radius [m].
+        radius: f64,
+    },
+    /// Oriented box.
+    Box {
+        /// Name in reports.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        name: Option<String>,
+        /// Centre [m].
+        center: [f64; 3],
+        /// Half extents [m].
+        half_extents: [f64; 3],
+        /// Orientation, URDF roll-pitch-yaw [rad].
+        #[serde(default)]
+        rpy: [f64; 3],
+    },
+}
+
+/// Output sampling.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OutputSpec {
+    /// Interval between output samples [s] (rounded to a multiple of dt).
+    pub sample_dt: f64,
+}
+
+impl Default for OutputSpec {
+    fn default() -> Self {
+        Self { sample_dt: 0.01 }
+    }
+}
+
+impl TaskSpec {
+    /// Parse JSON text; the error names the offending field path.
+    pub fn from_json(text: &str) -> Result<Self, super::SpecError> {
+        let de = &mut serde_json::Deserializer::from_str(text);
+        serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            let inner = e.into_inner();
+            let field = if path == "." { String::new() } else { path };
+            let kind = match inner.classify() {
+                serde_json::error::Category::Syntax
+                | serde_json::error::Category::Eof
+                | serde_json::error::Category::Io => super::validate::SpecErrorKind::Syntax,
+                serde_json::error::Category::Data => super::validate::SpecErrorKind::Invalid,
+            };
+            super::SpecError {
+                field,
+                message: inner.to_string(),
+                kind,
+            }
+        })
+    }
+}
