@@ -14,6 +14,7 @@ pub mod control;
 pub mod geometry;
 pub mod math;
 pub mod robot;
+pub mod service;
 pub mod sim;
 pub mod task;
 pub mod trajectory;

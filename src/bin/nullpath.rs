@@ -43,6 +43,24 @@ enum Command {
         #[arg(long, default_value_t = 1)]
         seed: u64,
     },
+    /// Serve the HTTP API.
+    Serve {
+        /// Address to bind (loopback by default).
+        #[arg(long, default_value = "127.0.0.1:8080")]
+        addr: std::net::SocketAddr,
+        /// Concurrent computations (default: number of cores).
+        #[arg(long)]
+        max_concurrency: Option<usize>,
+        /// Per-request time limit [s].
+        #[arg(long, default_value_t = 30.0)]
+        timeout_s: f64,
+        /// Largest request body [bytes].
+        #[arg(long, default_value_t = 1 << 20)]
+        body_limit: usize,
+        /// Largest number of control steps per plan (duration / dt).
+        #[arg(long, default_value_t = 10_000_000)]
+        max_steps: u64,
+    },
     /// Time the control step on a scenario: us per step and steps/s.
     Bench {
         /// Scenario file or embedded name; default: study.
@@ -274,6 +292,39 @@ fn main() -> Result<()> {
                     report.checked.len()
                 );
             }
+        }
+        Command::Serve {
+            addr,
+            max_concurrency,
+            timeout_s,
+            body_limit,
+            max_steps,
+        } => {
+            tracing_subscriber::fmt()
+                .with_env_filter(
+                    tracing_subscriber::EnvFilter::try_from_default_env()
+                        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info")),
+                )
+                .with_writer(std::io::stderr)
+                .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
+                .init();
+            if !addr.ip().is_loopback() {
+                tracing::warn!(%addr, "binding a non-loopback address: the API has no authentication");
+            }
+            if !(timeout_s.is_finite() && timeout_s > 0.0) {
+                bail!("--timeout-s must be > 0");
+            }
+            let mut config = nullpath::service::ServiceConfig::default();
+            if let Some(n) = max_concurrency {
+                config.max_concurrency = n.max(1);
+            }
+            config.request_timeout = std::time::Duration::from_secs_f64(timeout_s);
+            config.body_limit = body_limit;
+            config.limits.max_steps = max_steps;
+            let runtime = tokio::runtime::Builder::new_multi_thread()
+                .enable_all()
+                .build()?;
+            runtime.block_on(nullpath::service::serve(addr, config))?;
         }
         Command::Bench { scenario, steps } => {
             let task = load(scenario.as_deref())?;

@@ -1,6 +1,7 @@
 //! The stepping loop: start (exact or IK), control steps with explicit
 //! Euler integration, output samples and the run report.
 
+mod csv;
 mod gradcheck;
 mod report;
 
@@ -9,6 +10,7 @@ use std::time::Instant;
 
 use serde::Serialize;
 
+pub use csv::samples_to_csv;
 pub use gradcheck::{gradcheck, GradcheckOptions, GradcheckOutcome, GradcheckReport};
 pub use report::{
     BelowMargin, ClearanceReport, JointReport, LinkMin, PairName, Report, Sample, StartReport,

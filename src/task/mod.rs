@@ -4,8 +4,8 @@
 pub mod spec;
 mod validate;
 
-pub use spec::TaskSpec;
-pub use validate::{Limits, SpecError, SpecErrorKind, Start, Task};
+pub use spec::{parse_json, TaskSpec};
+pub use validate::{world_from_specs, Limits, SpecError, SpecErrorKind, Start, Task};
 
 /// The embedded scenarios, by name.
 pub const SCENARIOS: &[(&str, &str)] =

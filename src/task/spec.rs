@@ -251,22 +251,36 @@ impl Default for OutputSpec {
 impl TaskSpec {
     /// Parse JSON text; the error names the offending field path.
     pub fn from_json(text: &str) -> Result<Self, super::SpecError> {
-        let de = &mut serde_json::Deserializer::from_str(text);
-        serde_path_to_error::deserialize(de).map_err(|e| {
-            let path = e.path().to_string();
-            let inner = e.into_inner();
-            let field = if path == "." { String::new() } else { path };
-            let kind = match inner.classify() {
-                serde_json::error::Category::Syntax
-                | serde_json::error::Category::Eof
-                | serde_json::error::Category::Io => super::validate::SpecErrorKind::Syntax,
-                serde_json::error::Category::Data => super::validate::SpecErrorKind::Invalid,
-            };
-            super::SpecError {
-                field,
-                message: inner.to_string(),
-                kind,
-            }
-        })
+        parse_json(text)
     }
+}
+
+/// Parse any JSON document into `T`; errors carry the field path and say
+/// whether the text was not JSON at all (syntax) or of the wrong shape.
+pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, super::SpecError> {
+    use super::validate::SpecErrorKind;
+    use serde_json::error::Category;
+    let de = &mut serde_json::Deserializer::from_str(text);
+    let value: Result<T, _> = serde_path_to_error::deserialize(&mut *de);
+    if value.is_ok() {
+        de.end().map_err(|e| super::SpecError {
+            field: String::new(),
+            message: e.to_string(),
+            kind: SpecErrorKind::Syntax,
+        })?;
+    }
+    value.map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner();
+        let field = if path == "." { String::new() } else { path };
+        let kind = match inner.classify() {
+            Category::Syntax | Category::Eof | Category::Io => SpecErrorKind::Syntax,
+            Category::Data => SpecErrorKind::Invalid,
+        };
+        super::SpecError {
+            field,
+            message: inner.to_string(),
+            kind,
+        }
+    })
 }

@@ -342,25 +342,7 @@ impl Task {
             ));
         }
 
-        if spec.obstacles.len() > limits.max_obstacles {
-            return Err(SpecError::invalid(
-                "obstacles",
-                format!("at most {} obstacles", limits.max_obstacles),
-            ));
-        }
-        let obstacles = spec
-            .obstacles
-            .iter()
-            .enumerate()
-            .map(|(i, o)| obstacle_from_spec(i, o))
-            .collect::<Result<Vec<_>, _>>()?;
-        let world = World::new(&obstacles).map_err(|e| match e {
-            GeometryError::BadSize { index, what } | GeometryError::BadVector { index, what } => {
-                SpecError::invalid(format!("obstacles[{index}].{what}"), e.to_string())
-            }
-            #[allow(unreachable_patterns)]
-            _ => SpecError::invalid("obstacles", e.to_string()),
-        })?;
+        let world = world_from_specs(&spec.obstacles, limits)?;
 
         let safety_margin = nonneg(spec.safety_margin, "safety_margin")?;
         Ok(Task {
@@ -382,6 +364,28 @@ impl Task {
     pub fn sample_dt(&self) -> f64 {
         self.sample_every as f64 * self.control.dt
     }
+}
+
+/// Validate obstacle specs into a scene; errors name `obstacles[i].<field>`.
+pub fn world_from_specs(obstacles: &[ObstacleSpec], limits: &Limits) -> Result<World, SpecError> {
+    if obstacles.len() > limits.max_obstacles {
+        return Err(SpecError::invalid(
+            "obstacles",
+            format!("at most {} obstacles", limits.max_obstacles),
+        ));
+    }
+    let obstacles = obstacles
+        .iter()
+        .enumerate()
+        .map(|(i, o)| obstacle_from_spec(i, o))
+        .collect::<Result<Vec<_>, _>>()?;
+    World::new(&obstacles).map_err(|e| match e {
+        GeometryError::BadSize { index, what } | GeometryError::BadVector { index, what } => {
+            SpecError::invalid(format!("obstacles[{index}].{what}"), e.to_string())
+        }
+        #[allow(unreachable_patterns)]
+        _ => SpecError::invalid("obstacles", e.to_string()),
+    })
 }
 
 fn obstacle_from_spec(i: usize, o: &ObstacleSpec) -> Result<Obstacle, SpecError> {

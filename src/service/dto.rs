@@ -1,0 +1,153 @@
+//! Request and response bodies of the non-plan endpoints.
+
+use serde::{Deserialize, Serialize};
+
+use crate::robot::Robot;
+use crate::task::spec::ObstacleSpec;
+
+/// A joint of a robot description.
+#[derive(Serialize)]
+pub(crate) struct JointDto {
+    pub(crate) name: String,
+    /// [rad]; null when unlimited.
+    pub(crate) lower_rad: Option<f64>,
+    /// [rad]; null when unlimited.
+    pub(crate) upper_rad: Option<f64>,
+    /// [rad/s]; null when unlimited.
+    pub(crate) velocity_limit_rad_s: Option<f64>,
+}
+
+/// A link capsule of a robot description (endpoints in the link frame [m]).
+#[derive(Serialize)]
+pub(crate) struct CapsuleDto {
+    pub(crate) link: String,
+    pub(crate) from: [f64; 3],
+    pub(crate) to: [f64; 3],
+    pub(crate) radius_m: f64,
+}
+
+/// A robot description.
+#[derive(Serialize)]
+pub(crate) struct RobotDto {
+    pub(crate) name: String,
+    pub(crate) dof: usize,
+    pub(crate) base_link: String,
+    pub(crate) tip_link: String,
+    pub(crate) joints: Vec<JointDto>,
+    pub(crate) capsules: Vec<CapsuleDto>,
+}
+
+fn lim(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+impl From<&Robot> for RobotDto {
+    fn from(r: &Robot) -> Self {
+        Self {
+            name: r.name.clone(),
+            dof: r.dof(),
+            base_link: r.base_link.clone(),
+            tip_link: r.tip_link.clone(),
+            joints: r
+                .joints
+                .iter()
+                .map(|j| JointDto {
+                    name: j.name.clone(),
+                    lower_rad: lim(j.lower),
+                    upper_rad: lim(j.upper),
+                    velocity_limit_rad_s: lim(j.velocity_limit),
+                })
+                .collect(),
+            capsules: r
+                .capsules
+                .iter()
+                .map(|c| CapsuleDto {
+                    link: c.link.clone(),
+                    from: c.a_frame.into(),
+                    to: c.b_frame.into(),
+                    radius_m: c.radius,
+                })
+                .collect(),
+        }
+    }
+}
+
+/// `POST /v1/kinematics` body.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct KinematicsRequest {
+    #[serde(default = "default_robot")]
+    pub(crate) robot: String,
+    /// Joint angles [rad].
+    pub(crate) q: Vec<f64>,
+}
+
+fn default_robot() -> String {
+    "xarm7".into()
+}
+
+/// One frame's pose in the world.
+#[derive(Serialize)]
+pub(crate) struct FrameDto {
+    pub(crate) link: String,
+    /// Origin [m].
+    pub(crate) position: [f64; 3],
+    /// Rotation, row-major: p_world = R p_local + position.
+    pub(crate) rotation: [[f64; 3]; 3],
+}
+
+/// `POST /v1/kinematics` response.
+#[derive(Serialize)]
+pub(crate) struct KinematicsResponse {
+    pub(crate) robot: String,
+    pub(crate) frames: Vec<FrameDto>,
+    /// End-effector point [m].
+    pub(crate) ee_position: [f64; 3],
+    /// 3 x n position Jacobian of the end-effector, row-major [m/rad].
+    pub(crate) jacobian: Vec<Vec<f64>>,
+}
+
+/// `POST /v1/clearance` body.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct ClearanceRequest {
+    #[serde(default = "default_robot")]
+    pub(crate) robot: String,
+    /// Joint angles [rad].
+    pub(crate) q: Vec<f64>,
+    pub(crate) obstacles: Vec<ObstacleSpec>,
+    /// Radius of every link capsule [m] (default: the robot's).
+    #[serde(default)]
+    pub(crate) link_radius: Option<f64>,
+}
+
+/// One link-obstacle pair.
+#[derive(Serialize)]
+pub(crate) struct PairDto {
+    pub(crate) link: String,
+    pub(crate) obstacle: String,
+    /// Signed distance [m], negative = penetration depth.
+    pub(crate) distance_m: f64,
+    pub(crate) point_on_link: [f64; 3],
+    pub(crate) point_on_obstacle: [f64; 3],
+    /// Unit normal from the obstacle towards the link.
+    pub(crate) normal: [f64; 3],
+}
+
+/// grad V both ways [m/rad].
+#[derive(Serialize)]
+pub(crate) struct GradientDto {
+    pub(crate) analytic: Vec<f64>,
+    pub(crate) numeric: Vec<f64>,
+    pub(crate) max_abs_diff: f64,
+}
+
+/// `POST /v1/clearance` response.
+#[derive(Serialize)]
+pub(crate) struct ClearanceResponse {
+    /// V(q) [m]; null without obstacles.
+    pub(crate) min_m: Option<f64>,
+    pub(crate) closest: Option<crate::sim::PairName>,
+    pub(crate) pairs: Vec<PairDto>,
+    pub(crate) gradient: GradientDto,
+}

@@ -1,0 +1,332 @@
+//! Routes, the JSON body extractor and the blocking-computation runner.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Instant;
+
+use axum::body::Bytes;
+use axum::extract::{FromRequest, Path, Request, State};
+use axum::http::{header, HeaderMap, StatusCode};
+use axum::middleware::{self, Next};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
+use axum::{Json, Router};
+use serde::de::DeserializeOwned;
+
+use super::dto::*;
+use super::{ApiError, AppState};
+use crate::control::{ClearanceEval, ControlOptions, Controller, GradientMode};
+use crate::geometry::ObstacleId;
+use crate::robot;
+use crate::sim::{self, PairName};
+use crate::task::{self, Task, TaskSpec};
+
+/// All routes with their fallbacks and middleware.
+pub(super) fn router(state: AppState) -> Router {
+    let body_limit = state.config.body_limit;
+    Router::new()
+        .route("/healthz", get(healthz))
+        .route("/v1/robots", get(robots))
+        .route("/v1/robots/{name}", get(robot_by_name))
+        .route("/v1/scenarios", get(scenarios))
+        .route("/v1/scenarios/{name}", get(scenario_by_name))
+        .route("/v1/plan", post(plan))
+        .route("/v1/kinematics", post(kinematics))
+        .route("/v1/clearance", post(clearance))
+        .fallback(not_found)
+        .method_not_allowed_fallback(method_not_allowed)
+        .layer(axum::extract::DefaultBodyLimit::max(body_limit))
+        .layer(middleware::from_fn(log_request))
+        .with_state(state)
+}
+
+async fn log_request(req: Request, next: Next) -> Response {
+    let started = Instant::now();
+    let method = req.method().clone();
+    let path = req.uri().path().to_string();
+    let resp = next.run(req).await;
+    let status = resp.status().as_u16();
+    let latency_ms = started.elapsed().as_secs_f64() * 1e3;
+    tracing::info!(%method, %path, status, latency_ms = format!("{latency_ms:.3}"), "request");
+    resp
+}
+
+async fn not_found() -> ApiError {
+    ApiError::not_found("no such route")
+}
+
+async fn method_not_allowed() -> ApiError {
+    ApiError::new(
+        StatusCode::METHOD_NOT_ALLOWED,
+        "method_not_allowed",
+        "method not allowed on this route",
+    )
+}
+
+/// A JSON body: checks the content type (415), the size (413) and the
+/// syntax (400); type errors are 422 with the field path.
+pub(super) struct JsonBody<T>(pub(super) T);
+
+impl<S: Send + Sync, T: DeserializeOwned> FromRequest<S> for JsonBody<T> {
+    type Rejection = ApiError;
+
+    async fn from_request(req: Request, state: &S) -> Result<Self, Self::Rejection> {
+        let is_json = req
+            .headers()
+            .get(header::CONTENT_TYPE)
+            .and_then(|v| v.to_str().ok())
+            .and_then(|v| v.split(';').next())
+            .map(|m| {
+                let m = m.trim().to_ascii_lowercase();
+                m == "application/json" || (m.starts_with("application/") && m.ends_with("+json"))
+            })
+            .unwrap_or(false);
+        if !is_json {
+            return Err(ApiError::new(
+                StatusCode::UNSUPPORTED_MEDIA_TYPE,
+                "unsupported_media_type",
+                "expected Content-Type: application/json",
+            ));
+        }
+        let bytes = Bytes::from_request(req, state).await.map_err(|rejection| {
+            if rejection.status() == StatusCode::PAYLOAD_TOO_LARGE {
+                ApiError::new(
+                    StatusCode::PAYLOAD_TOO_LARGE,
+                    "payload_too_large",
+                    "request body over the size limit",
+                )
+            } else {
+                ApiError::malformed(format!("could not read the body: {rejection}"))
+            }
+        })?;
+        let text = std::str::from_utf8(&bytes)
+            .map_err(|_| ApiError::malformed("the body is not UTF-8"))?;
+        Ok(JsonBody(task::parse_json(text)?))
+    }
+}
+
+/// Sets a cancel flag when dropped: a request whose client went away, or
+/// that timed out, stops its computation.
+struct CancelOnDrop(Arc<AtomicBool>);
+
+impl Drop for CancelOnDrop {
+    fn drop(&mut self) {
+        self.0.store(true, Ordering::Relaxed);
+    }
+}
+
+/// Run `work` on the blocking pool behind the concurrency permits, within
+/// the request time limit.
+async fn compute<T: Send + 'static>(
+    state: &AppState,
+    work: impl FnOnce(&AtomicBool) -> Result<T, ApiError> + Send + 'static,
+) -> Result<T, ApiError> {
+    let deadline = tokio::time::Instant::now() + state.config.request_timeout;
+    let permit = tokio::time::timeout_at(deadline, state.permits.clone().acquire_owned())
+        .await
+        .map_err(|_| ApiError::unavailable("busy", "all workers are busy; retry later", 1))?
+        .map_err(|_| ApiError::internal())?;
+    let cancel = Arc::new(AtomicBool::new(false));
+    let guard = CancelOnDrop(cancel.clone());
+    let handle = tokio::task::spawn_blocking(move || {
+        let _permit = permit;
+        work(&cancel)
+    });
+    let result = match tokio::time::timeout_at(deadline, handle).await {
+        Err(_) => Err(ApiError::unavailable(
+            "timeout",
+            "the computation exceeded the time limit",
+            5,
+        )),
+        Ok(Err(join)) => {
+            tracing::error!(error = %join, "computation panicked");
+            Err(ApiError::internal())
+        }
+        Ok(Ok(r)) => r,
+    };
+    drop(guard);
+    result
+}
+
+async fn healthz() -> Json<serde_json::Value> {
+    Json(serde_json::json!({"status": "ok", "version": env!("CARGO_PKG_VERSION")}))
+}
+
+async fn robots() -> Json<serde_json::Value> {
+    let list: Vec<RobotDto> = robot::EMBEDDED_ROBOTS
+        .iter()
+        .filter_map(|n| robot::embedded(n))
+        .map(|r| RobotDto::from(&r))
+        .collect();
+    Json(serde_json::json!({ "robots": list }))
+}
+
+fn embedded_robot(name: &str) -> Result<robot::Robot, ApiError> {
+    robot::embedded(name).ok_or_else(|| {
+        ApiError::not_found(format!(
+            "unknown robot '{name}' (embedded: {})",
+            robot::EMBEDDED_ROBOTS.join(", ")
+        ))
+        .field("robot")
+    })
+}
+
+async fn robot_by_name(Path(name): Path<String>) -> Result<Json<RobotDto>, ApiError> {
+    Ok(Json(RobotDto::from(&embedded_robot(&name)?)))
+}
+
+async fn scenarios() -> Json<serde_json::Value> {
+    let list: Vec<serde_json::Value> = task::SCENARIOS
+        .iter()
+        .map(|(name, text)| {
+            let v: serde_json::Value = serde_json::from_str(text).unwrap_or_default();
+            serde_json::json!({"name": name, "description": v.get("description")})
+        })
+        .collect();
+    Json(serde_json::json!({ "scenarios": list }))
+}
+
+async fn scenario_by_name(Path(name): Path<String>) -> Result<Response, ApiError> {
+    let text = task::scenario(&name)
+        .ok_or_else(|| ApiError::not_found(format!("unknown scenario '{name}'")))?;
+    Ok(([(header::CONTENT_TYPE, "application/json")], text).into_response())
+}
+
+fn wants_csv(headers: &HeaderMap) -> bool {
+    headers
+        .get(header::ACCEPT)
+        .and_then(|v| v.to_str().ok())
+        .is_some_and(|v| v.to_ascii_lowercase().contains("text/csv"))
+}
+
+async fn plan(
+    State(state): State<AppState>,
+    headers: HeaderMap,
+    JsonBody(spec): JsonBody<TaskSpec>,
+) -> Result<Response, ApiError> {
+    let limits = state.config.limits;
+    let csv = wants_csv(&headers);
+    let (body, content_type) = compute(&state, move |cancel| {
+        let task = Task::from_spec(&spec, &limits)?;
+        let out = sim::run_with(&task, Some(cancel), &mut |_, _| {})?;
+        if csv {
+            Ok((
+                sim::samples_to_csv(&out.report, &out.samples).into_bytes(),
+                "text/csv",
+            ))
+        } else {
+            let bytes = serde_json::to_vec(&out).map_err(|e| {
+                tracing::error!(error = %e, "serialising a plan failed");
+                ApiError::internal()
+            })?;
+            Ok((bytes, "application/json"))
+        }
+    })
+    .await?;
+    Ok(([(header::CONTENT_TYPE, content_type)], body).into_response())
+}
+
+fn check_q(robot: &robot::Robot, q: &[f64]) -> Result<(), ApiError> {
+    robot
+        .check_q(q)
+        .map_err(|e| ApiError::invalid("q", e.to_string()))?;
+    if let Some(i) = q.iter().position(|v| !v.is_finite()) {
+        return Err(ApiError::invalid(format!("q[{i}]"), "must be finite"));
+    }
+    Ok(())
+}
+
+async fn kinematics(
+    JsonBody(req): JsonBody<KinematicsRequest>,
+) -> Result<Json<KinematicsResponse>, ApiError> {
+    let robot = robot::embedded(&req.robot)
+        .ok_or_else(|| ApiError::invalid("robot", format!("unknown robot '{}'", req.robot)))?;
+    check_q(&robot, &req.q)?;
+    let poses = robot
+        .forward_kinematics(&req.q)
+        .map_err(|e| ApiError::invalid("q", e.to_string()))?;
+    let mut jac = crate::math::Jac3::zeros(robot.dof());
+    robot.ee_jacobian_into(&poses, &mut jac);
+    let frames = poses
+        .iter()
+        .zip(&robot.frame_links)
+        .map(|(p, link)| {
+            let m = p.rotation.matrix();
+            FrameDto {
+                link: link.clone(),
+                position: p.translation.vector.into(),
+                rotation: [0, 1, 2].map(|r| [m[(r, 0)], m[(r, 1)], m[(r, 2)]]),
+            }
+        })
+        .collect();
+    Ok(Json(KinematicsResponse {
+        robot: req.robot,
+        frames,
+        ee_position: robot.ee_position(&poses).into(),
+        jacobian: (0..3)
+            .map(|r| jac.row(r).iter().copied().collect())
+            .collect(),
+    }))
+}
+
+async fn clearance(
+    State(state): State<AppState>,
+    JsonBody(req): JsonBody<ClearanceRequest>,
+) -> Result<Json<ClearanceResponse>, ApiError> {
+    let limits = state.config.limits;
+    let mut robot = robot::embedded(&req.robot)
+        .ok_or_else(|| ApiError::invalid("robot", format!("unknown robot '{}'", req.robot)))?;
+    check_q(&robot, &req.q)?;
+    if let Some(r) = req.link_radius {
+        if !(r.is_finite() && r >= 0.0) {
+            return Err(ApiError::invalid(
+                "link_radius",
+                "must be finite and >= 0 [m]",
+            ));
+        }
+        robot.set_link_radius(r);
+    }
+    let world = task::world_from_specs(&req.obstacles, &limits)?;
+    let resp = compute(&state, move |_| {
+        let mut eval = ClearanceEval::new(&robot);
+        eval.update(&robot, &req.q);
+        let mut pairs = Vec::new();
+        for (c, ((a, b), r)) in eval.segments_w.iter().zip(&eval.radii).enumerate() {
+            for o in 0..world.len() {
+                let p = world.proximity(a, b, *r, ObstacleId(o));
+                pairs.push(PairDto {
+                    link: robot.capsules[c].link.clone(),
+                    obstacle: world.name(ObstacleId(o)).to_string(),
+                    distance_m: p.distance,
+                    point_on_link: p.point_on_link.into(),
+                    point_on_obstacle: p.point_on_obstacle.into(),
+                    normal: p.normal.into(),
+                });
+            }
+        }
+        let mut ctrl = Controller::new(&robot, ControlOptions::default());
+        let closest = ctrl.clearance_gradient(&robot, &world, &req.q, GradientMode::Analytic);
+        let analytic: Vec<f64> = ctrl.gradient().iter().copied().collect();
+        ctrl.clearance_gradient(&robot, &world, &req.q, GradientMode::Numeric);
+        let numeric: Vec<f64> = ctrl.gradient().iter().copied().collect();
+        let max_abs_diff = analytic
+            .iter()
+            .zip(&numeric)
+            .fold(0.0_f64, |m, (a, n)| m.max((a - n).abs()));
+        Ok(ClearanceResponse {
+            min_m: closest.map(|c| c.proximity.distance),
+            closest: closest.map(|c| PairName {
+                link: robot.capsules[c.capsule].link.clone(),
+                obstacle: world.name(c.obstacle).to_string(),
+            }),
+            pairs,
+            gradient: GradientDto {
+                analytic,
+                numeric,
+                max_abs_diff,
+            },
+        })
+    })
+    .await?;
+    Ok(Json(resp))
+}

@@ -1,0 +1,90 @@
+//! Samples as CSV: one row per output sample, units in the header.
+
+use std::fmt::Write;
+
+use super::{Report, Sample};
+
+/// The CSV text of `samples` (columns named with units; joint columns per
+/// joint, per-link clearance columns in `report.links` order).
+pub fn samples_to_csv(report: &Report, samples: &[Sample]) -> String {
+    let n = report.joint_names.len();
+    let mut out = String::with_capacity(samples.len() * (40 + 40 * n));
+    let mut header = vec!["t_s".to_string()];
+    header.extend((1..=n).map(|i| format!("q{i}_rad")));
+    header.extend((1..=n).map(|i| format!("qd{i}_rad_s")));
+    for prefix in ["", "d", "des_", "des_d", "des_dd"] {
+        let unit = match prefix {
+            "" | "des_" => "m",
+            "d" | "des_d" => "m_s",
+            _ => "m_s2",
+        };
+        header.extend(
+            ["x", "y", "z"]
+                .iter()
+                .map(|a| format!("{prefix}{a}_{unit}")),
+        );
+    }
+    header.extend(
+        [
+            "ex_m",
+            "ey_m",
+            "ez_m",
+            "e_m",
+            "clearance_m",
+            "closest_link",
+            "closest_obstacle",
+        ]
+        .map(String::from),
+    );
+    header.extend(
+        report
+            .links
+            .iter()
+            .map(|l| quote(&format!("clearance_{l}_m"))),
+    );
+    out.push_str(&header.join(","));
+    out.push('\n');
+    let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x:e}"));
+    for s in samples {
+        let _ = write!(out, "{}", s.t);
+        for v in s.q.iter().chain(&s.q_dot) {
+            let _ = write!(out, ",{v:e}");
+        }
+        for v in
+            s.p.iter()
+                .chain(&s.p_dot)
+                .chain(&s.p_desired)
+                .chain(&s.p_desired_dot)
+                .chain(&s.p_desired_ddot)
+                .chain(&s.error)
+        {
+            let _ = write!(out, ",{v:e}");
+        }
+        let (link, obstacle) = s
+            .closest
+            .as_ref()
+            .map_or((String::new(), String::new()), |c| {
+                (quote(&c.link), quote(&c.obstacle))
+            });
+        let _ = write!(
+            out,
+            ",{:e},{},{link},{obstacle}",
+            s.error_m,
+            opt(s.clearance)
+        );
+        for c in &s.link_clearance {
+            let _ = write!(out, ",{}", opt(*c));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// RFC 4180 quoting for names that contain separators or quotes.
+fn quote(field: &str) -> String {
+    if field.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", field.replace('"', "\"\""))
+    } else {
+        field.to_string()
+    }
+}

@@ -1,0 +1,236 @@
+#!/usr/bin/env bash
+# Service tests: build `nullpath`, serve it on a free loopback port and check
+# the HTTP API with curl (JSON parsed with python3). Prints `ok - ...` /
+# `FAIL - ...` per check and `N passed, M failed`; exits 1 on any failure.
+set -u
+cd "$(dirname "$0")/.."
+
+TMP=$(mktemp -d)
+LOG=$TMP/server.log
+PASS=0 FAILED=0 SERVER_PID=
+
+cleanup() {
+    local rc=$?
+    if [ -n "$SERVER_PID" ] && kill -0 "$SERVER_PID" 2>/dev/null; then
+        kill "$SERVER_PID" 2>/dev/null; wait "$SERVER_PID" 2>/dev/null
+    fi
+    if [ "$rc" -ne 0 ] && [ -s "$LOG" ]; then
+        echo "--- server log (last 40 lines) ---"; tail -n 40 "$LOG"
+    fi
+    rm -rf "$TMP"
+}
+trap cleanup EXIT
+
+ok() { PASS=$((PASS + 1)); echo "ok - $1"; }
+fail() { FAILED=$((FAILED + 1)); echo "FAIL - $1${2:+: $2}"; }
+finish() { echo "$PASS passed, $FAILED failed"; [ "$FAILED" -eq 0 ]; exit $?; }
+body() { head -c 400 "$TMP/$1" 2>/dev/null | tr '\n' ' '; }
+
+# Python prelude: d = the JSON document of argv[1]; helpers for the checks.
+PY='import json, math, re, sys
+def num(x): return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+def vec(x, n): return isinstance(x, list) and len(x) == n and all(num(v) for v in x)
+def close(a, b, tol): return vec(a, len(b)) and all(abs(u - v) <= tol for u, v in zip(a, b))
+def sub(a, b):  # a is contained in b (dict keys, lists, numbers to 1e-12)
+    if isinstance(a, dict): return isinstance(b, dict) and all(k in b and sub(v, b[k]) for k, v in a.items())
+    if isinstance(a, list): return isinstance(b, list) and len(a) == len(b) and all(map(sub, a, b))
+    if num(a): return num(b) and abs(a - b) <= 1e-12 * max(1.0, abs(a))
+    return a == b
+d = json.load(open(sys.argv[1]))'
+
+# json_get FILE EXPR: print EXPR evaluated on the document d of FILE.
+json_get() { python3 -c "$PY"'
+v = eval(sys.argv[2]); print(v if isinstance(v, str) else json.dumps(v))' "$1" "$2"; }
+
+# check_json NAME OUT EXPR: EXPR (python, on d) must be true.
+check_json() {
+    if python3 -c "$PY"'
+sys.exit(0 if eval("(" + sys.argv[2] + ")") else 1)' "$TMP/$2" "$3" 2>/dev/null; then ok "$1"
+    else fail "$1" "expected $(printf '%s' "$3" | tr -s ' \n' ' ' | cut -c1-160); body: $(body "$2")"; fi
+}
+
+check_status() {
+    if [ "$3" = "$2" ]; then ok "$1 -> $2"; else fail "$1 -> $2" "got status $3; body: $(body "${4:-none}")"; fi
+}
+
+# check_error NAME OUT STATUS EXPECTED_STATUS [CODE] [FIELD]: an error body
+# {"error":{"code","message","field"}} with the given status, code and field.
+check_error() {
+    local name="$1 -> $4${5:+ $5}${6:+ field=$6}"
+    if [ "$3" = "$4" ] && python3 -c "$PY"'
+e = d["error"]
+assert isinstance(e["code"], str) and e["code"] and isinstance(e["message"], str)
+assert "field" in e and (e["field"] is None or isinstance(e["field"], str))
+assert sys.argv[2] in ("", e["code"]) and sys.argv[3] in ("", e["field"])' \
+        "$TMP/$2" "${5:-}" "${6:-}" 2>/dev/null; then ok "$name"
+    else fail "$name" "got status $3; body: $(body "$2")"; fi
+}
+
+# http OUT METHOD PATH [CURL_ARGS...]: body to $TMP/OUT; sets STATUS and CTYPE.
+http() {
+    local out=$1 method=$2 path=$3; shift 3
+    read -r STATUS CTYPE < <(curl -s --max-time 60 -X "$method" -o "$TMP/$out" \
+        -w '%{http_code} %{content_type}\n' "$@" "$BASE$path" || true)
+    STATUS=${STATUS:-000}; CTYPE=${CTYPE:-}
+    echo "$STATUS $method $path" >>"$TMP/statuses"
+}
+post_json() { local out=$1 path=$2 file=$3; shift 3
+    http "$out" POST "$path" -H 'Content-Type: application/json' --data-binary "@$TMP/$file" "$@"; }
+
+# mkspec OUT PYCODE: the study spec s, edited by PYCODE, written to $TMP/OUT.
+mkspec() { python3 -c 'import json, sys
+s = json.load(open(sys.argv[1])); exec(sys.argv[3]); json.dump(s, open(sys.argv[2], "w"))' \
+    "$TMP/study.json" "$TMP/$1" "$2"; }
+
+# --- build and start ---------------------------------------------------------
+cargo build --release --bin nullpath -q || { fail "cargo build --release"; finish; }
+PORT=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
+BASE=http://127.0.0.1:$PORT
+target/release/nullpath serve --addr "127.0.0.1:$PORT" >"$LOG" 2>&1 &
+SERVER_PID=$!
+for _ in $(seq 300); do
+    curl -s -f --max-time 1 -o /dev/null "$BASE/healthz" && break
+    kill -0 "$SERVER_PID" 2>/dev/null || break
+    sleep 0.1
+done
+
+# --- read-only endpoints -------------------------------------------------------
+http health GET /healthz
+[ "$STATUS" = 200 ] || { fail "server ready on $BASE within 30 s" "status $STATUS"; finish; }
+check_status "GET /healthz" 200 "$STATUS" health
+check_json "healthz body" health 'd["status"] == "ok" and re.fullmatch(r"\d+\.\d+\.\d+\S*", d["version"])'
+
+http robots GET /v1/robots
+check_status "GET /v1/robots" 200 "$STATUS" robots
+check_json "robots lists xarm7 (7 joints, capsules)" robots '[r for r in d["robots"] if r["name"] == "xarm7"
+    and r["dof"] == 7 and len(r["joints"]) == 7
+    and all(isinstance(j["name"], str) and num(j["lower_rad"]) and num(j["upper_rad"])
+            and j["lower_rad"] < j["upper_rad"] and num(j["velocity_limit_rad_s"]) for j in r["joints"])
+    and r["joints"][0]["name"] == "joint1" and len(r["capsules"]) > 0
+    and all(isinstance(c["link"], str) and vec(c["from"], 3) and vec(c["to"], 3)
+            and abs(c["radius_m"] - 0.063) < 1e-12 for c in r["capsules"])]'
+http robot GET /v1/robots/xarm7
+check_status "GET /v1/robots/xarm7" 200 "$STATUS" robot
+check_json "robot xarm7 body" robot 'd["name"] == "xarm7" and d["dof"] == 7 and len(d["joints"]) == 7 and len(d["capsules"]) > 0'
+http robot404 GET /v1/robots/nope
+check_error "GET /v1/robots/nope" robot404 "$STATUS" 404
+
+http scenarios GET /v1/scenarios
+check_status "GET /v1/scenarios" 200 "$STATUS" scenarios
+check_json "scenarios lists study" scenarios 'any(s["name"] == "study" and isinstance(s["description"], str) for s in d["scenarios"])'
+http study.json GET /v1/scenarios/study
+check_status "GET /v1/scenarios/study" 200 "$STATUS" study.json
+check_json "study spec has every key" study.json 'set("robot start path timing control obstacles link_radius safety_margin output".split()) <= set(d)'
+check_json "study spec matches assets/scenarios/study.json" study.json 'sub(json.load(open("assets/scenarios/study.json")), d)'
+[ "$STATUS" = 200 ] || cp assets/scenarios/study.json "$TMP/study.json"  # keep testing the rest
+http scen404 GET /v1/scenarios/nope
+check_error "GET /v1/scenarios/nope" scen404 "$STATUS" 404
+
+http openapi GET /openapi.json
+check_status "GET /openapi.json" 200 "$STATUS" openapi
+check_json "openapi 3.x lists every path" openapi 'str(d["openapi"]).startswith("3.") and all(
+    any(re.fullmatch(p, k) for k in d["paths"]) for p in ["/healthz", "/v1/robots", r"/v1/robots/\{\w+\}",
+    "/v1/scenarios", r"/v1/scenarios/\{\w+\}", "/v1/plan", "/v1/kinematics", "/v1/clearance"])'
+
+# --- computations --------------------------------------------------------------
+post_json plan /v1/plan study.json
+check_status "POST /v1/plan (full study)" 200 "$STATUS" plan
+check_json "plan: 8001 samples with every key" plan 'len(d["samples"]) == 8001 and all(
+    set("t q q_dot p p_desired error error_m clearance closest".split()) <= set(s) and vec(s["q"], 7)
+    and vec(s["p"], 3) and num(s["error_m"]) and num(s["clearance"]) and {"link", "obstacle"} <= set(s["closest"])
+    for s in d["samples"]) and d["samples"][0]["t"] == 0 and abs(d["samples"][-1]["t"] - 80) < 1e-9'
+check_json "plan: report fields" plan 'num(d["report"]["tracking"]["max_error_m"])
+    and 0 <= d["report"]["tracking"]["mean_error_m"] <= d["report"]["tracking"]["max_error_m"]
+    and num(d["report"]["clearance"]["min_m"]) and d["report"]["timing"]["us_per_step"] > 0'
+check_json "plan: no collision, start converged" plan 'd["report"]["clearance"]["collision"] is False
+    and d["report"]["clearance"]["min_m"] > 0 and d["report"]["start"]["converged"] is True'
+post_json plan.csv /v1/plan study.json -H 'Accept: text/csv'
+check_status "POST /v1/plan Accept: text/csv" 200 "$STATUS" plan.csv
+case "$CTYPE" in text/csv*) ok "csv content type ($CTYPE)" ;; *) fail "csv content type" "got '$CTYPE'" ;; esac
+rows=$(wc -l <"$TMP/plan.csv"); head1=$(head -n 1 "$TMP/plan.csv")
+if [[ $head1 == t_s,* ]] && [ "$rows" -eq 8002 ]; then ok "csv: t_s header + 8001 rows"
+else fail "csv: t_s header + 8001 rows" "header '${head1:0:80}', $rows lines"; fi
+
+Q='[0,0.7,0,1.5707963267948966,0,0.8707963267948966,0]'
+echo "{\"robot\":\"xarm7\",\"q\":$Q}" >"$TMP/kin.json"
+post_json kin.out /v1/kinematics kin.json
+check_status "POST /v1/kinematics" 200 "$STATUS" kin.out
+check_json "kinematics: ee_position, jacobian 3x7, frames" kin.out 'close(d["ee_position"], [0.6168, 0, 0.1989], 1e-3)
+    and len(d["jacobian"]) == 3 and all(vec(r, 7) for r in d["jacobian"]) and len(d["frames"]) > 0
+    and all(isinstance(f["link"], str) and vec(f["position"], 3) and len(f["rotation"]) == 3
+            and all(vec(r, 3) for r in f["rotation"]) for f in d["frames"])'
+
+python3 -c 'import json, sys; s = json.load(open(sys.argv[1]))
+print(json.dumps({"robot": "xarm7", "q": json.loads(sys.argv[2]), "obstacles": s["obstacles"], "link_radius": 0.063}))' \
+    "$TMP/study.json" "$Q" >"$TMP/clr.json"
+post_json clr.out /v1/clearance clr.json
+check_status "POST /v1/clearance" 200 "$STATUS" clr.out
+check_json "clearance: min_m ~0.087, pairs" clr.out 'abs(d["min_m"] - 0.087) < 0.005 and len(d["pairs"]) > 0
+    and all(isinstance(p["link"], str) and isinstance(p["obstacle"], str) and num(p["distance_m"])
+            and vec(p["point_on_link"], 3) and vec(p["point_on_obstacle"], 3) and vec(p["normal"], 3) for p in d["pairs"])
+    and abs(min(p["distance_m"] for p in d["pairs"]) - d["min_m"]) < 1e-9'
+check_json "clearance: gradient analytic = numeric (< 1e-6)" clr.out 'vec(d["gradient"]["analytic"], 7)
+    and vec(d["gradient"]["numeric"], 7) and d["gradient"]["max_abs_diff"] < 1e-6'
+
+# --- error classes -----------------------------------------------------------------
+printf '{"robot": "xarm7", "path": ' >"$TMP/bad.json"
+post_json e1 /v1/plan bad.json;                    check_error "malformed JSON" e1 "$STATUS" 400 malformed_json
+mkspec s.json 's["control"]["dt"] = 0';            post_json e2 /v1/plan s.json; check_error "control.dt = 0" e2 "$STATUS" 422 "" control.dt
+mkspec s.json 's["timing"]["duration"] = -1';      post_json e3 /v1/plan s.json; check_error "timing.duration = -1" e3 "$STATUS" 422 "" timing.duration
+mkspec s.json 's["obstacles"][1]["radius"] = 0';   post_json e4 /v1/plan s.json; check_error "obstacles[1].radius = 0" e4 "$STATUS" 422 "" "obstacles[1].radius"
+mkspec s.json 's["robot"] = "ur5"';                post_json e5 /v1/plan s.json; check_error "unknown robot ur5" e5 "$STATUS" 422 "" robot
+mkspec s.json 's["bogus_field"] = 1';              post_json e6 /v1/plan s.json; check_error "unknown top-level field" e6 "$STATUS" 422
+mkspec s.json 's["timing"]["duration"] = 1e5'      # dt 0.001 -> 1e8 steps
+post_json e7 /v1/plan s.json;                      check_error "1e8 steps" e7 "$STATUS" 422 "" timing.duration
+mkspec s.json 's["obstacles"][0]["center"] = [0.45, 0.0, 0.4]'
+post_json e8 /v1/plan s.json;                      check_error "start in collision" e8 "$STATUS" 422 start_in_collision start
+mkspec s.json 's["path"]["from"][0] = s["path"]["to"][0] = 2.0'
+post_json e9 /v1/plan s.json;                      check_error "unreachable path" e9 "$STATUS" 422 ik_failed start
+echo '{"robot":"xarm7","q":[0,0.7,0,1.5707963267948966,0,0.8707963267948966]}' >"$TMP/kin6.json"
+post_json e10 /v1/kinematics kin6.json;            check_error "kinematics q of length 6" e10 "$STATUS" 422 "" q
+mkspec big.json 's["description"] = "x" * 1500000'
+post_json e11 /v1/plan big.json;                   check_error "1.5 MB body" e11 "$STATUS" 413
+http e12 POST /v1/plan -H 'Content-Type: text/plain' --data-binary "@$TMP/study.json"
+check_error "Content-Type: text/plain" e12 "$STATUS" 415
+http e13 GET /v1/nope;                             check_error "GET /v1/nope" e13 "$STATUS" 404
+http e14 GET /v1/plan;                             check_error "GET /v1/plan" e14 "$STATUS" 405
+fivexx=$(grep -c '^5' "$TMP/statuses")
+if [ "$fivexx" -eq 0 ]; then ok "no 5xx response"; else fail "no 5xx response" "$(grep '^5' "$TMP/statuses" | tr '\n' ';')"; fi
+
+# --- determinism under concurrency -------------------------------------------------
+mkspec short.json 's["timing"]["duration"] = 5'
+mkdir -p "$TMP/conc"
+seq 200 | xargs -P 16 -I{} curl -s --max-time 60 -H 'Content-Type: application/json' \
+    --data-binary "@$TMP/short.json" -o "$TMP/conc/{}.json" -w '%{http_code}\n' "$BASE/v1/plan" >"$TMP/codes"
+n200=$(grep -c '^200$' "$TMP/codes")
+if [ "$n200" -eq 200 ]; then ok "200 concurrent plans -> 200"
+else fail "200 concurrent plans -> 200" "$n200 of 200; statuses: $(sort "$TMP/codes" | uniq -c | tr '\n' ' ')"; fi
+if out=$(python3 - "$TMP/conc" <<'EOF'
+import json, os, sys
+docs = {}
+for f in sorted(os.listdir(sys.argv[1])):
+    try:
+        d = json.load(open(os.path.join(sys.argv[1], f)))
+        del d["report"]["timing"]
+        docs[f] = json.dumps(d, sort_keys=True)
+    except Exception as e:
+        docs[f] = f"unreadable: {e!r}"
+ref = docs.get("1.json", "")
+bad = [f for f, v in docs.items() if v != ref]
+print(f"{len(docs)} reports, {len(bad)} differ from 1.json {bad[:5]}")
+sys.exit(0 if len(docs) == 200 and not bad and not ref.startswith("unreadable") else 1)
+EOF
+); then ok "concurrent plans identical without report.timing ($out)"
+else fail "concurrent plans identical without report.timing" "$out"; fi
+
+# --- graceful shutdown ---------------------------------------------------------------
+kill -TERM "$SERVER_PID"
+for _ in $(seq 100); do kill -0 "$SERVER_PID" 2>/dev/null || break; sleep 0.1; done
+if kill -0 "$SERVER_PID" 2>/dev/null; then
+    fail "SIGTERM: exits within 10 s" "still running"; kill -KILL "$SERVER_PID"
+else
+    wait "$SERVER_PID"; rc=$?
+    if [ "$rc" -eq 0 ]; then ok "SIGTERM: exits 0 within 10 s"; else fail "SIGTERM: exits 0 within 10 s" "exit status $rc"; fi
+fi
+wait "$SERVER_PID" 2>/dev/null; SERVER_PID=
+finish
