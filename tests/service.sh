@@ -86,7 +86,7 @@ s = json.load(open(sys.argv[1])); exec(sys.argv[3]); json.dump(s, open(sys.argv[
 cargo build --release --bin nullpath -q || { fail "cargo build --release"; finish; }
 PORT=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
 BASE=http://127.0.0.1:$PORT
-target/release/nullpath serve --addr "127.0.0.1:$PORT" >"$LOG" 2>&1 &
+NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$PORT" >"$LOG" 2>&1 &
 SERVER_PID=$!
 for _ in $(seq 300); do
     curl -s -f --max-time 1 -o /dev/null "$BASE/healthz" && break
@@ -160,17 +160,22 @@ check_json "kinematics: ee_position, jacobian 3x7, frames" kin.out 'close(d["ee_
     and all(isinstance(f["link"], str) and vec(f["position"], 3) and len(f["rotation"]) == 3
             and all(vec(r, 3) for r in f["rotation"]) for f in d["frames"])'
 
-python3 -c 'import json, sys; s = json.load(open(sys.argv[1]))
+# clr_req OUT Q: a clearance request at Q against the study's obstacles.
+clr_req() { python3 -c 'import json, sys; s = json.load(open(sys.argv[1]))
 print(json.dumps({"robot": "xarm7", "q": json.loads(sys.argv[2]), "obstacles": s["obstacles"], "link_radius": 0.063}))' \
-    "$TMP/study.json" "$Q" >"$TMP/clr.json"
+    "$TMP/study.json" "$2" >"$TMP/$1"; }
+clr_req clr.json "$Q"
 post_json clr.out /v1/clearance clr.json
 check_status "POST /v1/clearance" 200 "$STATUS" clr.out
 check_json "clearance: min_m ~0.087, pairs" clr.out 'abs(d["min_m"] - 0.087) < 0.005 and len(d["pairs"]) > 0
     and all(isinstance(p["link"], str) and isinstance(p["obstacle"], str) and num(p["distance_m"])
             and vec(p["point_on_link"], 3) and vec(p["point_on_obstacle"], 3) and vec(p["normal"], 3) for p in d["pairs"])
     and abs(min(p["distance_m"] for p in d["pairs"]) - d["min_m"]) < 1e-9'
-check_json "clearance: gradient analytic = numeric (< 1e-6)" clr.out 'vec(d["gradient"]["analytic"], 7)
-    and vec(d["gradient"]["numeric"], 7) and d["gradient"]["max_abs_diff"] < 1e-6'
+GRAD_OK='vec(d["gradient"]["analytic"], 7) and vec(d["gradient"]["numeric"], 7) and d["gradient"]["max_abs_diff"] < 1e-6'
+# Not at the ready pose: it is symmetric (link4 ties with both cylinders, V has a kink).
+clr_req clr2.json '[0.1,0.7,0,1.5707963267948966,0,0.8707963267948966,0]'
+post_json clr2.out /v1/clearance clr2.json
+check_json "clearance: gradient analytic = numeric (< 1e-6) at q1 = 0.1" clr2.out "$GRAD_OK"
 
 # --- error classes -----------------------------------------------------------------
 printf '{"robot": "xarm7", "path": ' >"$TMP/bad.json"

@@ -69,77 +69,46 @@ fn numeric_gradient_run_matches_analytic_run() {
 
 #[test]
 fn bad_fields_are_named() {
-    let cases: Vec<(Box<dyn Fn(&mut serde_json::Value)>, &str)> = vec![
-        (Box::new(|v| v["control"]["dt"] = 0.0.into()), "control.dt"),
-        (Box::new(|v| v["control"]["dt"] = 0.5.into()), "control.dt"),
-        (
-            Box::new(|v| v["control"]["dt"] = (-1.0).into()),
-            "control.dt",
-        ),
-        (
-            Box::new(|v| v["timing"]["duration"] = 0.0.into()),
-            "timing.duration",
-        ),
-        (
-            Box::new(|v| v["timing"]["duration"] = (-3.0).into()),
-            "timing.duration",
-        ),
-        (
-            Box::new(|v| v["timing"]["duration"] = 1e12.into()),
-            "timing.duration",
-        ),
-        (
-            Box::new(|v| v["timing"]["half_period"] = 0.0.into()),
-            "timing.half_period",
-        ),
-        (
-            Box::new(|v| v["control"]["k0"] = (-1.0).into()),
-            "control.k0",
-        ),
-        (
-            Box::new(|v| v["control"]["k"] = serde_json::json!([0.1, -0.1, 0.1])),
-            "control.k[1]",
-        ),
-        (
-            Box::new(|v| v["obstacles"][1]["radius"] = 0.0.into()),
-            "obstacles[1].radius",
-        ),
-        (
-            Box::new(|v| v["obstacles"][0]["height"] = (-0.8).into()),
-            "obstacles[0].height",
-        ),
-        (
-            Box::new(|v| v["obstacles"][0]["axis"] = serde_json::json!([0, 0, 0])),
-            "obstacles[0].axis",
-        ),
-        (
-            Box::new(|v| v["link_radius"] = (-0.01).into()),
-            "link_radius",
-        ),
-        (Box::new(|v| v["robot"] = "ur5".into()), "robot"),
-        (
-            Box::new(|v| v["start"]["seed"] = serde_json::json!([0, 1, 2])),
-            "start.seed",
-        ),
-        (Box::new(|v| v["control"]["bogus"] = 1.into()), "control"),
-        (Box::new(|v| v["surprise"] = 1.into()), ""),
-        (
-            Box::new(|v| v["output"]["sample_dt"] = 0.0.into()),
-            "output.sample_dt",
-        ),
-        (
-            Box::new(|v| v["path"]["from"] = serde_json::json!([0, 0])),
-            "path",
-        ),
+    use serde_json::json;
+    // (JSON pointer to set, value, field the error must name)
+    let cases = [
+        ("/control/dt", json!(0.0), "control.dt"),
+        ("/control/dt", json!(0.5), "control.dt"),
+        ("/control/dt", json!(-1.0), "control.dt"),
+        ("/timing/duration", json!(0.0), "timing.duration"),
+        ("/timing/duration", json!(-3.0), "timing.duration"),
+        ("/timing/duration", json!(1e12), "timing.duration"),
+        ("/timing/half_period", json!(0.0), "timing.half_period"),
+        ("/control/k0", json!(-1.0), "control.k0"),
+        ("/control/k", json!([0.1, -0.1, 0.1]), "control.k[1]"),
+        ("/obstacles/1/radius", json!(0.0), "obstacles[1].radius"),
+        ("/obstacles/0/height", json!(-0.8), "obstacles[0].height"),
+        ("/obstacles/0/axis", json!([0, 0, 0]), "obstacles[0].axis"),
+        ("/link_radius", json!(-0.01), "link_radius"),
+        ("/robot", json!("ur5"), "robot"),
+        ("/start/seed", json!([0, 1, 2]), "start.seed"),
+        ("/control/bogus", json!(1), "control"),
+        ("/surprise", json!(1), ""),
+        ("/output/sample_dt", json!(0.0), "output.sample_dt"),
+        ("/path/from", json!([0, 0]), "path"),
     ];
-    for (mutate, field) in cases {
+    for (pointer, value, field) in cases {
         let mut v = study_json();
-        mutate(&mut v);
+        let (parent, key) = pointer.rsplit_once('/').unwrap();
+        let target = if parent.is_empty() {
+            &mut v
+        } else {
+            v.pointer_mut(parent).unwrap()
+        };
+        match target {
+            serde_json::Value::Array(a) => a[key.parse::<usize>().unwrap()] = value,
+            other => other[key] = value,
+        }
         let err = spec_error(v);
         assert!(!err.is_syntax(), "{err}");
         assert!(
             err.field.starts_with(field),
-            "expected field {field:?}, got {:?}: {}",
+            "{pointer}: expected field {field:?}, got {:?}: {}",
             err.field,
             err.message
         );
@@ -247,3 +216,6 @@ fn cli_run_json_has_the_contract_fields() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("control.dt"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[path = "it/router.rs"]
+mod router;

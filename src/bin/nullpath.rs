@@ -54,6 +54,9 @@ enum Command {
         /// Per-request time limit [s].
         #[arg(long, default_value_t = 30.0)]
         timeout_s: f64,
+        /// Longest wait for a free worker before 503 busy [s].
+        #[arg(long, default_value_t = 5.0)]
+        queue_timeout_s: f64,
         /// Largest request body [bytes].
         #[arg(long, default_value_t = 1 << 20)]
         body_limit: usize,
@@ -297,6 +300,7 @@ fn main() -> Result<()> {
             addr,
             max_concurrency,
             timeout_s,
+            queue_timeout_s,
             body_limit,
             max_steps,
         } => {
@@ -311,14 +315,18 @@ fn main() -> Result<()> {
             if !addr.ip().is_loopback() {
                 tracing::warn!(%addr, "binding a non-loopback address: the API has no authentication");
             }
-            if !(timeout_s.is_finite() && timeout_s > 0.0) {
-                bail!("--timeout-s must be > 0");
+            if !(timeout_s.is_finite() && timeout_s > 0.0 && timeout_s < 1e6) {
+                bail!("--timeout-s must be in (0, 1e6) s");
+            }
+            if !(0.0..1e6).contains(&queue_timeout_s) {
+                bail!("--queue-timeout-s must be in [0, 1e6) s");
             }
             let mut config = nullpath::service::ServiceConfig::default();
             if let Some(n) = max_concurrency {
                 config.max_concurrency = n.max(1);
             }
             config.request_timeout = std::time::Duration::from_secs_f64(timeout_s);
+            config.queue_timeout = std::time::Duration::from_secs_f64(queue_timeout_s);
             config.body_limit = body_limit;
             config.limits.max_steps = max_steps;
             let runtime = tokio::runtime::Builder::new_multi_thread()

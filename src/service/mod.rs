@@ -25,6 +25,8 @@ pub struct ServiceConfig {
     pub max_concurrency: usize,
     /// Time limit of one request, queueing included.
     pub request_timeout: Duration,
+    /// Longest wait for a free worker before answering 503 busy.
+    pub queue_timeout: Duration,
     /// Largest request body [bytes].
     pub body_limit: usize,
     /// Validation caps (steps, samples, obstacles).
@@ -36,6 +38,7 @@ impl Default for ServiceConfig {
         Self {
             max_concurrency: std::thread::available_parallelism().map_or(2, |n| n.get()),
             request_timeout: Duration::from_secs(30),
+            queue_timeout: Duration::from_secs(5),
             body_limit: 1 << 20,
             limits: Limits::default(),
         }

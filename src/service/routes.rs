@@ -122,7 +122,8 @@ async fn compute<T: Send + 'static>(
     work: impl FnOnce(&AtomicBool) -> Result<T, ApiError> + Send + 'static,
 ) -> Result<T, ApiError> {
     let deadline = tokio::time::Instant::now() + state.config.request_timeout;
-    let permit = tokio::time::timeout_at(deadline, state.permits.clone().acquire_owned())
+    let queue_deadline = deadline.min(tokio::time::Instant::now() + state.config.queue_timeout);
+    let permit = tokio::time::timeout_at(queue_deadline, state.permits.clone().acquire_owned())
         .await
         .map_err(|_| ApiError::unavailable("busy", "all workers are busy; retry later", 1))?
         .map_err(|_| ApiError::internal())?;
