@@ -6,7 +6,7 @@ use crate::math::{Jac3, Mat3, Pose, Vec3};
 use crate::robot::Robot;
 
 /// Options of the position IK.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct IkOptions {
     /// Damping lambda [m] of the least-squares step.

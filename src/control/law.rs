@@ -15,7 +15,7 @@ use crate::robot::Robot;
 use crate::trajectory::DesiredState;
 
 /// Which control law drives the redundancy.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
 #[non_exhaustive]
 pub enum ControlMode {
@@ -25,7 +25,7 @@ pub enum ControlMode {
 }
 
 /// How grad V is computed.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum GradientMode {
     /// n^T J_p at the witness point of the closest pair.

@@ -6,7 +6,7 @@ use crate::robot::Robot;
 use crate::task::spec::ObstacleSpec;
 
 /// A joint of a robot description.
-#[derive(Serialize)]
+#[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct JointDto {
     pub(crate) name: String,
     /// [rad]; null when unlimited.
@@ -18,7 +18,7 @@ pub(crate) struct JointDto {
 }
 
 /// A link capsule of a robot description (endpoints in the link frame [m]).
-#[derive(Serialize)]
+#[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct CapsuleDto {
     pub(crate) link: String,
     pub(crate) from: [f64; 3],
@@ -27,7 +27,7 @@ pub(crate) struct CapsuleDto {
 }
 
 /// A robot description.
-#[derive(Serialize)]
+#[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct RobotDto {
     pub(crate) name: String,
     pub(crate) dof: usize,
@@ -73,7 +73,7 @@ impl From<&Robot> for RobotDto {
 }
 
 /// `POST /v1/kinematics` body.
-#[derive(Deserialize)]
+#[derive(Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct KinematicsRequest {
     #[serde(default = "default_robot")]
@@ -87,7 +87,7 @@ fn default_robot() -> String {
 }
 
 /// One frame's pose in the world.
-#[derive(Serialize)]
+#[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct FrameDto {
     pub(crate) link: String,
     /// Origin [m].
@@ -97,7 +97,7 @@ pub(crate) struct FrameDto {
 }
 
 /// `POST /v1/kinematics` response.
-#[derive(Serialize)]
+#[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct KinematicsResponse {
     pub(crate) robot: String,
     pub(crate) frames: Vec<FrameDto>,
@@ -108,7 +108,7 @@ pub(crate) struct KinematicsResponse {
 }
 
 /// `POST /v1/clearance` body.
-#[derive(Deserialize)]
+#[derive(Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct ClearanceRequest {
     #[serde(default = "default_robot")]
@@ -122,7 +122,7 @@ pub(crate) struct ClearanceRequest {
 }
 
 /// One link-obstacle pair.
-#[derive(Serialize)]
+#[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct PairDto {
     pub(crate) link: String,
     pub(crate) obstacle: String,
@@ -135,7 +135,7 @@ pub(crate) struct PairDto {
 }
 
 /// grad V both ways [m/rad].
-#[derive(Serialize)]
+#[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct GradientDto {
     pub(crate) analytic: Vec<f64>,
     pub(crate) numeric: Vec<f64>,
@@ -143,11 +143,59 @@ pub(crate) struct GradientDto {
 }
 
 /// `POST /v1/clearance` response.
-#[derive(Serialize)]
+#[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct ClearanceResponse {
     /// V(q) [m]; null without obstacles.
     pub(crate) min_m: Option<f64>,
     pub(crate) closest: Option<crate::sim::PairName>,
     pub(crate) pairs: Vec<PairDto>,
     pub(crate) gradient: GradientDto,
+}
+
+/// `GET /healthz` response.
+#[derive(Serialize, utoipa::ToSchema)]
+pub(crate) struct Health {
+    /// Always "ok".
+    pub(crate) status: &'static str,
+    /// Crate version.
+    pub(crate) version: &'static str,
+}
+
+/// `GET /v1/robots` response.
+#[derive(Serialize, utoipa::ToSchema)]
+pub(crate) struct RobotList {
+    pub(crate) robots: Vec<RobotDto>,
+}
+
+/// An embedded scenario.
+#[derive(Serialize, utoipa::ToSchema)]
+pub(crate) struct ScenarioInfo {
+    pub(crate) name: String,
+    pub(crate) description: Option<String>,
+}
+
+/// `GET /v1/scenarios` response.
+#[derive(Serialize, utoipa::ToSchema)]
+pub(crate) struct ScenarioList {
+    pub(crate) scenarios: Vec<ScenarioInfo>,
+}
+
+/// The error object.
+#[derive(Serialize, utoipa::ToSchema)]
+pub(crate) struct ErrorDetail {
+    /// Stable code: malformed_json, invalid_spec, payload_too_large,
+    /// unsupported_media_type, not_found, method_not_allowed, busy, timeout,
+    /// start_in_collision, ik_failed, start_outside_limits, singular,
+    /// non_finite, internal.
+    pub(crate) code: String,
+    /// Human-readable message.
+    pub(crate) message: String,
+    /// Dotted path of the offending field (`control.dt`), or null.
+    pub(crate) field: Option<String>,
+}
+
+/// Every error response body.
+#[derive(Serialize, utoipa::ToSchema)]
+pub(crate) struct ErrorBody {
+    pub(crate) error: ErrorDetail,
 }

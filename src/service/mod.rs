@@ -5,6 +5,7 @@
 
 mod dto;
 mod error;
+mod openapi;
 mod routes;
 
 use std::net::SocketAddr;

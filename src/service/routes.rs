@@ -33,6 +33,7 @@ pub(super) fn router(state: AppState) -> Router {
         .route("/v1/plan", post(plan))
         .route("/v1/kinematics", post(kinematics))
         .route("/v1/clearance", post(clearance))
+        .route("/openapi.json", get(openapi))
         .fallback(not_found)
         .method_not_allowed_fallback(method_not_allowed)
         .layer(axum::extract::DefaultBodyLimit::max(body_limit))
@@ -149,17 +150,24 @@ async fn compute<T: Send + 'static>(
     result
 }
 
-async fn healthz() -> Json<serde_json::Value> {
-    Json(serde_json::json!({"status": "ok", "version": env!("CARGO_PKG_VERSION")}))
+/// Liveness.
+#[utoipa::path(get, path = "/healthz", responses((status = 200, body = Health)))]
+pub(super) async fn healthz() -> Json<Health> {
+    Json(Health {
+        status: "ok",
+        version: env!("CARGO_PKG_VERSION"),
+    })
 }
 
-async fn robots() -> Json<serde_json::Value> {
-    let list: Vec<RobotDto> = robot::EMBEDDED_ROBOTS
+/// The embedded robots.
+#[utoipa::path(get, path = "/v1/robots", responses((status = 200, body = RobotList)))]
+pub(super) async fn robots() -> Json<RobotList> {
+    let robots = robot::EMBEDDED_ROBOTS
         .iter()
         .filter_map(|n| robot::embedded(n))
         .map(|r| RobotDto::from(&r))
         .collect();
-    Json(serde_json::json!({ "robots": list }))
+    Json(RobotList { robots })
 }
 
 fn embedded_robot(name: &str) -> Result<robot::Robot, ApiError> {
@@ -172,22 +180,30 @@ fn embedded_robot(name: &str) -> Result<robot::Robot, ApiError> {
     })
 }
 
-async fn robot_by_name(Path(name): Path<String>) -> Result<Json<RobotDto>, ApiError> {
+/// One embedded robot: joints, limits, link capsules.
+#[utoipa::path(get, path = "/v1/robots/{name}", params(("name" = String, Path, description = "robot name, e.g. xarm7")),
+    responses((status = 200, body = RobotDto), (status = 404, body = ErrorBody)))]
+pub(super) async fn robot_by_name(Path(name): Path<String>) -> Result<Json<RobotDto>, ApiError> {
     Ok(Json(RobotDto::from(&embedded_robot(&name)?)))
 }
 
-async fn scenarios() -> Json<serde_json::Value> {
-    let list: Vec<serde_json::Value> = task::SCENARIOS
+/// The embedded scenarios.
+#[utoipa::path(get, path = "/v1/scenarios", responses((status = 200, body = ScenarioList)))]
+pub(super) async fn scenarios() -> Json<ScenarioList> {
+    let scenarios = task::SCENARIOS
         .iter()
-        .map(|(name, text)| {
-            let v: serde_json::Value = serde_json::from_str(text).unwrap_or_default();
-            serde_json::json!({"name": name, "description": v.get("description")})
+        .map(|(name, text)| ScenarioInfo {
+            name: name.to_string(),
+            description: TaskSpec::from_json(text).ok().and_then(|s| s.description),
         })
         .collect();
-    Json(serde_json::json!({ "scenarios": list }))
+    Json(ScenarioList { scenarios })
 }
 
-async fn scenario_by_name(Path(name): Path<String>) -> Result<Response, ApiError> {
+/// One embedded scenario as a task spec, ready to edit and POST to /v1/plan.
+#[utoipa::path(get, path = "/v1/scenarios/{name}", params(("name" = String, Path, description = "scenario name, e.g. study")),
+    responses((status = 200, body = TaskSpec), (status = 404, body = ErrorBody)))]
+pub(super) async fn scenario_by_name(Path(name): Path<String>) -> Result<Response, ApiError> {
     let text = task::scenario(&name)
         .ok_or_else(|| ApiError::not_found(format!("unknown scenario '{name}'")))?;
     Ok(([(header::CONTENT_TYPE, "application/json")], text).into_response())
@@ -200,7 +216,12 @@ fn wants_csv(headers: &HeaderMap) -> bool {
         .is_some_and(|v| v.to_ascii_lowercase().contains("text/csv"))
 }
 
-async fn plan(
+/// Compute a trajectory: samples and report (or CSV with `Accept: text/csv`).
+#[utoipa::path(post, path = "/v1/plan", request_body = TaskSpec, responses(
+    (status = 200, body = sim::RunOutput, description = "samples and report; text/csv with Accept: text/csv"),
+    (status = 400, body = ErrorBody), (status = 413, body = ErrorBody), (status = 415, body = ErrorBody),
+    (status = 422, body = ErrorBody), (status = 503, body = ErrorBody, description = "busy or over the time limit; Retry-After")))]
+pub(super) async fn plan(
     State(state): State<AppState>,
     headers: HeaderMap,
     JsonBody(spec): JsonBody<TaskSpec>,
@@ -237,7 +258,10 @@ fn check_q(robot: &robot::Robot, q: &[f64]) -> Result<(), ApiError> {
     Ok(())
 }
 
-async fn kinematics(
+/// Forward kinematics and the end-effector position Jacobian.
+#[utoipa::path(post, path = "/v1/kinematics", request_body = KinematicsRequest, responses(
+    (status = 200, body = KinematicsResponse), (status = 400, body = ErrorBody), (status = 415, body = ErrorBody), (status = 422, body = ErrorBody)))]
+pub(super) async fn kinematics(
     JsonBody(req): JsonBody<KinematicsRequest>,
 ) -> Result<Json<KinematicsResponse>, ApiError> {
     let robot = robot::embedded(&req.robot)
@@ -270,7 +294,11 @@ async fn kinematics(
     }))
 }
 
-async fn clearance(
+/// Every link-obstacle distance with witnesses and normals, and grad V both ways.
+#[utoipa::path(post, path = "/v1/clearance", request_body = ClearanceRequest, responses(
+    (status = 200, body = ClearanceResponse), (status = 400, body = ErrorBody), (status = 415, body = ErrorBody),
+    (status = 422, body = ErrorBody), (status = 503, body = ErrorBody)))]
+pub(super) async fn clearance(
     State(state): State<AppState>,
     JsonBody(req): JsonBody<ClearanceRequest>,
 ) -> Result<Json<ClearanceResponse>, ApiError> {
@@ -330,4 +358,9 @@ async fn clearance(
     })
     .await?;
     Ok(Json(resp))
+}
+
+/// The OpenAPI 3.1 document, generated from the types.
+async fn openapi() -> Json<utoipa::openapi::OpenApi> {
+    Json(<super::openapi::ApiDoc as utoipa::OpenApi>::openapi())
 }

@@ -93,7 +93,7 @@ impl SimError {
 }
 
 /// A whole run: samples and report.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, utoipa::ToSchema)]
 pub struct RunOutput {
     /// Output samples, every `report.timing.sample_dt_s`.
     pub samples: Vec<Sample>,

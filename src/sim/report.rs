@@ -10,7 +10,7 @@ use crate::task::Task;
 use crate::trajectory::DesiredState;
 
 /// A link-obstacle pair by name.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
 pub struct PairName {
     /// Link name.
     pub link: String,
@@ -19,7 +19,7 @@ pub struct PairName {
 }
 
 /// One output sample.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
 pub struct Sample {
     /// Run time [s] (0 at the start; the time law is at t_start + t).
     pub t: f64,
@@ -50,7 +50,7 @@ pub struct Sample {
 }
 
 /// How the start configuration was obtained.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
 pub struct StartReport {
     /// "exact" or "ik".
     pub method: &'static str,
@@ -87,7 +87,7 @@ impl StartReport {
 }
 
 /// Tracking error figures over every control step.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
 pub struct TrackingReport {
     /// Largest |e| [m].
     pub max_error_m: f64,
@@ -100,7 +100,7 @@ pub struct TrackingReport {
 }
 
 /// Minimum clearance of one link over the samples.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
 pub struct LinkMin {
     /// Link name.
     pub link: String,
@@ -113,7 +113,7 @@ pub struct LinkMin {
 }
 
 /// An interval with clearance below the safety margin.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
 pub struct BelowMargin {
     /// Start [s].
     pub t_start_s: f64,
@@ -124,7 +124,7 @@ pub struct BelowMargin {
 }
 
 /// Clearance figures.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
 pub struct ClearanceReport {
     /// Smallest clearance over every control step [m] (null without obstacles).
     pub min_m: Option<f64>,
@@ -147,7 +147,7 @@ pub struct ClearanceReport {
 }
 
 /// Per-joint figures.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
 pub struct JointReport {
     /// Joint name.
     pub name: String,
@@ -168,7 +168,7 @@ pub struct JointReport {
 }
 
 /// Timing figures.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
 pub struct TimingReport {
     /// Control steps integrated.
     pub steps: u64,
@@ -185,7 +185,7 @@ pub struct TimingReport {
 }
 
 /// The run report.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
 pub struct Report {
     /// Scenario name.
     pub scenario: String,

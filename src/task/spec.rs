@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use crate::control::{ControlMode, GradientMode, IkOptions};
 
 /// A whole task: robot, start, path, timing, control, obstacles, output.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TaskSpec {
     /// Scenario name, echoed in reports.
@@ -53,7 +53,7 @@ fn default_margin() -> f64 {
 }
 
 /// The robot: an embedded name or an inline model.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(untagged)]
 pub enum RobotSpec {
     /// An embedded robot by name (`"xarm7"`).
@@ -69,7 +69,7 @@ impl Default for RobotSpec {
 }
 
 /// A robot given as URDF text.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct InlineRobotSpec {
     /// The URDF XML.
@@ -81,11 +81,12 @@ pub struct InlineRobotSpec {
     /// Capsule file JSON (same format as assets/robots/xarm7.capsules.json);
     /// default: one capsule per segment between joint origins, 0.063 m.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(value_type = Option<Object>)]
     pub capsules: Option<serde_json::Value>,
 }
 
 /// Start configuration: exactly one of `q` or `seed`.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct StartSpec {
     /// Exact start configuration [rad].
@@ -100,7 +101,7 @@ pub struct StartSpec {
 }
 
 /// The geometric path of the end-effector [m].
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum PathSpec {
     /// Straight segment.
@@ -118,7 +119,7 @@ pub enum PathSpec {
 }
 
 /// Time law and run length.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TimingSpec {
     /// Half period T of the quintic time law (one stroke) [s].
@@ -131,7 +132,7 @@ pub struct TimingSpec {
 }
 
 /// Task gain K: one value for all axes or one per axis [1/s].
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(untagged)]
 pub enum GainSpec {
     /// Same gain on x, y, z.
@@ -141,7 +142,7 @@ pub enum GainSpec {
 }
 
 /// Control parameters.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct ControlSpec {
     /// Control step [s], in (0, 0.1].
@@ -179,7 +180,7 @@ fn z_axis() -> [f64; 3] {
 }
 
 /// An obstacle, by shape (world frame, metres).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(tag = "shape", rename_all = "snake_case", deny_unknown_fields)]
 pub enum ObstacleSpec {
     /// Solid cylinder.
@@ -235,7 +236,7 @@ pub enum ObstacleSpec {
 }
 
 /// Output sampling.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct OutputSpec {
     /// Interval between output samples [s] (rounded to a multiple of dt).

@@ -343,3 +343,28 @@ async fn busy_workers_answer_503_with_retry_after() {
     let (s, _, body) = post_json(state, "/v1/plan", &short_study(0.1)).await;
     assert_eq!(s, StatusCode::OK, "{body}");
 }
+
+#[tokio::test]
+async fn openapi_lists_every_endpoint() {
+    let (s, v) = get("/openapi.json").await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(v["openapi"].as_str().unwrap().starts_with("3."));
+    for path in [
+        "/healthz",
+        "/v1/robots",
+        "/v1/robots/{name}",
+        "/v1/scenarios",
+        "/v1/scenarios/{name}",
+        "/v1/plan",
+        "/v1/kinematics",
+        "/v1/clearance",
+    ] {
+        assert!(v["paths"].get(path).is_some(), "{path} missing");
+    }
+    for schema in ["TaskSpec", "RunOutput", "Report", "Sample", "ErrorBody"] {
+        assert!(
+            v["components"]["schemas"].get(schema).is_some(),
+            "{schema} missing"
+        );
+    }
+}
