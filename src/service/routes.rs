@@ -364,3 +364,26 @@ pub(super) async fn clearance(
 async fn openapi() -> Json<utoipa::openapi::OpenApi> {
     Json(<super::openapi::ApiDoc as utoipa::OpenApi>::openapi())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::service::ServiceConfig;
+
+    #[tokio::test]
+    async fn a_panicking_computation_is_a_json_500_and_the_permit_returns() {
+        let state = AppState::new(ServiceConfig {
+            max_concurrency: 1,
+            ..Default::default()
+        });
+        let err = compute::<()>(&state, |_| panic!("boom")).await.unwrap_err();
+        assert_eq!(err.status, StatusCode::INTERNAL_SERVER_ERROR);
+        assert_eq!(err.code, "internal");
+        assert!(
+            !err.message.contains("boom"),
+            "internal details must not reach clients"
+        );
+        // The single permit came back: the next computation runs.
+        assert_eq!(compute(&state, |_| Ok(7)).await.unwrap(), 7);
+    }
+}
