@@ -1,15 +1,30 @@
-//! The task-priority law of the study (Siciliano & Slotine 1991 priority
-//! scheme; Liegeois 1977 gradient projection):
+//! The control laws, one step at a time.
 //!
-//! q_dot = J+ (p_d_dot + K e) + (I - J+ J) k0 grad V(q),
-//! J+ = J^T (J J^T + lambda^2 I)^-1,
+//! - `nullspace_gradient` (the study's; Liegeois 1977 gradient projection,
+//!   Siciliano & Slotine 1991 priorities):
+//!   q_dot = J+ (p_d_dot + K e) + (I - J+ J) k0 grad V(q), V = min_i d_i,
+//!   grad V = J_p(q, link, witness)^T n.
+//! - `nullspace_smooth`: the same with the soft-min
+//!   V_s = -1/beta ln sum_i exp(-beta d_i), whose gradient
+//!   sum_i w_i grad d_i (w = softmax(-beta d)) is continuous when the
+//!   closest pair changes.
+//! - `qp`: min |J q_dot - (p_d_dot + K e)|^2 + w |q_dot - q_dot_ref|^2, with
+//!   q_dot_ref the `nullspace_smooth` velocity (so without active
+//!   constraints the QP returns exactly the smooth law: it tracks as well),
+//!   subject to velocity dampers
+//!   n^T (J_p q_dot - v_obstacle) >= -xi (d - d_s) / (d_i - d_s) for every
+//!   pair closer than d_i (Faverjon & Tournassoud 1987; Kanehiro et al.
+//!   2008), joint position limits as velocity bounds k_lim (q_max - q) and
+//!   joint velocity limits.
 //!
-//! with V(q) the smallest link-obstacle clearance and its gradient
-//! grad V = J_p(q, link, witness)^T n (n from obstacle to link).
+//! J+ = J^T (J J^T + lambda^2 I)^-1 with lambda^2 = damping^2, raised near
+//! singularities: + lambda_max^2 (1 - (w / w0)^2) when the manipulability
+//! w = sqrt(det J J^T) < w0 (Nakamura & Hanafusa 1986).
 
 use serde::{Deserialize, Serialize};
 
-use crate::geometry::{ClosestPair, ObstacleId, World};
+use super::qp::{DenseQp, QpStatus};
+use crate::geometry::{ClosestPair, ObstacleId, ProximityCache, World};
 use crate::math::{Jac3, Mat3, Pose, Vec3, VecN};
 use crate::robot::Robot;
 use crate::trajectory::DesiredState;
@@ -22,16 +37,38 @@ pub enum ControlMode {
     /// The study's law: gradient of the minimum clearance in the null space.
     #[default]
     NullspaceGradient,
+    /// Soft-min of all pair clearances: continuous null-space velocity.
+    NullspaceSmooth,
+    /// One QP per step with velocity dampers and joint limits as constraints.
+    Qp,
+}
+
+impl ControlMode {
+    /// Every mode, for comparisons.
+    pub const ALL: [ControlMode; 3] = [
+        ControlMode::NullspaceGradient,
+        ControlMode::NullspaceSmooth,
+        ControlMode::Qp,
+    ];
+
+    /// The spec name (`nullspace_gradient`, ...).
+    pub fn name(&self) -> &'static str {
+        match self {
+            ControlMode::NullspaceGradient => "nullspace_gradient",
+            ControlMode::NullspaceSmooth => "nullspace_smooth",
+            ControlMode::Qp => "qp",
+        }
+    }
 }
 
 /// How grad V is computed.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum GradientMode {
-    /// n^T J_p at the witness point of the closest pair.
+    /// n^T J_p at the witness point(s).
     #[default]
     Analytic,
-    /// Central differences of V(q).
+    /// Central differences of the mode's criterion V(q).
     Numeric,
 }
 
@@ -42,16 +79,33 @@ pub struct ControlOptions {
     pub dt: f64,
     /// Task gain K per axis [1/s].
     pub k: Vec3,
-    /// Null-space gain k0 [rad^2/(m s)], scaling grad V [m/rad].
+    /// Null-space gain k0, scaling grad V [m/rad] into q_dot [rad/s].
     pub k0: f64,
     /// Damping lambda [m] of the pseudo-inverse (0 = exact J+).
     pub damping: f64,
+    /// Manipulability w0 [m^3] below which damping rises (0 = off).
+    pub singularity_threshold: f64,
+    /// Extra damping lambda_max [m] reached at w = 0.
+    pub max_damping: f64,
     /// Law.
     pub mode: ControlMode,
     /// Gradient computation.
     pub gradient: GradientMode,
     /// Step of the numeric gradient [rad].
     pub numeric_step: f64,
+    /// Soft-min sharpness beta [1/m] (`nullspace_smooth`, `qp`).
+    pub smooth_sharpness: f64,
+    /// Influence distance d_i [m]: pairs closer get a damper row (`qp`).
+    pub influence_distance: f64,
+    /// Safety margin d_s [m] that the dampers keep (`qp`).
+    pub safety_margin: f64,
+    /// Damper gain xi [m/s] (`qp`).
+    pub damper_gain: f64,
+    /// Gain [1/s] of the joint-limit velocity bounds k_lim (q_max - q) (`qp`).
+    pub joint_limit_gain: f64,
+    /// Weight w of |q_dot - q_dot_ref|^2 (the null-space objective and the
+    /// regularisation) against the task term in the QP (`qp`).
+    pub qp_null_weight: f64,
 }
 
 impl Default for ControlOptions {
@@ -61,9 +115,17 @@ impl Default for ControlOptions {
             k: Vec3::repeat(0.1),
             k0: 1.0,
             damping: 0.0,
+            singularity_threshold: 1e-4,
+            max_damping: 0.05,
             mode: ControlMode::NullspaceGradient,
             gradient: GradientMode::Analytic,
             numeric_step: 1e-6,
+            smooth_sharpness: 1.0e4,
+            influence_distance: 0.1,
+            safety_margin: 0.02,
+            damper_gain: 0.05,
+            joint_limit_gain: 5.0,
+            qp_null_weight: 1e-3,
         }
     }
 }
@@ -120,20 +182,53 @@ impl ClearanceEval {
             .map_or(f64::INFINITY, |c| c.proximity.distance)
     }
 
+    /// Every pair with distance below `limit` [m] (exact; pruned by the
+    /// lower bound), appended to `out` (cleared first).
+    pub fn pairs_below(&self, world: &World, limit: f64, out: &mut Vec<ClosestPair>) {
+        out.clear();
+        for (c, ((a, b), r)) in self.segments_w.iter().zip(&self.radii).enumerate() {
+            for o in 0..world.len() {
+                let id = ObstacleId(o);
+                if world.lower_bound(a, b, *r, id) >= limit {
+                    continue;
+                }
+                let proximity = world.proximity(a, b, *r, id);
+                if proximity.distance < limit {
+                    out.push(ClosestPair {
+                        capsule: c,
+                        obstacle: id,
+                        proximity,
+                    });
+                }
+            }
+        }
+    }
+
+    /// Soft-min criterion V_s [m] at the last update and the pairs that carry
+    /// weight (those within 20 / beta of the minimum; farther ones weigh
+    /// < 2e-9 and are left out). None without obstacles.
+    pub fn soft_min(&self, world: &World, beta: f64, pairs: &mut Vec<ClosestPair>) -> Option<f64> {
+        let closest = self.closest(world, None)?;
+        let d_min = closest.proximity.distance;
+        self.pairs_below(world, d_min + 20.0 / beta, pairs);
+        if pairs.is_empty() {
+            pairs.push(closest);
+        }
+        let sum: f64 = pairs
+            .iter()
+            .map(|p| (-beta * (p.proximity.distance - d_min)).exp())
+            .sum();
+        Some(d_min - sum.ln() / beta)
+    }
+
     /// Per capsule, the smallest distance over obstacles and that obstacle.
     pub fn per_capsule(&self, world: &World) -> Vec<Option<(f64, ObstacleId)>> {
-        self.segments_w
-            .iter()
-            .zip(&self.radii)
-            .map(|((a, b), r)| {
-                (0..world.len())
-                    .map(|o| {
-                        (
-                            world.proximity(a, b, *r, ObstacleId(o)).distance,
-                            ObstacleId(o),
-                        )
-                    })
-                    .min_by(|x, y| x.0.total_cmp(&y.0))
+        // One pruned (broad-phase) closest-pair query per capsule.
+        (0..self.segments_w.len())
+            .map(|c| {
+                world
+                    .closest_pair(&self.segments_w[c..=c], &self.radii[c..=c], None)
+                    .map(|p| (p.proximity.distance, p.obstacle))
             })
             .collect()
     }
@@ -148,9 +243,16 @@ pub struct StepOutput {
     pub error: Vec3,
     /// The closest pair (None without obstacles).
     pub closest: Option<ClosestPair>,
+    /// Manipulability sqrt(det J J^T) [m^3].
+    pub manipulability: f64,
+    /// Damping lambda used [m].
+    pub damping: f64,
+    /// QP outcome (`qp` mode): true when the damper rows had to be dropped
+    /// because the constraints could not all hold.
+    pub qp_relaxed: bool,
 }
 
-/// The controller: options plus scratch memory (no allocation per step).
+/// The controller: options plus scratch memory.
 #[derive(Clone, Debug)]
 pub struct Controller {
     /// Parameters.
@@ -160,8 +262,14 @@ pub struct Controller {
     jac_ee: Jac3,
     jac_point: Jac3,
     grad: VecN,
+    pair_grad: VecN,
     q_probe: Vec<f64>,
     hint: Option<(usize, ObstacleId)>,
+    /// Broad-phase candidates per capsule between steps (large scenes).
+    proximity_cache: ProximityCache,
+    pairs: Vec<ClosestPair>,
+    probe_pairs: Vec<ClosestPair>,
+    qp: DenseQp,
 }
 
 impl Controller {
@@ -175,8 +283,13 @@ impl Controller {
             jac_ee: Jac3::zeros(n),
             jac_point: Jac3::zeros(n),
             grad: VecN::zeros(n),
+            pair_grad: VecN::zeros(n),
             q_probe: vec![0.0; n],
             hint: None,
+            proximity_cache: ProximityCache::new(),
+            pairs: Vec::with_capacity(64),
+            probe_pairs: Vec::with_capacity(64),
+            qp: DenseQp::new(n, 2 * n + 64),
         }
     }
 
@@ -185,68 +298,125 @@ impl Controller {
         &self.eval
     }
 
-    /// The last grad V [m/rad].
+    /// The last grad V [m/rad] (of the mode's criterion).
     pub fn gradient(&self) -> &VecN {
         &self.grad
     }
 
-    /// Analytic grad V at the state of the last `eval.update`: J_p^T n.
-    fn analytic_gradient(&mut self, robot: &Robot, pair: &ClosestPair) {
+    /// J_p(q, link, witness)^T n of one pair, at the state of `eval`.
+    fn pair_gradient_into(
+        robot: &Robot,
+        eval: &ClearanceEval,
+        pair: &ClosestPair,
+        jac: &mut Jac3,
+        out: &mut VecN,
+    ) {
         let frame = robot.capsules[pair.capsule].frame;
-        robot.point_jacobian_into(
-            &self.eval.poses_w,
-            frame,
-            &pair.proximity.point_on_link,
-            &mut self.jac_point,
-        );
-        self.grad
-            .gemv_tr(1.0, &self.jac_point, &pair.proximity.normal, 0.0);
-    }
-
-    /// Numeric grad V: central differences with step `numeric_step`.
-    fn numeric_gradient(&mut self, robot: &Robot, world: &World, q: &[f64]) {
-        let h = self.options.numeric_step;
-        self.q_probe.copy_from_slice(q);
-        for (j, &qj) in q.iter().enumerate() {
-            self.q_probe[j] = qj + h;
-            let vp = self.probe.value(robot, world, &self.q_probe);
-            self.q_probe[j] = qj - h;
-            let vm = self.probe.value(robot, world, &self.q_probe);
-            self.q_probe[j] = qj;
-            self.grad[j] = (vp - vm) / (2.0 * h);
-        }
+        robot.point_jacobian_into(&eval.poses_w, frame, &pair.proximity.point_on_link, jac);
+        out.gemv_tr(1.0, jac, &pair.proximity.normal, 0.0);
     }
 
     /// The analytic gradient [m/rad] of one pair's distance at `q` (any pair,
     /// not only the closest): J_p(q, link, witness)^T n.
     pub fn pair_gradient(&mut self, robot: &Robot, q: &[f64], pair: &ClosestPair) -> VecN {
         self.eval.update(robot, q);
-        self.analytic_gradient(robot, pair);
-        self.grad.clone()
+        Self::pair_gradient_into(
+            robot,
+            &self.eval,
+            pair,
+            &mut self.jac_point,
+            &mut self.pair_grad,
+        );
+        self.pair_grad.clone()
     }
 
-    /// grad V at `q` with the selected method; returns the closest pair.
+    /// The mode's criterion at `q` on the probe scratch.
+    fn probe_value(&mut self, robot: &Robot, world: &World, q_index: usize, value: f64) -> f64 {
+        let saved = self.q_probe[q_index];
+        self.q_probe[q_index] = value;
+        let v = if self.options.mode == ControlMode::NullspaceGradient {
+            self.probe.value(robot, world, &self.q_probe)
+        } else {
+            self.probe.update(robot, &self.q_probe);
+            self.probe
+                .soft_min(world, self.options.smooth_sharpness, &mut self.probe_pairs)
+                .unwrap_or(f64::INFINITY)
+        };
+        self.q_probe[q_index] = saved;
+        v
+    }
+
+    /// grad V at `q` with the selected method, for the mode's criterion
+    /// (min for `nullspace_gradient`, soft-min otherwise); returns the
+    /// closest pair.
     pub fn clearance_gradient(
         &mut self,
         robot: &Robot,
         world: &World,
         q: &[f64],
-        mode: GradientMode,
+        method: GradientMode,
     ) -> Option<ClosestPair> {
         self.eval.update(robot, q);
-        let closest = self.eval.closest(world, self.hint);
         self.grad.fill(0.0);
-        if let Some(pair) = &closest {
-            match mode {
-                GradientMode::Analytic => self.analytic_gradient(robot, pair),
-                GradientMode::Numeric => self.numeric_gradient(robot, world, q),
+        let smooth = self.options.mode != ControlMode::NullspaceGradient;
+        let closest = if smooth {
+            let beta = self.options.smooth_sharpness;
+            self.eval.soft_min(world, beta, &mut self.pairs)?;
+            let closest = *self
+                .pairs
+                .iter()
+                .min_by(|a, b| a.proximity.distance.total_cmp(&b.proximity.distance))
+                .expect("soft_min keeps at least the closest pair");
+            if method == GradientMode::Analytic {
+                let d_min = closest.proximity.distance;
+                let mut sum = 0.0;
+                for pair in &self.pairs {
+                    let w = (-beta * (pair.proximity.distance - d_min)).exp();
+                    sum += w;
+                    Self::pair_gradient_into(
+                        robot,
+                        &self.eval,
+                        pair,
+                        &mut self.jac_point,
+                        &mut self.pair_grad,
+                    );
+                    self.grad.axpy(w, &self.pair_grad, 1.0);
+                }
+                self.grad /= sum;
+            }
+            closest
+        } else {
+            let closest = world.closest_pair_cached(
+                &self.eval.segments_w,
+                &self.eval.radii,
+                self.hint,
+                &mut self.proximity_cache,
+            )?;
+            if method == GradientMode::Analytic {
+                Self::pair_gradient_into(
+                    robot,
+                    &self.eval,
+                    &closest,
+                    &mut self.jac_point,
+                    &mut self.grad,
+                );
+            }
+            closest
+        };
+        if method == GradientMode::Numeric {
+            let h = self.options.numeric_step;
+            self.q_probe.copy_from_slice(q);
+            for (j, &qj) in q.iter().enumerate() {
+                let vp = self.probe_value(robot, world, j, qj + h);
+                let vm = self.probe_value(robot, world, j, qj - h);
+                self.grad[j] = (vp - vm) / (2.0 * h);
             }
         }
-        closest
+        Some(closest)
     }
 
     /// One step: writes q_dot [rad/s] for state `q` [rad] and the desired
-    /// end-effector state at this time.
+    /// end-effector state at this time (obstacles placed at this time).
     pub fn step(
         &mut self,
         robot: &Robot,
@@ -260,21 +430,270 @@ impl Controller {
         let position = robot.ee_position(&self.eval.poses_w);
         let error = desired.position - position;
         robot.ee_jacobian_into(&self.eval.poses_w, &mut self.jac_ee);
-        let lambda2 = self.options.damping * self.options.damping;
-        let m: Mat3 = &self.jac_ee * self.jac_ee.transpose() + Mat3::identity() * lambda2;
-        let chol = m.cholesky().ok_or(ControllerError::Singular)?;
-        // Task term J+ (p_d_dot + K e).
+        // J J^T as a sum of column outer products: fixed-size, no allocation.
+        let jjt: Mat3 = self.jac_ee.column_iter().map(|c| c * c.transpose()).sum();
+        let manipulability = jjt.determinant().max(0.0).sqrt();
+        // Task velocity p_d_dot + K e.
         let v = desired.velocity + self.options.k.component_mul(&error);
-        // Null-space term (I - J+ J) k0 grad V = g - J+ (J g).
+        let mut lambda2 = self.options.damping * self.options.damping;
+        let w0 = self.options.singularity_threshold;
+        if w0 > 0.0 && manipulability < w0 {
+            let r = manipulability / w0;
+            lambda2 += self.options.max_damping * self.options.max_damping * (1.0 - r * r);
+        }
+        let m: Mat3 = jjt + Mat3::identity() * lambda2;
+        let chol = m.cholesky().ok_or(ControllerError::Singular)?;
+        // q_dot = J+ v + (I - J+ J) g = g + J^T M^-1 (v - J g), g = k0 grad V.
         q_dot.copy_from(&self.grad);
         *q_dot *= self.options.k0;
         let jg: Vec3 = &self.jac_ee * &*q_dot;
         let w = chol.solve(&(v - jg));
         q_dot.gemv_tr(1.0, &self.jac_ee, &w, 1.0);
+        let qp_relaxed =
+            self.options.mode == ControlMode::Qp && self.qp_step(robot, world, q, &v, q_dot);
         Ok(StepOutput {
             position,
             error,
             closest,
+            manipulability,
+            damping: lambda2.sqrt(),
+            qp_relaxed,
         })
+    }
+
+    /// Build and solve the step's QP around the reference velocity in
+    /// `q_dot` (overwritten with the solution); returns true when the damper
+    /// rows had to be dropped (infeasible constraints).
+    fn qp_step(
+        &mut self,
+        robot: &Robot,
+        world: &World,
+        q: &[f64],
+        v: &Vec3,
+        q_dot: &mut VecN,
+    ) -> bool {
+        let o = self.options;
+        let n = robot.dof();
+        let jac = &self.jac_ee;
+        // Objective: 1/2 x^T H x + c^T x with
+        // H = 2 (J^T J + w I), c = -2 (J^T v + w q_dot_ref).
+        let qp = &mut self.qp;
+        qp.h.gemm_tr(2.0, jac, jac, 0.0);
+        for i in 0..n {
+            qp.h[(i, i)] += 2.0 * o.qp_null_weight;
+        }
+        qp.c.gemv_tr(-2.0, jac, v, 0.0);
+        qp.c.axpy(-2.0 * o.qp_null_weight, &*q_dot, 1.0);
+        qp.rows = 0;
+        // Joint position and velocity limits as velocity bounds.
+        for (i, joint) in robot.joints.iter().enumerate() {
+            let mut lo = -joint.velocity_limit;
+            let mut hi = joint.velocity_limit;
+            if joint.lower.is_finite() {
+                lo = lo.max(-o.joint_limit_gain * (q[i] - joint.lower));
+            }
+            if joint.upper.is_finite() {
+                hi = hi.min(o.joint_limit_gain * (joint.upper - q[i]));
+            }
+            if lo.is_finite() {
+                qp.push_row((0..n).map(|k| if k == i { 1.0 } else { 0.0 }), lo);
+            }
+            if hi.is_finite() {
+                qp.push_row((0..n).map(|k| if k == i { -1.0 } else { 0.0 }), -hi);
+            }
+        }
+        let bound_rows = qp.rows;
+        // Velocity dampers for every pair within the influence distance.
+        self.eval
+            .pairs_below(world, o.influence_distance, &mut self.pairs);
+        let span = (o.influence_distance - o.safety_margin).max(1e-9);
+        for pair in &self.pairs {
+            Self::pair_gradient_into(
+                robot,
+                &self.eval,
+                pair,
+                &mut self.jac_point,
+                &mut self.pair_grad,
+            );
+            let d = pair.proximity.distance;
+            let v_obs = world.velocity(pair.obstacle).dot(&pair.proximity.normal);
+            let rhs = -o.damper_gain * (d - o.safety_margin) / span + v_obs;
+            self.qp.push_row(self.pair_grad.iter().copied(), rhs);
+        }
+        let mut relaxed = false;
+        let status = self.qp.solve(1e-12);
+        if status != QpStatus::Solved {
+            // Keep the limits, drop the dampers: always feasible inside the limits.
+            self.qp.rows = bound_rows;
+            relaxed = true;
+            if self.qp.solve(1e-12) != QpStatus::Solved {
+                self.qp.x.fill(0.0);
+            }
+        }
+        q_dot.copy_from(&self.qp.x);
+        relaxed
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{Obstacle, ObstacleShape};
+    use crate::robot::{embedded, xarm7_ready_pose};
+
+    fn study_world() -> World {
+        let cyl = |name: &str, y: f64| Obstacle {
+            name: name.into(),
+            shape: ObstacleShape::Cylinder {
+                center: Vec3::new(0.3, y, 0.4),
+                axis: Vec3::z(),
+                radius: 0.05,
+                height: 0.8,
+            },
+        };
+        World::new(&[cyl("l", -0.2), cyl("r", 0.2)]).unwrap()
+    }
+
+    /// The damper rows' gradients n^T J_p are the gradients of the pair
+    /// distances: check each against central differences of that pair.
+    #[test]
+    fn damper_row_gradients_match_finite_differences() {
+        let robot = embedded("xarm7").unwrap();
+        let world = study_world();
+        let mut ctrl = Controller::new(&robot, ControlOptions::default());
+        let mut rng = crate::math::Lcg::new(9);
+        let mut eval = ClearanceEval::new(&robot);
+        let mut checked = 0;
+        for _ in 0..40 {
+            let mut q = xarm7_ready_pose().to_vec();
+            for v in q.iter_mut() {
+                *v += rng.uniform(-0.3, 0.3);
+            }
+            eval.update(&robot, &q);
+            let mut pairs = Vec::new();
+            eval.pairs_below(&world, 0.3, &mut pairs);
+            for pair in pairs.iter().filter(|p| p.proximity.distance > 0.0) {
+                let g = ctrl.pair_gradient(&robot, &q, pair);
+                let b = pair.obstacle;
+                let h = 1e-6;
+                for j in 0..7 {
+                    let mut dist = |dq: f64| {
+                        let mut qq = q.clone();
+                        qq[j] += dq;
+                        eval.update(&robot, &qq);
+                        let (s0, s1) = eval.segments_w[pair.capsule];
+                        world
+                            .proximity(&s0, &s1, eval.radii[pair.capsule], b)
+                            .distance
+                    };
+                    let fd = (dist(h) - dist(-h)) / (2.0 * h);
+                    assert!((g[j] - fd).abs() < 1e-7, "joint {j}: {} vs {fd}", g[j]);
+                }
+                checked += 1;
+            }
+        }
+        assert!(checked > 50, "{checked}");
+    }
+
+    #[test]
+    fn smooth_gradient_matches_numeric_soft_min() {
+        let robot = embedded("xarm7").unwrap();
+        let world = study_world();
+        let options = ControlOptions {
+            mode: ControlMode::NullspaceSmooth,
+            ..Default::default()
+        };
+        let mut ctrl = Controller::new(&robot, options);
+        let mut rng = crate::math::Lcg::new(4);
+        for _ in 0..30 {
+            let mut q = xarm7_ready_pose().to_vec();
+            for v in q.iter_mut() {
+                *v += rng.uniform(-0.2, 0.2);
+            }
+            ctrl.clearance_gradient(&robot, &world, &q, GradientMode::Analytic)
+                .unwrap();
+            let a = ctrl.gradient().clone();
+            ctrl.clearance_gradient(&robot, &world, &q, GradientMode::Numeric)
+                .unwrap();
+            let nmr = ctrl.gradient().clone();
+            let rel = (&a - &nmr).norm() / a.norm().max(1e-12);
+            assert!(rel < 1e-6, "relative difference {rel}");
+        }
+    }
+
+    #[test]
+    fn damping_rises_at_a_singular_configuration() {
+        let robot = embedded("xarm7").unwrap();
+        let world = World::new(&[]).unwrap();
+        // Found by minimising sqrt(det J J^T) from random starts: the arm
+        // is stretched and J J^T is singular here (w = 0 to rounding).
+        let q = vec![
+            0.8998929656292666,
+            -0.004448031703451623,
+            -1.5462515284183262,
+            -0.39982908891892976,
+            5.989015870465731e-7,
+            0.44207194475970196,
+            0.0,
+        ];
+        let p = robot.ee_position(&robot.forward_kinematics(&q).unwrap());
+        let desired = DesiredState {
+            position: p,
+            velocity: Vec3::new(0.05, 0.02, -0.01),
+            acceleration: Vec3::zeros(),
+        };
+        let mut q_dot = VecN::zeros(7);
+        let exact = ControlOptions {
+            singularity_threshold: 0.0,
+            ..Default::default()
+        };
+        let err = Controller::new(&robot, exact).step(&robot, &world, &q, &desired, &mut q_dot);
+        let mut ctrl = Controller::new(&robot, ControlOptions::default());
+        let out = ctrl.step(&robot, &world, &q, &desired, &mut q_dot).unwrap();
+        assert!(out.manipulability < 1e-9, "{}", out.manipulability);
+        assert!((out.damping - ControlOptions::default().max_damping).abs() < 1e-6);
+        assert!(q_dot.iter().all(|v| v.is_finite()) && q_dot.amax() < 100.0);
+        // Without the damping the step either fails or explodes.
+        match err {
+            Err(ControllerError::Singular) => {}
+            Ok(_) => assert!(q_dot.amax() < 100.0),
+        }
+    }
+
+    #[test]
+    fn qp_step_keeps_joint_limits_and_dampers() {
+        let robot = embedded("xarm7").unwrap();
+        let world = study_world();
+        let options = ControlOptions {
+            mode: ControlMode::Qp,
+            ..Default::default()
+        };
+        let mut ctrl = Controller::new(&robot, options);
+        let q = xarm7_ready_pose().to_vec();
+        let mut q_dot = VecN::zeros(7);
+        // Ask for a fast motion towards the left cylinder.
+        let desired = DesiredState {
+            position: Vec3::new(0.617, 0.0, 0.199),
+            velocity: Vec3::new(-0.5, -0.5, 0.0),
+            acceleration: Vec3::zeros(),
+        };
+        let out = ctrl.step(&robot, &world, &q, &desired, &mut q_dot).unwrap();
+        assert!(!out.qp_relaxed);
+        for (i, j) in robot.joints.iter().enumerate() {
+            assert!(q_dot[i].abs() <= j.velocity_limit + 1e-9);
+        }
+        // Every damper row holds.
+        let mut eval = ClearanceEval::new(&robot);
+        eval.update(&robot, &q);
+        let mut pairs = Vec::new();
+        eval.pairs_below(&world, options.influence_distance, &mut pairs);
+        assert!(!pairs.is_empty());
+        for p in &pairs {
+            let g = ctrl.pair_gradient(&robot, &q, p);
+            let d_dot = g.dot(&q_dot);
+            let bound = -options.damper_gain * (p.proximity.distance - options.safety_margin)
+                / (options.influence_distance - options.safety_margin);
+            assert!(d_dot >= bound - 1e-9, "{d_dot} < {bound}");
+        }
     }
 }

@@ -3,6 +3,7 @@
 
 mod ik;
 mod law;
+pub mod qp;
 
 pub use ik::{solve_position_ik, IkOptions, IkResult};
 pub use law::{

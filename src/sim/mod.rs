@@ -13,9 +13,10 @@ use serde::Serialize;
 pub use csv::samples_to_csv;
 pub use gradcheck::{gradcheck, GradcheckOptions, GradcheckOutcome, GradcheckReport};
 pub use report::{
-    BelowMargin, ClearanceReport, JointReport, LinkMin, PairName, Report, Sample, StartReport,
-    TimingReport, TrackingReport,
+    BelowMargin, ClearanceReport, JointReport, LimitViolation, LinkMin, PairName, Report, Sample,
+    SmoothnessReport, StartReport, TimingReport, TrackingReport,
 };
+pub use report::{TrackingFailure, TRACKING_FAILURE_M};
 
 use crate::control::{solve_position_ik, ClearanceEval, Controller, ControllerError};
 use crate::math::VecN;
@@ -63,8 +64,9 @@ pub enum SimError {
         /// The cause.
         source: ControllerError,
     },
-    /// A NaN or infinity appeared.
-    #[error("at t = {t_s} s: {what} is not finite")]
+    /// A NaN or infinity appeared, or a value beyond [`MAX_MAGNITUDE`]
+    /// (where the report's sums of squares would overflow).
+    #[error("at t = {t_s} s: {what} is not finite (or beyond 1e100)")]
     NonFinite {
         /// Run time [s].
         t_s: f64,
@@ -92,6 +94,11 @@ impl SimError {
     }
 }
 
+/// Largest |q_dot_i| [rad/s] and |p_i|, |e_i| [m] a run accepts: far beyond
+/// anything physical, small enough that squares summed over every step stay
+/// finite. (`abs() < MAX_MAGNITUDE` is also false for NaN.)
+pub const MAX_MAGNITUDE: f64 = 1e100;
+
 /// A whole run: samples and report.
 #[derive(Clone, Debug, Serialize, utoipa::ToSchema)]
 pub struct RunOutput {
@@ -114,7 +121,11 @@ pub fn run_with(
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<RunOutput, SimError> {
     let robot = &task.robot;
-    let world = &task.world;
+    // Moving obstacles need a scene of their own, placed at each step's time.
+    let mut moving_world = task.world.is_moving().then(|| task.world.clone());
+    if let Some(w) = moving_world.as_mut() {
+        w.set_time(0.0);
+    }
     let n = robot.dof();
     let dt = task.control.dt;
 
@@ -134,6 +145,13 @@ pub fn run_with(
             (r.q, rep)
         }
     };
+    // NaN would pass the limit check below.
+    if !q.iter().all(|v| v.is_finite()) {
+        return Err(SimError::NonFinite {
+            t_s: 0.0,
+            what: "q",
+        });
+    }
     for (joint, value) in robot.joints.iter().zip(&q) {
         if *value < joint.lower || *value > joint.upper {
             return Err(SimError::JointLimit {
@@ -146,11 +164,11 @@ pub fn run_with(
     }
     let mut eval = ClearanceEval::new(robot);
     eval.update(robot, &q);
-    if let Some(pair) = eval.closest(world, None) {
+    if let Some(pair) = eval.closest(moving_world.as_ref().unwrap_or(&task.world), None) {
         if pair.proximity.distance < 0.0 {
             return Err(SimError::StartInCollision {
                 link: robot.capsules[pair.capsule].link.clone(),
-                obstacle: world.name(pair.obstacle).to_string(),
+                obstacle: task.world.name(pair.obstacle).to_string(),
                 distance_m: pair.proximity.distance,
             });
         }
@@ -171,22 +189,43 @@ pub fn run_with(
             progress(k, task.steps);
         }
         let desired = task.trajectory.desired(task.t_start + t);
+        if let Some(w) = moving_world.as_mut() {
+            w.set_time(t);
+        }
+        let world = moving_world.as_ref().unwrap_or(&task.world);
         let out = controller
             .step(robot, world, &q, &desired, &mut q_dot)
             .map_err(|source| SimError::Controller { t_s: t, source })?;
-        if !q_dot.iter().all(|v| v.is_finite()) {
+        if !q_dot.iter().all(|v| v.abs() < MAX_MAGNITUDE) {
             return Err(SimError::NonFinite {
                 t_s: t,
                 what: "q_dot",
             });
         }
+        if !(out.position.iter().chain(out.error.iter())).all(|v| v.abs() < MAX_MAGNITUDE) {
+            return Err(SimError::NonFinite { t_s: t, what: "p" });
+        }
         acc.step(t, &q, &q_dot, &out);
         if k % task.sample_every == 0 {
-            samples.push(acc.sample(t, &q, &q_dot, &desired, &out, controller.eval(), world));
+            let sample = acc.sample(t, &q, &q_dot, &desired, &out, controller.eval(), world);
+            // J q_dot can overflow where q_dot itself is finite.
+            if !sample.p_dot.iter().all(|v| v.is_finite()) {
+                return Err(SimError::NonFinite {
+                    t_s: t,
+                    what: "p_dot",
+                });
+            }
+            samples.push(sample);
         }
         if k < task.steps {
             for (qi, vi) in q.iter_mut().zip(q_dot.iter()) {
                 *qi += dt * vi;
+            }
+            if !q.iter().all(|v| v.is_finite()) {
+                return Err(SimError::NonFinite {
+                    t_s: t + dt,
+                    what: "q",
+                });
             }
         }
     }

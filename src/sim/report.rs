@@ -41,6 +41,8 @@ pub struct Sample {
     pub error: [f64; 3],
     /// |error| [m].
     pub error_m: f64,
+    /// Manipulability sqrt(det J J^T) [m^3].
+    pub manipulability: f64,
     /// Smallest clearance V [m] (null without obstacles).
     pub clearance: Option<f64>,
     /// The closest pair.
@@ -97,6 +99,23 @@ pub struct TrackingReport {
     pub mean_error_m: f64,
     /// RMS |e| [m].
     pub rms_error_m: f64,
+    /// Loss of tracking: when |e| first exceeded [`TRACKING_FAILURE_M`]
+    /// (null while it stays within).
+    pub failure: Option<TrackingFailure>,
+}
+
+/// |e| above which the tracking counts as lost [m].
+pub const TRACKING_FAILURE_M: f64 = 0.01;
+
+/// When and for how long |e| exceeded the tracking-failure threshold.
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
+pub struct TrackingFailure {
+    /// The threshold on |e| [m].
+    pub threshold_m: f64,
+    /// Run time of the first step above it [s].
+    pub t_s: f64,
+    /// Total time above it [s].
+    pub time_over_s: f64,
 }
 
 /// Minimum clearance of one link over the samples.
@@ -165,6 +184,32 @@ pub struct JointReport {
     pub position_limit_violated: bool,
     /// The velocity limit was exceeded.
     pub velocity_limit_exceeded: bool,
+    /// When the position limits were first crossed and by how much.
+    pub position_violation: Option<LimitViolation>,
+    /// When the velocity limit was first exceeded and by how much.
+    pub velocity_violation: Option<LimitViolation>,
+}
+
+/// A limit crossing: first time and largest excess.
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
+pub struct LimitViolation {
+    /// First time [s].
+    pub first_t_s: f64,
+    /// Largest excess over the limit [rad or rad/s].
+    pub max_excess: f64,
+}
+
+/// Smoothness of the joint motion.
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
+pub struct SmoothnessReport {
+    /// Total variation of q_dot per second of run, sum_k |q_dot_k+1 - q_dot_k|_2 / duration [rad/s^2].
+    pub q_dot_variation_rad_s2: f64,
+    /// Closest-pair changes per second [1/s].
+    pub pair_switches_per_s: f64,
+    /// Smallest manipulability over the run [m^3].
+    pub min_manipulability: f64,
+    /// Steps in which the QP's dampers had to be dropped (`qp` mode).
+    pub qp_relaxed_steps: u64,
 }
 
 /// Timing figures.
@@ -203,6 +248,10 @@ pub struct Report {
     pub clearance: ClearanceReport,
     /// Joints.
     pub joints: Vec<JointReport>,
+    /// Control law used.
+    pub mode: &'static str,
+    /// Smoothness figures.
+    pub smoothness: SmoothnessReport,
     /// Timing.
     pub timing: TimingReport,
 }
@@ -223,6 +272,7 @@ pub(crate) struct Accumulator<'a> {
     err_sum: f64,
     err_sq_sum: f64,
     err_max: (f64, f64),
+    failure: Option<TrackingFailure>,
     min: Option<(f64, f64, usize, ObstacleId)>,
     last_pair: Option<(usize, ObstacleId)>,
     switches: u64,
@@ -234,6 +284,27 @@ pub(crate) struct Accumulator<'a> {
     qd_max: Vec<f64>,
     link_min: Vec<(Option<f64>, f64, Option<ObstacleId>)>,
     dt: f64,
+    prev_q_dot: Vec<f64>,
+    have_prev: bool,
+    variation: f64,
+    min_manipulability: f64,
+    qp_relaxed: u64,
+    pos_violation: Vec<Option<LimitViolation>>,
+    vel_violation: Vec<Option<LimitViolation>>,
+}
+
+fn note_violation(slot: &mut Option<LimitViolation>, t: f64, excess: f64) {
+    if excess > 0.0 {
+        match slot {
+            Some(v) => v.max_excess = v.max_excess.max(excess),
+            None => {
+                *slot = Some(LimitViolation {
+                    first_t_s: t,
+                    max_excess: excess,
+                })
+            }
+        }
+    }
 }
 
 impl<'a> Accumulator<'a> {
@@ -246,6 +317,7 @@ impl<'a> Accumulator<'a> {
             err_sum: 0.0,
             err_sq_sum: 0.0,
             err_max: (0.0, 0.0),
+            failure: None,
             min: None,
             last_pair: None,
             switches: 0,
@@ -257,6 +329,13 @@ impl<'a> Accumulator<'a> {
             qd_max: vec![0.0; n],
             link_min: vec![(None, 0.0, None); task.robot.capsules.len()],
             dt: task.control.dt,
+            prev_q_dot: vec![0.0; n],
+            have_prev: false,
+            variation: 0.0,
+            min_manipulability: f64::INFINITY,
+            qp_relaxed: 0,
+            pos_violation: vec![None; n],
+            vel_violation: vec![None; n],
         }
     }
 
@@ -268,10 +347,39 @@ impl<'a> Accumulator<'a> {
         if e > self.err_max.0 {
             self.err_max = (e, t);
         }
-        for i in 0..q.len() {
+        if e > TRACKING_FAILURE_M {
+            let f = self.failure.get_or_insert(TrackingFailure {
+                threshold_m: TRACKING_FAILURE_M,
+                t_s: t,
+                time_over_s: 0.0,
+            });
+            f.time_over_s += self.dt;
+        }
+        let mut dv2 = 0.0;
+        for (i, joint) in self.task.robot.joints.iter().enumerate() {
             self.q_min[i] = self.q_min[i].min(q[i]);
             self.q_max[i] = self.q_max[i].max(q[i]);
             self.qd_max[i] = self.qd_max[i].max(q_dot[i].abs());
+            note_violation(
+                &mut self.pos_violation[i],
+                t,
+                (joint.lower - q[i]).max(q[i] - joint.upper),
+            );
+            note_violation(
+                &mut self.vel_violation[i],
+                t,
+                q_dot[i].abs() - joint.velocity_limit,
+            );
+            dv2 += (q_dot[i] - self.prev_q_dot[i]).powi(2);
+            self.prev_q_dot[i] = q_dot[i];
+        }
+        if self.have_prev {
+            self.variation += dv2.sqrt();
+        }
+        self.have_prev = true;
+        self.min_manipulability = self.min_manipulability.min(out.manipulability);
+        if out.qp_relaxed {
+            self.qp_relaxed += 1;
         }
         if let Some(pair) = &out.closest {
             let d = pair.proximity.distance;
@@ -347,6 +455,7 @@ impl<'a> Accumulator<'a> {
             p_desired_ddot: arr(&desired.acceleration),
             error: arr(&out.error),
             error_m: out.error.norm(),
+            manipulability: out.manipulability,
             clearance: out.closest.map(|c| c.proximity.distance),
             closest: out.closest.map(|c| self.pair_name(c.capsule, c.obstacle)),
             link_clearance: per.iter().map(|m| m.map(|(d, _)| d)).collect(),
@@ -388,6 +497,8 @@ impl<'a> Accumulator<'a> {
                 velocity_limit_rad_s: opt_limit(j.velocity_limit),
                 position_limit_violated: self.q_min[i] < j.lower || self.q_max[i] > j.upper,
                 velocity_limit_exceeded: self.qd_max[i] > j.velocity_limit,
+                position_violation: self.pos_violation[i].clone(),
+                velocity_violation: self.vel_violation[i].clone(),
             })
             .collect();
         Report {
@@ -399,6 +510,7 @@ impl<'a> Accumulator<'a> {
             tracking: TrackingReport {
                 max_error_m: self.err_max.0,
                 max_error_t_s: self.err_max.1,
+                failure: self.failure.clone(),
                 mean_error_m: self.err_sum / count,
                 rms_error_m: (self.err_sq_sum / count).sqrt(),
             },
@@ -414,6 +526,13 @@ impl<'a> Accumulator<'a> {
                 closest_pair_switches: self.switches,
             },
             joints,
+            mode: task.control.mode.name(),
+            smoothness: SmoothnessReport {
+                q_dot_variation_rad_s2: self.variation / (task.steps as f64 * task.control.dt),
+                pair_switches_per_s: self.switches as f64 / (task.steps as f64 * task.control.dt),
+                min_manipulability: self.min_manipulability,
+                qp_relaxed_steps: self.qp_relaxed,
+            },
             timing: TimingReport {
                 steps: task.steps,
                 dt_s: task.control.dt,

@@ -8,8 +8,17 @@ pub use spec::{parse_json, TaskSpec};
 pub use validate::{world_from_specs, Limits, SpecError, SpecErrorKind, Start, Task};
 
 /// The embedded scenarios, by name.
-pub const SCENARIOS: &[(&str, &str)] =
-    &[("study", include_str!("../../assets/scenarios/study.json"))];
+pub const SCENARIOS: &[(&str, &str)] = &[
+    ("study", include_str!("../../assets/scenarios/study.json")),
+    (
+        "narrow_gap",
+        include_str!("../../assets/scenarios/narrow_gap.json"),
+    ),
+    (
+        "moving_obstacles",
+        include_str!("../../assets/scenarios/moving_obstacles.json"),
+    ),
+];
 
 /// The JSON text of an embedded scenario.
 pub fn scenario(name: &str) -> Option<&'static str> {

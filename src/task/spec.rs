@@ -159,20 +159,68 @@ pub struct ControlSpec {
     pub damping: f64,
     /// Step of the numeric gradient [rad].
     pub numeric_step: f64,
+    /// Manipulability sqrt(det J J^T) [m^3] below which the pseudo-inverse
+    /// damping rises (0 = off).
+    pub singularity_threshold: f64,
+    /// Damping lambda [m] added at zero manipulability.
+    pub max_damping: f64,
+    /// Soft-min sharpness beta [1/m] (`nullspace_smooth`, `qp`).
+    pub smooth_sharpness: f64,
+    /// Influence distance [m]: pairs closer get a velocity damper (`qp`);
+    /// must exceed `safety_margin`.
+    pub influence_distance: f64,
+    /// Velocity damper gain xi [m/s] (`qp`).
+    pub damper_gain: f64,
+    /// Joint-limit approach gain [1/s] (`qp`): |q_dot| <= gain * distance to the limit.
+    pub joint_limit_gain: f64,
+    /// Weight of |q_dot - q_dot_ref|^2 against the task term in the QP
+    /// (`qp`); q_dot_ref is the `nullspace_smooth` velocity.
+    pub qp_null_weight: f64,
 }
 
 impl Default for ControlSpec {
     fn default() -> Self {
+        let o = crate::control::ControlOptions::default();
         Self {
-            dt: 1e-3,
+            dt: o.dt,
             k: GainSpec::Scalar(0.1),
-            k0: 1.0,
+            k0: o.k0,
             mode: ControlMode::default(),
             gradient: GradientMode::default(),
-            damping: 0.0,
-            numeric_step: 1e-6,
+            damping: o.damping,
+            numeric_step: o.numeric_step,
+            singularity_threshold: o.singularity_threshold,
+            max_damping: o.max_damping,
+            smooth_sharpness: o.smooth_sharpness,
+            influence_distance: o.influence_distance,
+            damper_gain: o.damper_gain,
+            joint_limit_gain: o.joint_limit_gain,
+            qp_null_weight: o.qp_null_weight,
         }
     }
+}
+
+/// Motion of an obstacle (a translation from its spec position; run time t).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum MotionSpec {
+    /// Constant velocity.
+    Linear {
+        /// Velocity [m/s].
+        velocity: [f64; 3],
+    },
+    /// axis * amplitude * sin(2 pi t / period + phase).
+    Sine {
+        /// Direction (normalised).
+        axis: [f64; 3],
+        /// Amplitude [m].
+        amplitude: f64,
+        /// Period [s].
+        period: f64,
+        /// Phase [rad].
+        #[serde(default)]
+        phase: f64,
+    },
 }
 
 fn z_axis() -> [f64; 3] {
@@ -188,6 +236,9 @@ pub enum ObstacleSpec {
         /// Name in reports (default `obstacle<i>`).
         #[serde(default, skip_serializing_if = "Option::is_none")]
         name: Option<String>,
+        /// Motion (default: static).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        motion: Option<MotionSpec>,
         /// Centre [m].
         center: [f64; 3],
         /// Radius [m].
@@ -203,6 +254,9 @@ pub enum ObstacleSpec {
         /// Name in reports.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         name: Option<String>,
+        /// Motion (default: static).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        motion: Option<MotionSpec>,
         /// Centre [m].
         center: [f64; 3],
         /// Radius [m].
@@ -213,6 +267,9 @@ pub enum ObstacleSpec {
         /// Name in reports.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         name: Option<String>,
+        /// Motion (default: static).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        motion: Option<MotionSpec>,
         /// First axis endpoint [m].
         from: [f64; 3],
         /// Second axis endpoint [m].
@@ -225,6 +282,9 @@ pub enum ObstacleSpec {
         /// Name in reports.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         name: Option<String>,
+        /// Motion (default: static).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        motion: Option<MotionSpec>,
         /// Centre [m].
         center: [f64; 3],
         /// Half extents [m].
@@ -233,6 +293,18 @@ pub enum ObstacleSpec {
         #[serde(default)]
         rpy: [f64; 3],
     },
+}
+
+impl ObstacleSpec {
+    /// The obstacle's motion, if any.
+    pub fn motion(&self) -> Option<&MotionSpec> {
+        match self {
+            ObstacleSpec::Cylinder { motion, .. }
+            | ObstacleSpec::Sphere { motion, .. }
+            | ObstacleSpec::Capsule { motion, .. }
+            | ObstacleSpec::Box { motion, .. } => motion.as_ref(),
+        }
+    }
 }
 
 /// Output sampling.
@@ -274,13 +346,21 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, super
         let path = e.path().to_string();
         let inner = e.into_inner();
         let field = if path == "." { String::new() } else { path };
-        let kind = match inner.classify() {
-            Category::Syntax | Category::Eof | Category::Io => SpecErrorKind::Syntax,
-            Category::Data => SpecErrorKind::Invalid,
+        let (kind, message) = match inner.classify() {
+            Category::Data => (SpecErrorKind::Invalid, inner.to_string()),
+            // serde_json calls a wrong type for an enum (`"gradient": 3`) a
+            // syntax error; only text that is not JSON is one (found by fuzzing).
+            _ if serde_json::from_str::<serde::de::IgnoredAny>(text).is_ok() => (
+                SpecErrorKind::Invalid,
+                format!("invalid type or value (expected one of the documented names): {inner}"),
+            ),
+            Category::Syntax | Category::Eof | Category::Io => {
+                (SpecErrorKind::Syntax, inner.to_string())
+            }
         };
         super::SpecError {
             field,
-            message: inner.to_string(),
+            message,
             kind,
         }
     })

@@ -2,12 +2,12 @@
 //! [`SpecError`] naming the offending field.
 
 use crate::control::{ControlOptions, IkOptions};
-use crate::geometry::{GeometryError, Obstacle, ObstacleShape, World};
+use crate::geometry::{GeometryError, Motion, Obstacle, ObstacleId, ObstacleShape, World};
 use crate::math::{rot_from_rpy, Vec3};
 use crate::robot::{self, Robot};
 use crate::trajectory::{Path, PathError, QuinticPeriodic, Trajectory};
 
-use super::spec::{GainSpec, ObstacleSpec, PathSpec, RobotSpec, TaskSpec};
+use super::spec::{GainSpec, MotionSpec, ObstacleSpec, PathSpec, RobotSpec, TaskSpec};
 
 /// Whether a spec error is malformed JSON or a valid document that fails
 /// validation.
@@ -285,7 +285,13 @@ impl Task {
                 format!("must be in (0, {}] [s]", limits.max_dt),
             ));
         }
-        let steps_f = (timing.duration / c.dt).ceil();
+        // Round away the noise of the division (2e-3 / 1e-6 = 2000.0000000000002).
+        let ratio = timing.duration / c.dt;
+        let steps_f = if (ratio - ratio.round()).abs() <= 1e-9 * ratio {
+            ratio.round()
+        } else {
+            ratio.ceil()
+        };
         if steps_f > limits.max_steps as f64 {
             return Err(SpecError::invalid(
                 "timing.duration",
@@ -313,14 +319,40 @@ impl Task {
                 "must be in (0, 0.1] [rad]",
             ));
         }
+        let positive = |x: f64, field: &str| {
+            if x.is_finite() && x > 0.0 {
+                Ok(x)
+            } else {
+                Err(SpecError::invalid(field, "must be finite and > 0"))
+            }
+        };
+        let safety_margin = nonneg(spec.safety_margin, "safety_margin")?;
+        let influence_distance = positive(c.influence_distance, "control.influence_distance")?;
+        if influence_distance <= safety_margin {
+            return Err(SpecError::invalid(
+                "control.influence_distance",
+                "must exceed safety_margin [m]",
+            ));
+        }
         let control = ControlOptions {
             dt: c.dt,
             k,
             k0,
             damping,
+            singularity_threshold: nonneg(
+                c.singularity_threshold,
+                "control.singularity_threshold",
+            )?,
+            max_damping: nonneg(c.max_damping, "control.max_damping")?,
             mode: c.mode,
             gradient: c.gradient,
             numeric_step: c.numeric_step,
+            smooth_sharpness: positive(c.smooth_sharpness, "control.smooth_sharpness")?,
+            influence_distance,
+            safety_margin,
+            damper_gain: nonneg(c.damper_gain, "control.damper_gain")?,
+            joint_limit_gain: positive(c.joint_limit_gain, "control.joint_limit_gain")?,
+            qp_null_weight: nonneg(c.qp_null_weight, "control.qp_null_weight")?,
         };
 
         let sample_dt = spec.output.sample_dt;
@@ -344,7 +376,6 @@ impl Task {
 
         let world = world_from_specs(&spec.obstacles, limits)?;
 
-        let safety_margin = nonneg(spec.safety_margin, "safety_margin")?;
         Ok(Task {
             name: spec.name.clone().unwrap_or_else(|| "task".into()),
             robot,
@@ -367,25 +398,49 @@ impl Task {
 }
 
 /// Validate obstacle specs into a scene; errors name `obstacles[i].<field>`.
-pub fn world_from_specs(obstacles: &[ObstacleSpec], limits: &Limits) -> Result<World, SpecError> {
-    if obstacles.len() > limits.max_obstacles {
+pub fn world_from_specs(specs: &[ObstacleSpec], limits: &Limits) -> Result<World, SpecError> {
+    if specs.len() > limits.max_obstacles {
         return Err(SpecError::invalid(
             "obstacles",
             format!("at most {} obstacles", limits.max_obstacles),
         ));
     }
-    let obstacles = obstacles
+    let obstacles = specs
         .iter()
         .enumerate()
         .map(|(i, o)| obstacle_from_spec(i, o))
         .collect::<Result<Vec<_>, _>>()?;
-    World::new(&obstacles).map_err(|e| match e {
+    let field_error = |e: GeometryError| match e {
         GeometryError::BadSize { index, what } | GeometryError::BadVector { index, what } => {
             SpecError::invalid(format!("obstacles[{index}].{what}"), e.to_string())
         }
         #[allow(unreachable_patterns)]
         _ => SpecError::invalid("obstacles", e.to_string()),
-    })
+    };
+    let mut world = World::new(&obstacles).map_err(field_error)?;
+    for (i, spec) in specs.iter().enumerate() {
+        let motion = match spec.motion() {
+            None => continue,
+            Some(MotionSpec::Linear { velocity }) => Motion::Linear {
+                velocity: Vec3::from(*velocity),
+            },
+            Some(MotionSpec::Sine {
+                axis,
+                amplitude,
+                period,
+                phase,
+            }) => Motion::Sine {
+                axis: Vec3::from(*axis),
+                amplitude: *amplitude,
+                period: *period,
+                phase: *phase,
+            },
+        };
+        world
+            .set_motion(ObstacleId(i), motion)
+            .map_err(field_error)?;
+    }
+    Ok(world)
 }
 
 fn obstacle_from_spec(i: usize, o: &ObstacleSpec) -> Result<Obstacle, SpecError> {
@@ -397,6 +452,7 @@ fn obstacle_from_spec(i: usize, o: &ObstacleSpec) -> Result<Obstacle, SpecError>
             radius,
             height,
             axis,
+            ..
         } => (
             name,
             ObstacleShape::Cylinder {
@@ -410,6 +466,7 @@ fn obstacle_from_spec(i: usize, o: &ObstacleSpec) -> Result<Obstacle, SpecError>
             name,
             center,
             radius,
+            ..
         } => (
             name,
             ObstacleShape::Sphere {
@@ -422,6 +479,7 @@ fn obstacle_from_spec(i: usize, o: &ObstacleSpec) -> Result<Obstacle, SpecError>
             from,
             to,
             radius,
+            ..
         } => (
             name,
             ObstacleShape::Capsule {
@@ -435,6 +493,7 @@ fn obstacle_from_spec(i: usize, o: &ObstacleSpec) -> Result<Obstacle, SpecError>
             center,
             half_extents,
             rpy,
+            ..
         } => {
             let rpy = finite3(rpy, &f("rpy"))?;
             (
