@@ -2,9 +2,17 @@
 //! rapier collider set, exact link-obstacle distances with witness points
 //! and normals ([`exact`]), and the closest pair with provable pruning.
 
+pub mod broad_phase;
 mod convert;
 pub mod exact;
+mod motion;
+mod scene;
 mod world;
 
+pub use broad_phase::{BroadPhase, ProximityCache};
 pub use exact::Proximity;
+pub use motion::Motion;
+pub use scene::{
+    scale_scene, scale_scene_around, study_start_capsules, study_sweep_capsules, SceneOptions,
+};
 pub use world::{ClosestPair, GeometryError, Obstacle, ObstacleId, ObstacleShape, World};

@@ -3,8 +3,10 @@
 use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, SharedShape};
 use rapier3d_f64::geometry::{ColliderBuilder, ColliderHandle, ColliderSet};
 
+use super::broad_phase::{BroadPhase, ProximityCache, LINEAR_SCAN_MAX};
 use super::convert::{from_glam, pose_to_glam, to_glam};
 use super::exact::{distance_capsule_core, lower_bound_capsule_core, Core, Proximity};
+use super::motion::{translated, Motion};
 use crate::math::{Rot3, Vec3};
 
 /// Errors while building a scene.
@@ -96,11 +98,25 @@ pub struct ClosestPair {
 
 /// The scene: obstacles as parry shapes in a rapier collider set, plus their
 /// exact "core + radius" description used by the exact distance routines.
+#[derive(Clone)]
 pub struct World {
     obstacles: Vec<Obstacle>,
     colliders: ColliderSet,
     handles: Vec<ColliderHandle>,
     cores: Vec<(Core, f64)>,
+    /// BVH over the cores' boxes (used above [`LINEAR_SCAN_MAX`] obstacles);
+    /// refit it (`broad.refit(&cores)`) whenever the cores move.
+    broad: BroadPhase,
+    /// Cores at their spec positions (t = 0 offsets excluded).
+    base_cores: Vec<(Core, f64)>,
+    /// Motion of each obstacle.
+    motions: Vec<Motion>,
+    /// Velocity of each obstacle at `time` [m/s].
+    velocities: Vec<Vec3>,
+    /// Run time the cores are placed at [s].
+    time: f64,
+    /// Collider poses at the spec positions.
+    base_poses: Vec<parry3d_f64::math::Pose>,
 }
 
 impl std::fmt::Debug for World {
@@ -196,7 +212,7 @@ impl Obstacle {
     }
 
     /// The exact core and its radius.
-    fn core(&self) -> (Core, f64) {
+    pub(super) fn core(&self) -> (Core, f64) {
         match &self.shape {
             ObstacleShape::Cylinder {
                 center,
@@ -285,18 +301,119 @@ impl World {
             .map(|(i, o)| o.validated(i))
             .collect::<Result<Vec<_>, _>>()?;
         let mut colliders = ColliderSet::new();
-        let handles = obstacles
+        let handles: Vec<ColliderHandle> = obstacles
             .iter()
             .enumerate()
             .map(|(i, o)| colliders.insert(o.collider(i)))
             .collect();
-        let cores = obstacles.iter().map(Obstacle::core).collect();
+        let cores: Vec<_> = obstacles.iter().map(Obstacle::core).collect();
+        let broad = BroadPhase::new(&cores);
+        let n = obstacles.len();
+        let base_poses = handles
+            .iter()
+            .map(|h: &ColliderHandle| *colliders[*h].position())
+            .collect();
         Ok(Self {
+            base_poses,
             obstacles,
             colliders,
             handles,
+            base_cores: cores.clone(),
             cores,
+            broad,
+            motions: vec![Motion::Static; n],
+            velocities: vec![Vec3::zeros(); n],
+            time: 0.0,
         })
+    }
+
+    /// Give obstacle `id` a motion (validated: finite, unit axis, period > 0).
+    pub fn set_motion(&mut self, id: ObstacleId, motion: Motion) -> Result<(), GeometryError> {
+        let index = id.0;
+        let bad = |what| Err(GeometryError::BadVector { index, what });
+        match &motion {
+            Motion::Static => {}
+            Motion::Linear { velocity } => {
+                if !finite(velocity) {
+                    return bad("motion.velocity");
+                }
+            }
+            Motion::Sine {
+                axis,
+                amplitude,
+                period,
+                phase,
+            } => {
+                let n = axis.norm();
+                if !finite(axis) || n.is_nan() || n <= 1e-12 {
+                    return bad("motion.axis");
+                }
+                if !amplitude.is_finite() {
+                    return bad("motion.amplitude");
+                }
+                if !positive(*period) {
+                    return Err(GeometryError::BadSize {
+                        index,
+                        what: "motion.period",
+                    });
+                }
+                if !phase.is_finite() {
+                    return bad("motion.phase");
+                }
+                self.motions[index] = Motion::Sine {
+                    axis: axis / n,
+                    amplitude: *amplitude,
+                    period: *period,
+                    phase: *phase,
+                };
+                let t = self.time;
+                self.set_time(t);
+                return Ok(());
+            }
+        }
+        self.motions[index] = motion;
+        let t = self.time;
+        self.set_time(t);
+        Ok(())
+    }
+
+    /// True when some obstacle moves.
+    pub fn is_moving(&self) -> bool {
+        self.motions.iter().any(|m| !m.is_static())
+    }
+
+    /// Motion of an obstacle.
+    pub fn motion(&self, id: ObstacleId) -> &Motion {
+        &self.motions[id.0]
+    }
+
+    /// Velocity of an obstacle at the current time [m/s].
+    pub fn velocity(&self, id: ObstacleId) -> Vec3 {
+        self.velocities[id.0]
+    }
+
+    /// Place every moving obstacle at run time `t` [s] (cores, colliders and
+    /// the broad phase); a no-op for static scenes.
+    pub fn set_time(&mut self, t: f64) {
+        self.time = t;
+        if !self.is_moving() {
+            return;
+        }
+        for (i, motion) in self.motions.iter().enumerate() {
+            if motion.is_static() {
+                continue;
+            }
+            let d = motion.offset(t);
+            self.velocities[i] = motion.velocity(t);
+            let (core, r) = &self.base_cores[i];
+            self.cores[i] = (translated(core, &d), *r);
+            if let Some(c) = self.colliders.get_mut(self.handles[i]) {
+                let mut pose = self.base_poses[i];
+                pose.translation += to_glam(&d);
+                c.set_position(pose);
+            }
+        }
+        self.broad.refit(&self.cores);
     }
 
     /// The obstacles, validated (cylinder axes normalised).
@@ -329,6 +446,12 @@ impl World {
         let (core, core_radius) = &self.cores[id.0];
         distance_capsule_core(a_w, b_w, radius, core, *core_radius)
             .unwrap_or_else(|| self.proximity_parry(a_w, b_w, radius, id))
+    }
+
+    /// A cheap lower bound [m] of [`World::proximity`]'s distance.
+    pub fn lower_bound(&self, a_w: &Vec3, b_w: &Vec3, radius: f64, id: ObstacleId) -> f64 {
+        let (core, core_radius) = &self.cores[id.0];
+        lower_bound_capsule_core(a_w, b_w, radius, core, *core_radius)
     }
 
     /// Deep-penetration fallback through parry's contact query.
@@ -378,6 +501,31 @@ impl World {
         }
     }
 
+    /// [`World::closest_pair`] with the caller's [`ProximityCache`] (temporal
+    /// coherence between calls for slowly moving capsules): the same minimum,
+    /// each capsule rescanning only its cached candidates while they are
+    /// provably conclusive. Above [`LINEAR_SCAN_MAX`] obstacles only.
+    pub fn closest_pair_cached(
+        &self,
+        segments_w: &[(Vec3, Vec3)],
+        radii: &[f64],
+        hint: Option<(usize, ObstacleId)>,
+        cache: &mut ProximityCache,
+    ) -> Option<ClosestPair> {
+        if self.len() <= LINEAR_SCAN_MAX {
+            return self.closest_pair(segments_w, radii, hint);
+        }
+        let hint = hint.filter(|(c, o)| *c < segments_w.len() && o.0 < self.len());
+        let best = hint.map(|(c, o)| ClosestPair {
+            capsule: c,
+            obstacle: o,
+            proximity: self.proximity(&segments_w[c].0, &segments_w[c].1, radii[c], o),
+        });
+        let exact = |a: &Vec3, b: &Vec3, r, id| self.proximity(a, b, r, id);
+        self.broad
+            .closest_pair_cached(segments_w, radii, &self.cores, best, hint, cache, exact)
+    }
+
     /// The closest pair over all capsules (segments `segments_w[i]`, radii
     /// `radii[i]`) and obstacles, or `None` without obstacles or capsules.
     ///
@@ -401,6 +549,12 @@ impl World {
                 });
             }
         }
+        if self.len() > LINEAR_SCAN_MAX {
+            let exact = |a: &Vec3, b: &Vec3, r, id| self.proximity(a, b, r, id);
+            return self
+                .broad
+                .closest_pair(segments_w, radii, &self.cores, best, hint, exact);
+        }
         for (c, (a, b)) in segments_w.iter().enumerate() {
             for (o, (core, core_radius)) in self.cores.iter().enumerate() {
                 let id = ObstacleId(o);
@@ -408,8 +562,9 @@ impl World {
                     if hint == Some((c, id)) {
                         continue;
                     }
-                    if lower_bound_capsule_core(a, b, radii[c], core, *core_radius)
-                        >= best.proximity.distance
+                    if self.broad.box_lower_bound(o, a, b, radii[c]) >= best.proximity.distance
+                        || lower_bound_capsule_core(a, b, radii[c], core, *core_radius)
+                            >= best.proximity.distance
                     {
                         continue;
                     }
@@ -578,6 +733,48 @@ mod tests {
         println!("deep capsule-cylinder cases: {count}, max |parry EPA - numeric oracle| = {worst:.2e} m");
         assert_eq!(count, 20);
         assert!(worst < 1e-5, "{worst}");
+    }
+
+    #[test]
+    fn moving_obstacle_clearance_uses_its_pose_at_that_time() {
+        let motion = Motion::Sine {
+            axis: Vec3::new(0.0, 2.0, 0.0),
+            amplitude: 0.1,
+            period: 8.0,
+            phase: 0.0,
+        };
+        let mut moving = World::new(&[cylinder("m", 0.3, 0.0)]).unwrap();
+        moving.set_motion(ObstacleId(0), motion).unwrap();
+        let (a, b) = (Vec3::new(0.5, -0.3, 0.4), Vec3::new(0.5, 0.3, 0.5));
+        for t in [0.0, 1.0, 2.0, 3.3, 6.0] {
+            moving.set_time(t);
+            let y = 0.1 * (std::f64::consts::TAU * t / 8.0).sin();
+            let fixed = World::new(&[cylinder("f", 0.3, y)]).unwrap();
+            let pm = moving.proximity(&a, &b, 0.063, ObstacleId(0));
+            let pf = fixed.proximity(&a, &b, 0.063, ObstacleId(0));
+            assert_relative_eq!(pm.distance, pf.distance, epsilon = 1e-15);
+            assert_relative_eq!(pm.point_on_obstacle, pf.point_on_obstacle, epsilon = 1e-15);
+            let v_want = Vec3::new(
+                0.0,
+                0.1 * std::f64::consts::TAU / 8.0 * (std::f64::consts::TAU * t / 8.0).cos(),
+                0.0,
+            );
+            assert_relative_eq!(moving.velocity(ObstacleId(0)), v_want, epsilon = 1e-15);
+            // The rapier collider moved too (parry fallback path).
+            let c = &moving.colliders[moving.handles[0]];
+            assert_relative_eq!(from_glam(c.position().translation).y, y, epsilon = 1e-15);
+        }
+        assert!(moving
+            .set_motion(
+                ObstacleId(0),
+                Motion::Sine {
+                    axis: Vec3::y(),
+                    amplitude: 0.1,
+                    period: 0.0,
+                    phase: 0.0
+                }
+            )
+            .is_err());
     }
 
     #[test]

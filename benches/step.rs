@@ -1,0 +1,241 @@
+//! Criterion benchmarks of the hot path: FK + Jacobian, one clearance query
+//! per shape pair, one control step per control mode on the study, the
+//! control step on the 2..2000-obstacle scale scenes, and the whole study
+//! run.
+//!
+//! `cargo bench --bench step` runs them all (`-- step/` filters by name).
+//! With `NULLPATH_PROFILE_STEPS=N` (and optionally
+//! `NULLPATH_PROFILE_OBSTACLES=n`) the binary instead runs N analytic control
+//! steps and exits: a clean target for `valgrind --tool=callgrind`.
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::Criterion;
+use nullpath::control::{solve_position_ik, ControlMode, Controller, GradientMode};
+use nullpath::geometry::{scale_scene, Obstacle, ObstacleId, ObstacleShape, World};
+use nullpath::math::{rot_from_rpy, Jac3, Pose, Vec3, VecN};
+use nullpath::sim;
+use nullpath::task::{self, Limits, Start, Task, TaskSpec};
+
+fn study() -> Task {
+    let spec = TaskSpec::from_json(task::scenario("study").unwrap()).unwrap();
+    Task::from_spec(&spec, &Limits::default()).unwrap()
+}
+
+/// The study with its obstacles replaced by the `n`-obstacle scale scene.
+fn scale_task(n: usize) -> Task {
+    let mut task = study();
+    task.world = World::new(&scale_scene(1, n)).unwrap();
+    task
+}
+
+/// The start configuration as `sim::run` computes it.
+fn start_q(task: &Task) -> Vec<f64> {
+    match &task.start {
+        Start::Exact(q) => q.clone(),
+        Start::Seed(seed, ik) => {
+            let target = task.trajectory.desired(task.t_start).position;
+            solve_position_ik(&task.robot, seed, &target, ik).q
+        }
+    }
+}
+
+/// A control loop in progress: each `advance` is one step plus the Euler
+/// update, wrapping around at the end of the task.
+struct Loop<'a> {
+    task: &'a Task,
+    controller: Controller,
+    q0: Vec<f64>,
+    q: Vec<f64>,
+    q_dot: VecN,
+    k: u64,
+}
+
+impl<'a> Loop<'a> {
+    fn new(task: &'a Task, mode: ControlMode, gradient: GradientMode) -> Self {
+        let mut options = task.control;
+        options.mode = mode;
+        options.gradient = gradient;
+        let q0 = start_q(task);
+        Self {
+            task,
+            controller: Controller::new(&task.robot, options),
+            q: q0.clone(),
+            q0,
+            q_dot: VecN::zeros(task.robot.dof()),
+            k: 0,
+        }
+    }
+
+    /// One step; returns the closest pair's signed distance [m] (+inf without obstacles).
+    #[inline]
+    fn advance(&mut self) -> f64 {
+        let dt = self.controller.options.dt;
+        if self.k == self.task.steps {
+            self.k = 0;
+            self.q.copy_from_slice(&self.q0);
+        }
+        let desired = self
+            .task
+            .trajectory
+            .desired(self.task.t_start + self.k as f64 * dt);
+        let out = self.controller.step(
+            &self.task.robot,
+            &self.task.world,
+            &self.q,
+            &desired,
+            &mut self.q_dot,
+        );
+        let out = black_box(out.expect("step"));
+        for (qi, vi) in self.q.iter_mut().zip(self.q_dot.iter()) {
+            *qi += dt * vi;
+        }
+        self.k += 1;
+        out.closest.map_or(f64::INFINITY, |c| c.proximity.distance)
+    }
+}
+
+fn kinematics(c: &mut Criterion) {
+    let task = study();
+    let q = start_q(&task);
+    let robot = &task.robot;
+    let mut poses = vec![Pose::identity(); robot.dof() + 1];
+    let mut jac = Jac3::zeros(robot.dof());
+    c.bench_function("kinematics/fk_jacobian", |b| {
+        b.iter(|| {
+            robot.forward_kinematics_into(black_box(&q), &mut poses);
+            robot.ee_jacobian_into(&poses, &mut jac);
+            black_box(&jac);
+        })
+    });
+}
+
+fn clearance(c: &mut Criterion) {
+    // The forearm-like segment of the study, 2-5 cm from each obstacle.
+    let (a, b) = (Vec3::new(0.30, 0.0, 0.50), Vec3::new(0.55, 0.05, 0.30));
+    let r = 0.063;
+    let shapes = [
+        (
+            "capsule_capsule",
+            ObstacleShape::Capsule {
+                from: Vec3::new(0.25, -0.2, 0.0),
+                to: Vec3::new(0.3, -0.15, 0.8),
+                radius: 0.05,
+            },
+        ),
+        (
+            "capsule_cylinder",
+            ObstacleShape::Cylinder {
+                center: Vec3::new(0.3, -0.2, 0.4),
+                axis: Vec3::new(0.1, 0.2, 1.0),
+                radius: 0.05,
+                height: 0.8,
+            },
+        ),
+        (
+            "capsule_sphere",
+            ObstacleShape::Sphere {
+                center: Vec3::new(0.45, -0.17, 0.4),
+                radius: 0.05,
+            },
+        ),
+        (
+            "capsule_box",
+            ObstacleShape::Box {
+                center: Vec3::new(0.45, -0.2, 0.4),
+                half_extents: Vec3::new(0.05, 0.05, 0.1),
+                rotation: rot_from_rpy(0.3, -0.2, 0.5),
+            },
+        ),
+    ];
+    let mut group = c.benchmark_group("clearance");
+    for (name, shape) in shapes {
+        let world = World::new(&[Obstacle {
+            name: name.into(),
+            shape,
+        }])
+        .unwrap();
+        let d = world.proximity(&a, &b, r, ObstacleId(0)).distance;
+        assert!(d > 0.0 && d < 0.1, "{name}: {d}");
+        group.bench_function(name, |bench| {
+            bench.iter(|| world.proximity(black_box(&a), black_box(&b), r, ObstacleId(0)))
+        });
+    }
+    group.finish();
+}
+
+fn control_step(c: &mut Criterion) {
+    let task = study();
+    let mut group = c.benchmark_group("step");
+    for mode in ControlMode::ALL {
+        let mut lp = Loop::new(&task, mode, GradientMode::Analytic);
+        group.bench_function(mode.name(), |b| b.iter(|| lp.advance()));
+    }
+    let mut lp = Loop::new(&task, task.control.mode, GradientMode::Numeric);
+    group.bench_function(
+        format!("{}_numeric_gradient", task.control.mode.name()),
+        |b| b.iter(|| lp.advance()),
+    );
+    group.finish();
+}
+
+fn scale(c: &mut Criterion) {
+    let mut group = c.benchmark_group("step_obstacles");
+    for n in [2, 20, 200, 2000] {
+        let task = scale_task(n);
+        let mut lp = Loop::new(&task, task.control.mode, GradientMode::Analytic);
+        group.bench_function(n.to_string(), |b| b.iter(|| lp.advance()));
+    }
+    group.finish();
+}
+
+fn whole_run(c: &mut Criterion) {
+    let task = study();
+    let mut group = c.benchmark_group("run");
+    group.sample_size(10);
+    group.measurement_time(Duration::from_secs(5));
+    group.bench_function("study", |b| b.iter(|| sim::run(&task).unwrap()));
+    group.finish();
+}
+
+/// `NULLPATH_PROFILE_STEPS=N`: N analytic steps, no criterion (for callgrind).
+fn profile(steps: u64) {
+    let n = std::env::var("NULLPATH_PROFILE_OBSTACLES").ok().map(|s| {
+        s.parse::<usize>()
+            .expect("NULLPATH_PROFILE_OBSTACLES: a count")
+    });
+    let task = match n {
+        Some(n) => scale_task(n),
+        None => study(),
+    };
+    let mut lp = Loop::new(&task, task.control.mode, GradientMode::Analytic);
+    let (mut min, mut penetrating) = (f64::INFINITY, 0);
+
+    let started = std::time::Instant::now();
+    for _ in 0..steps {
+        let d = lp.advance();
+        min = min.min(d);
+        penetrating += usize::from(d < 0.0);
+    }
+    let us = started.elapsed().as_secs_f64() * 1e6 / steps as f64;
+    println!(
+        "profiled {steps} steps on {} obstacles: {us:.3} us per step, min clearance {min:.4} m, {penetrating} steps in collision, q = {:?}",
+        task.world.len(),
+        lp.q
+    );
+}
+
+fn main() {
+    if let Ok(steps) = std::env::var("NULLPATH_PROFILE_STEPS") {
+        profile(steps.parse().expect("NULLPATH_PROFILE_STEPS: a count"));
+        return;
+    }
+    let mut c = Criterion::default().configure_from_args();
+    kinematics(&mut c);
+    clearance(&mut c);
+    control_step(&mut c);
+    scale(&mut c);
+    whole_run(&mut c);
+    c.final_summary();
+}

@@ -1,0 +1,637 @@
+//! Broad phase of the closest link-obstacle pair: a bounding volume
+//! hierarchy (parry's [`Bvh`]) over the obstacles' world AABBs, searched per
+//! link capsule nearest-node-first, so that only pairs that can still be the
+//! minimum get an exact query.
+//!
+//! The result stays exact: a node is skipped only when a lower bound of the
+//! distance from the capsule to anything inside the node's AABB is not below
+//! the best exact distance found so far, and a leaf gets the exact query
+//! ([`super::World::proximity`]) only when the obstacle's own lower bound
+//! ([`lower_bound_capsule_core`]) does not rule it out.
+//!
+//! Moving obstacles: after their cores change, [`BroadPhase::refit`] updates
+//! the leaf boxes in place and refits the tree (no allocation);
+//! [`BroadPhase::rebuild`] rebuilds it (better tree quality after large
+//! motions).
+
+use parry3d_f64::bounding_volume::Aabb;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhLeafCost, BvhNode, TraversalAction};
+
+use super::convert::{from_glam, to_glam};
+use super::exact::{lower_bound_capsule_core, Core, Proximity};
+use super::world::{ClosestPair, ObstacleId};
+use crate::math::Vec3;
+
+/// Scenes with at most this many obstacles are scanned linearly by
+/// [`super::World::closest_pair`] (measured with `benches/step.rs`: at 20
+/// obstacles the scan is still about 10 % faster than the BVH); larger ones
+/// go through the BVH.
+pub const LINEAR_SCAN_MAX: usize = 32;
+
+/// Padding [m] of every leaf box against rounding in its computation.
+const AABB_PAD: f64 = 1e-9;
+/// Margin [m] subtracted from the node bounds against rounding.
+const LB_MARGIN: f64 = 1e-12;
+
+/// Reach [m] of a cached candidate list beyond the best distance when it
+/// was filled: the list stays valid until the capsule has moved this far
+/// (minus the change of the best distance).
+const CACHE_MARGIN: f64 = 0.005;
+/// Longest cached candidate list (reserved once); a capsule with more
+/// candidates is not cached.
+const CACHE_CAPACITY: usize = 256;
+
+/// Source of tree versions: every build or refit takes a fresh one.
+static VERSIONS: AtomicU64 = AtomicU64::new(1);
+
+fn next_version() -> u64 {
+    VERSIONS.fetch_add(1, Ordering::Relaxed)
+}
+
+/// A BVH over obstacle bounding boxes (leaf i = obstacle i).
+#[derive(Clone, Debug, Default)]
+pub struct BroadPhase {
+    bvh: Bvh,
+    /// Leaf boxes (lower, upper corner) [m], for the linear scan's pre-test.
+    boxes: Vec<(Vec3, Vec3)>,
+    /// Changes with every build and refit (stale caches see it).
+    version: u64,
+}
+
+/// Per-caller scratch of [`super::World::closest_pair_cached`] (temporal
+/// coherence): per link capsule, the obstacles that were within reach when
+/// the capsule was last queried in full.
+#[derive(Clone, Debug, Default)]
+pub struct ProximityCache {
+    version: u64,
+    capsules: Vec<CapsuleCache>,
+}
+
+impl ProximityCache {
+    /// An empty cache (filled by the first query).
+    pub fn new() -> Self {
+        Self::default()
+    }
+}
+
+/// The candidates of one capsule: every obstacle whose signed distance to
+/// the capsule (a, b, radius) was below `reach` [m] when it was filled.
+#[derive(Clone, Debug)]
+struct CapsuleCache {
+    valid: bool,
+    a: Vec3,
+    b: Vec3,
+    radius: f64,
+    reach: f64,
+    ids: Vec<u32>,
+}
+
+/// An exact candidate found at a leaf, ranked by its signed distance.
+struct Candidate(Proximity);
+
+impl BvhLeafCost for Candidate {
+    #[inline]
+    fn cost(&self) -> f64 {
+        self.0.distance
+    }
+}
+
+/// World axis-aligned box [m] of a core inflated by its radius, padded.
+fn core_aabb(core: &Core, core_radius: f64) -> Aabb {
+    let (center, half) = match core {
+        Core::Point(c) => (*c, Vec3::zeros()),
+        Core::Segment { a, b } => ((a + b) / 2.0, (b - a).abs() / 2.0),
+        Core::Cylinder {
+            center,
+            axis,
+            radius,
+            half_height,
+        } => {
+            let u = axis.normalize();
+            // Extent of a disc of radius r with normal u along axis i: r sqrt(1 - u_i^2).
+            let half =
+                u.map(|ui| ui.abs() * half_height + radius * (1.0 - ui * ui).max(0.0).sqrt());
+            (*center, half)
+        }
+        Core::Cuboid {
+            center,
+            rotation,
+            half_extents,
+        } => (*center, rotation.abs() * half_extents),
+    };
+    let half = half.add_scalar(core_radius + AABB_PAD);
+    Aabb::new(to_glam(&(center - half)), to_glam(&(center + half)))
+}
+
+/// The corners of a box as nalgebra vectors.
+fn box_corners(aabb: &Aabb) -> (Vec3, Vec3) {
+    (from_glam(aabb.mins), from_glam(aabb.maxs))
+}
+
+/// A link capsule prepared for bounding its distance to boxes.
+struct CapsuleBound {
+    a: [f64; 3],
+    d: [f64; 3],
+    /// 1 / |d|^2 (0 for a point).
+    inv_len2: f64,
+    /// The axis segment's box (lower xyz, upper xyz) [m].
+    lo: [f64; 3],
+    hi: [f64; 3],
+    radius: f64,
+}
+
+impl CapsuleBound {
+    fn new(a: &Vec3, b: &Vec3, radius: f64) -> Self {
+        let d = b - a;
+        let len2 = d.norm_squared();
+        Self {
+            a: [a.x, a.y, a.z],
+            d: [d.x, d.y, d.z],
+            inv_len2: if len2 > 0.0 { 1.0 / len2 } else { 0.0 },
+            lo: [a.x.min(b.x), a.y.min(b.y), a.z.min(b.z)],
+            hi: [a.x.max(b.x), a.y.max(b.y), a.z.max(b.z)],
+            radius,
+        }
+    }
+
+    /// Lower bound [m] of the signed distance from the capsule to any
+    /// obstacle inside the node's box.
+    ///
+    /// g, a lower bound of the distance from the capsule's axis to the box, is
+    /// the larger of the gap between the segment's box and the node's box and
+    /// the distance from the segment to the box's centre minus its half
+    /// diagonal. When g > 0 the axis is outside every obstacle in the box, so
+    /// each signed distance is its axis distance minus the radius: >= g - r.
+    /// Otherwise the axis may enter an obstacle, whose depth is at most its
+    /// width, itself at most the box's diagonal D (translating the segment
+    /// across the obstacle separates them): the bound is -(r + D).
+    #[inline]
+    fn lower_bound(&self, node: &BvhNode) -> f64 {
+        let (lo, hi) = (node.mins(), node.maxs());
+        let (lo, hi) = ([lo.x, lo.y, lo.z], [hi.x, hi.y, hi.z]);
+        let (mut gap2, mut diag2, mut dot) = (0.0, 0.0, 0.0);
+        let mut rel = [0.0; 3];
+        for i in 0..3 {
+            let gap = (lo[i] - self.hi[i]).max(self.lo[i] - hi[i]).max(0.0);
+            gap2 += gap * gap;
+            diag2 += (hi[i] - lo[i]) * (hi[i] - lo[i]);
+            rel[i] = 0.5 * (lo[i] + hi[i]) - self.a[i];
+            dot += rel[i] * self.d[i];
+        }
+        // Distance from the segment to the box centre.
+        let t = (dot * self.inv_len2).clamp(0.0, 1.0);
+        let c2: f64 = rel
+            .iter()
+            .zip(&self.d)
+            .map(|(r, d)| (r - t * d) * (r - t * d))
+            .sum();
+        let g = gap2.sqrt().max(c2.sqrt() - 0.5 * diag2.sqrt());
+        if g > 0.0 {
+            g - self.radius - LB_MARGIN
+        } else {
+            -(self.radius + diag2.sqrt()) - LB_MARGIN
+        }
+    }
+}
+
+impl BroadPhase {
+    /// A BVH over the obstacles' cores (core, core radius) [m].
+    pub fn new(cores: &[(Core, f64)]) -> Self {
+        let aabbs: Vec<Aabb> = cores.iter().map(|(c, r)| core_aabb(c, *r)).collect();
+        Self {
+            bvh: Bvh::from_iter(BvhBuildStrategy::Binned, aabbs.iter().copied().enumerate()),
+            boxes: aabbs.iter().map(box_corners).collect(),
+            version: next_version(),
+        }
+    }
+
+    /// Rebuild the tree from scratch after the cores changed.
+    pub fn rebuild(&mut self, cores: &[(Core, f64)]) {
+        *self = Self::new(cores);
+    }
+
+    /// Update the leaf boxes to the moved cores (same obstacles, same order)
+    /// and refit the tree bottom-up, keeping its topology. No allocation.
+    pub fn refit(&mut self, cores: &[(Core, f64)]) {
+        debug_assert_eq!(cores.len(), self.len());
+        for (i, (c, r)) in cores.iter().enumerate() {
+            let aabb = core_aabb(c, *r);
+            self.boxes[i] = box_corners(&aabb);
+            self.bvh.insert_or_update_partially(aabb, i as u32, 0.0);
+        }
+        self.bvh.refit_without_opt();
+        self.version = next_version();
+    }
+
+    /// A cheap lower bound [m] of the signed distance between the capsule
+    /// (axis a_w-b_w, `radius`) and obstacle `index`: the gap between the
+    /// segment's box and the obstacle's box minus the radius when positive
+    /// (the axis is then outside the obstacle), else minus infinity.
+    #[inline]
+    pub fn box_lower_bound(&self, index: usize, a_w: &Vec3, b_w: &Vec3, radius: f64) -> f64 {
+        let (lo, hi) = &self.boxes[index];
+        let mut g2 = 0.0;
+        for i in 0..3 {
+            let (s_lo, s_hi) = if a_w[i] < b_w[i] {
+                (a_w[i], b_w[i])
+            } else {
+                (b_w[i], a_w[i])
+            };
+            let gap = (lo[i] - s_hi).max(s_lo - hi[i]).max(0.0);
+            g2 += gap * gap;
+        }
+        let g = g2.sqrt();
+        if g > 0.0 {
+            g - radius - LB_MARGIN
+        } else {
+            f64::NEG_INFINITY
+        }
+    }
+
+    /// Number of obstacles (leaves).
+    pub fn len(&self) -> usize {
+        self.bvh.leaf_count() as usize
+    }
+
+    /// True without obstacles.
+    pub fn is_empty(&self) -> bool {
+        self.bvh.is_empty()
+    }
+
+    /// The closest pair over the capsules (`segments_w[i]`, `radii[i]`) and
+    /// the obstacles, better than `best` (the warm start, e.g. the previous
+    /// closest pair, already evaluated: `skip` names it so it is not queried
+    /// twice). `exact` is the exact query of one pair.
+    pub(crate) fn closest_pair(
+        &self,
+        segments_w: &[(Vec3, Vec3)],
+        radii: &[f64],
+        cores: &[(Core, f64)],
+        mut best: Option<ClosestPair>,
+        skip: Option<(usize, ObstacleId)>,
+        exact: impl Fn(&Vec3, &Vec3, f64, ObstacleId) -> Proximity,
+    ) -> Option<ClosestPair> {
+        for (c, ((a, b), &r)) in segments_w.iter().zip(radii).enumerate() {
+            best = self.closest_to_capsule(c, a, b, r, cores, best, skip, &exact);
+        }
+        best
+    }
+
+    /// [`BroadPhase::closest_pair`] for capsule `c` (axis a-b, radius r).
+    #[allow(clippy::too_many_arguments)]
+    fn closest_to_capsule(
+        &self,
+        c: usize,
+        a: &Vec3,
+        b: &Vec3,
+        r: f64,
+        cores: &[(Core, f64)],
+        best: Option<ClosestPair>,
+        skip: Option<(usize, ObstacleId)>,
+        exact: &impl Fn(&Vec3, &Vec3, f64, ObstacleId) -> Proximity,
+    ) -> Option<ClosestPair> {
+        let bound = CapsuleBound::new(a, b, r);
+        let max = best.map_or(f64::INFINITY, |p| p.proximity.distance);
+        let found = self.bvh.find_best(
+            max,
+            |node, _| bound.lower_bound(node),
+            |leaf, best_so_far| {
+                let id = ObstacleId(leaf as usize);
+                if skip == Some((c, id)) {
+                    return None;
+                }
+                let (core, core_radius) = &cores[id.0];
+                if lower_bound_capsule_core(a, b, r, core, *core_radius) >= best_so_far {
+                    return None;
+                }
+                Some(Candidate(exact(a, b, r, id)))
+            },
+        );
+        match found {
+            Some((leaf, Candidate(proximity))) => Some(ClosestPair {
+                capsule: c,
+                obstacle: ObstacleId(leaf as usize),
+                proximity,
+            }),
+            None => best,
+        }
+    }
+
+    /// [`BroadPhase::closest_pair`] with temporal coherence, the same
+    /// minimum: a capsule whose cached candidates (every obstacle that was
+    /// below `reach` when they were collected) are still conclusive only
+    /// scans them. They are when the best distance so far is <= reach minus
+    /// how far the capsule has moved since (the largest endpoint
+    /// displacement bounds every point's: the signed distance is
+    /// 1-Lipschitz in it), so no other obstacle can be closer. Otherwise the
+    /// capsule gets the full BVH query and its candidates are collected
+    /// anew (reach = the best distance + 5 mm). No allocation after the
+    /// first call.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn closest_pair_cached(
+        &self,
+        segments_w: &[(Vec3, Vec3)],
+        radii: &[f64],
+        cores: &[(Core, f64)],
+        mut best: Option<ClosestPair>,
+        skip: Option<(usize, ObstacleId)>,
+        cache: &mut ProximityCache,
+        exact: impl Fn(&Vec3, &Vec3, f64, ObstacleId) -> Proximity,
+    ) -> Option<ClosestPair> {
+        if cache.capsules.len() != segments_w.len() {
+            cache
+                .capsules
+                .resize_with(segments_w.len(), || CapsuleCache {
+                    valid: false,
+                    a: Vec3::zeros(),
+                    b: Vec3::zeros(),
+                    radius: 0.0,
+                    reach: f64::NEG_INFINITY,
+                    ids: Vec::with_capacity(CACHE_CAPACITY),
+                });
+            cache.version = 0;
+        }
+        if cache.version != self.version {
+            cache.capsules.iter_mut().for_each(|e| e.valid = false);
+            cache.version = self.version;
+        }
+        for (c, ((a, b), &r)) in segments_w.iter().zip(radii).enumerate() {
+            let entry = &mut cache.capsules[c];
+            let best_d = best.map_or(f64::INFINITY, |p| p.proximity.distance);
+            if entry.valid && entry.radius == r {
+                let moved = (a - entry.a).norm().max((b - entry.b).norm());
+                if best_d <= entry.reach - moved {
+                    for &leaf in &entry.ids {
+                        let id = ObstacleId(leaf as usize);
+                        if skip == Some((c, id)) {
+                            continue;
+                        }
+                        let best_d = best.map_or(f64::INFINITY, |p| p.proximity.distance);
+                        let (core, core_radius) = &cores[id.0];
+                        if lower_bound_capsule_core(a, b, r, core, *core_radius) >= best_d {
+                            continue;
+                        }
+                        let proximity = exact(a, b, r, id);
+                        if proximity.distance < best_d {
+                            best = Some(ClosestPair {
+                                capsule: c,
+                                obstacle: id,
+                                proximity,
+                            });
+                        }
+                    }
+                    continue;
+                }
+            }
+            best = self.closest_to_capsule(c, a, b, r, cores, best, skip, &exact);
+            let reach = best.map_or(f64::INFINITY, |p| p.proximity.distance) + CACHE_MARGIN;
+            entry.ids.clear();
+            entry.valid = false;
+            if !reach.is_finite() {
+                continue;
+            }
+            let bound = CapsuleBound::new(a, b, r);
+            let mut overflow = false;
+            self.bvh.traverse(|node| {
+                if bound.lower_bound(node) >= reach {
+                    return TraversalAction::Prune;
+                }
+                if let Some(leaf) = node.leaf_data() {
+                    if entry.ids.len() == CACHE_CAPACITY {
+                        overflow = true;
+                        return TraversalAction::EarlyExit;
+                    }
+                    let (core, core_radius) = &cores[leaf as usize];
+                    if lower_bound_capsule_core(a, b, r, core, *core_radius) < reach {
+                        entry.ids.push(leaf);
+                    }
+                }
+                TraversalAction::Continue
+            });
+            *entry = CapsuleCache {
+                valid: !overflow,
+                a: *a,
+                b: *b,
+                radius: r,
+                reach,
+                ids: std::mem::take(&mut entry.ids),
+            };
+        }
+        best
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{scale_scene, World};
+    use crate::math::Lcg;
+
+    fn random_segments(rng: &mut Lcg, n: usize) -> Vec<(Vec3, Vec3)> {
+        (0..n)
+            .map(|_| {
+                let a = Vec3::new(
+                    rng.uniform(-0.2, 1.0),
+                    rng.uniform(-0.7, 0.7),
+                    rng.uniform(0.0, 1.0),
+                );
+                let b = a + Vec3::new(
+                    rng.uniform(-0.3, 0.3),
+                    rng.uniform(-0.3, 0.3),
+                    rng.uniform(-0.3, 0.3),
+                );
+                (a, b)
+            })
+            .collect()
+    }
+
+    fn brute_force(world: &World, segs: &[(Vec3, Vec3)], radii: &[f64]) -> f64 {
+        let mut brute = f64::INFINITY;
+        for (c, (a, b)) in segs.iter().enumerate() {
+            for o in 0..world.len() {
+                brute = brute.min(world.proximity(a, b, radii[c], ObstacleId(o)).distance);
+            }
+        }
+        brute
+    }
+
+    #[test]
+    fn bvh_closest_pair_equals_brute_force_on_2000_obstacles() {
+        let world = World::new(&scale_scene(1, 2000)).unwrap();
+        let mut rng = Lcg::new(9);
+        let radii = vec![0.063; 5];
+        for k in 0..40 {
+            let segs = random_segments(&mut rng, 5);
+            let brute = brute_force(&world, &segs, &radii);
+            let hint = (k % 2 == 0).then(|| {
+                (
+                    rng.next_u64() as usize % 5,
+                    ObstacleId(rng.next_u64() as usize % 2000),
+                )
+            });
+            let got = world.closest_pair(&segs, &radii, hint).unwrap();
+            assert_eq!(got.proximity.distance, brute, "case {k}");
+            let (a, b) = segs[got.capsule];
+            assert_eq!(
+                world.proximity(&a, &b, radii[got.capsule], got.obstacle),
+                got.proximity
+            );
+        }
+    }
+
+    #[test]
+    fn cached_closest_pair_equals_brute_force_along_a_motion() {
+        // A slowly moving, turning arm-like chain through 2000 obstacles: the
+        // cached query must return the brute-force minimum at every step.
+        let world = World::new(&scale_scene(3, 2000)).unwrap();
+        let mut cache = ProximityCache::new();
+        let radii = vec![0.063; 4];
+        let mut hint = None;
+        for k in 0..400 {
+            let t = k as f64 * 0.004;
+            let base = Vec3::new(0.3 + 0.2 * t.sin(), 0.3 * (0.7 * t).cos(), 0.45);
+            let segs: Vec<(Vec3, Vec3)> = (0..4)
+                .map(|i| {
+                    let phi = 0.8 * i as f64 + t;
+                    let a = base + Vec3::new(0.0, 0.0, 0.1 * i as f64);
+                    (a, a + Vec3::new(0.25 * phi.cos(), 0.25 * phi.sin(), 0.05))
+                })
+                .collect();
+            let brute = brute_force(&world, &segs, &radii);
+            let got = world
+                .closest_pair_cached(&segs, &radii, hint, &mut cache)
+                .unwrap();
+            assert_eq!(got.proximity.distance, brute, "step {k}");
+            let (a, b) = segs[got.capsule];
+            assert_eq!(
+                world.proximity(&a, &b, radii[got.capsule], got.obstacle),
+                got.proximity
+            );
+            hint = Some((got.capsule, got.obstacle));
+        }
+    }
+
+    #[test]
+    fn refit_after_moving_cores_equals_rebuild_and_brute_force() {
+        let mut rng = Lcg::new(4);
+        let mut cores: Vec<(Core, f64)> = (0..300)
+            .map(|i| {
+                let c = Vec3::new(
+                    rng.uniform(-1.0, 1.0),
+                    rng.uniform(-1.0, 1.0),
+                    rng.uniform(0.0, 1.0),
+                );
+                match i % 4 {
+                    0 => (Core::Point(c), 0.03),
+                    1 => (
+                        Core::Segment {
+                            a: c,
+                            b: c + Vec3::new(0.05, -0.02, 0.04),
+                        },
+                        0.01,
+                    ),
+                    2 => (
+                        Core::Cylinder {
+                            center: c,
+                            axis: Vec3::new(0.3, -0.5, 0.8).normalize(),
+                            radius: 0.02,
+                            half_height: 0.05,
+                        },
+                        0.0,
+                    ),
+                    _ => (
+                        Core::Cuboid {
+                            center: c,
+                            rotation: *crate::math::rot_from_rpy(0.3, 0.2, -1.0).matrix(),
+                            half_extents: Vec3::new(0.02, 0.03, 0.04),
+                        },
+                        0.0,
+                    ),
+                }
+            })
+            .collect();
+        let mut bp = BroadPhase::new(&cores);
+        assert_eq!(bp.len(), 300);
+        let radii = vec![0.05; 4];
+        let exact_of = |cores: &[(Core, f64)]| {
+            let cores = cores.to_vec();
+            move |a: &Vec3, b: &Vec3, r: f64, id: ObstacleId| {
+                let (core, cr) = &cores[id.0];
+                super::super::exact::distance_capsule_core(a, b, r, core, *cr).unwrap_or(
+                    Proximity {
+                        distance: lower_bound_capsule_core(a, b, r, core, *cr),
+                        point_on_link: *a,
+                        point_on_obstacle: *a,
+                        normal: Vec3::z(),
+                        link_param: 0.0,
+                    },
+                )
+            }
+        };
+        for step in 0..5 {
+            // Move every core by a random translation.
+            for (core, _) in &mut cores {
+                let dv = Vec3::new(
+                    rng.uniform(-0.2, 0.2),
+                    rng.uniform(-0.2, 0.2),
+                    rng.uniform(-0.2, 0.2),
+                );
+                match core {
+                    Core::Point(c) => *c += dv,
+                    Core::Segment { a, b } => {
+                        *a += dv;
+                        *b += dv;
+                    }
+                    Core::Cylinder { center, .. } | Core::Cuboid { center, .. } => *center += dv,
+                }
+            }
+            bp.refit(&cores);
+            let rebuilt = BroadPhase::new(&cores);
+            let exact = exact_of(&cores);
+            for _ in 0..20 {
+                let segs = random_segments(&mut rng, 4);
+                let mut brute = f64::INFINITY;
+                for (c, (a, b)) in segs.iter().enumerate() {
+                    for o in 0..cores.len() {
+                        brute = brute.min(exact(a, b, radii[c], ObstacleId(o)).distance);
+                    }
+                }
+                for tree in [&bp, &rebuilt] {
+                    let got = tree
+                        .closest_pair(&segs, &radii, &cores, None, None, &exact)
+                        .unwrap();
+                    assert_eq!(got.proximity.distance, brute, "step {step}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn leaf_boxes_contain_their_obstacles() {
+        // Every sampled point inside an obstacle of a scale scene lies in its leaf box.
+        let world = World::new(&scale_scene(2, 60)).unwrap();
+        let cores: Vec<(Core, f64)> = world.obstacles().iter().map(|o| o.core()).collect();
+        let mut rng = Lcg::new(1);
+        let mut inside = 0;
+        for (core, r) in &cores {
+            let aabb = core_aabb(core, *r);
+            let (lo, hi) = (from_glam(aabb.mins), from_glam(aabb.maxs));
+            let (mid, half) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
+            for _ in 0..2000 {
+                let p = mid + half.map(|h| h * rng.uniform(-1.3, 1.3));
+                let d = super::super::exact::distance_capsule_core(&p, &p, 0.0, core, *r)
+                    .map_or(-1.0, |x| x.distance);
+                if d <= 0.0 {
+                    inside += 1;
+                    assert!(p
+                        .iter()
+                        .zip(lo.iter().zip(hi.iter()))
+                        .all(|(x, (l, h))| x >= l && x <= h));
+                }
+            }
+        }
+        assert!(inside > 1000, "{inside}");
+    }
+}
