@@ -1,0 +1,194 @@
+//! The body of `POST /v1/plan` as one function of bytes, shared by the fuzz
+//! target (`fuzz/fuzz_targets/plan.rs`) and the corpus replay test
+//! (`tests/it/props.rs`): UTF-8 check, parse, validation with tight limits,
+//! run, JSON and CSV serialisation, error mapping. Every invariant is an
+//! assertion, so a violation is a crash the fuzzer reports.
+
+use nullpath::service::ApiError;
+use nullpath::sim::{self, RunOutput, SimError};
+use nullpath::task::{Limits, SpecError, Task, TaskSpec};
+
+/// Caps that keep one execution short (at most 2000 control steps).
+pub(crate) fn limits() -> Limits {
+    Limits {
+        max_steps: 2000,
+        max_samples: 1000,
+        max_obstacles: 64,
+        ..Limits::default()
+    }
+}
+
+/// How far an input got, as the service would answer it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub(crate) enum Outcome {
+    /// 400: not UTF-8 or not JSON.
+    Malformed,
+    /// 422: JSON of the wrong shape, or a value that fails validation.
+    Invalid,
+    /// 422 (or 503 when cancelled): the run itself failed (IK, collision, ...).
+    RunFailed,
+    /// 200: samples and report.
+    Planned,
+}
+
+/// Feed `data` through the plan path; panics on any broken invariant.
+pub(crate) fn plan(data: &[u8]) -> Outcome {
+    let Ok(text) = std::str::from_utf8(data) else {
+        return Outcome::Malformed;
+    };
+    let spec = match TaskSpec::from_json(text) {
+        Ok(spec) => spec,
+        Err(e) => return check_parse_error(text, &e),
+    };
+    let limits = limits();
+    let task = match Task::from_spec(&spec, &limits) {
+        Ok(task) => task,
+        Err(e) => {
+            assert!(!e.is_syntax(), "validation error classed as syntax: {e}");
+            assert!(!e.field.is_empty(), "validation error names no field: {e}");
+            check_api_error(&ApiError::from(e), 422);
+            return Outcome::Invalid;
+        }
+    };
+    assert!(task.steps <= limits.max_steps, "{} steps", task.steps);
+    match sim::run(&task) {
+        Ok(out) => {
+            check_output(&out, &limits);
+            Outcome::Planned
+        }
+        Err(e) => {
+            if let SimError::NonFinite { t_s, .. } | SimError::Controller { t_s, .. } = &e {
+                assert!(t_s.is_finite(), "error time not finite: {e}");
+            }
+            let status = if matches!(e, SimError::Cancelled { .. }) {
+                503
+            } else {
+                422
+            };
+            check_api_error(&ApiError::from(e), status);
+            Outcome::RunFailed
+        }
+    }
+}
+
+/// A parse error is 400 only for text that is not JSON, and a 422 names the
+/// field (or, for the whole document, says which field in the message).
+fn check_parse_error(text: &str, e: &SpecError) -> Outcome {
+    let is_json = serde_json::from_str::<serde_json::Value>(text).is_ok();
+    if e.is_syntax() {
+        assert!(!is_json, "valid JSON rejected as malformed: {e}");
+        check_api_error(&ApiError::from(e.clone()), 400);
+        return Outcome::Malformed;
+    }
+    if is_json {
+        assert!(
+            !e.field.is_empty() || names_a_field(&e.message),
+            "rejection names no field: {e:?}"
+        );
+    }
+    check_api_error(&ApiError::from(e.clone()), 422);
+    Outcome::Invalid
+}
+
+/// True for the document-level messages that name the field themselves.
+pub(crate) fn names_a_field(message: &str) -> bool {
+    message.contains("unknown field `")
+        || message.contains("missing field `")
+        || message.contains("duplicate field `")
+        || message.contains("expected struct TaskSpec")
+}
+
+fn check_api_error(e: &ApiError, status: u16) {
+    assert_eq!(e.status.as_u16(), status, "{e:?}");
+    assert!(!e.code.is_empty() && !e.message.is_empty(), "{e:?}");
+    assert!(e.field.as_ref().is_none_or(|f| !f.is_empty()), "{e:?}");
+}
+
+fn finite(values: &[f64]) -> bool {
+    values.iter().all(|v| v.is_finite())
+}
+
+/// No NaN or infinity reaches a 200 answer, and both encodings work.
+fn check_output(out: &RunOutput, limits: &Limits) {
+    let n = out.samples.len() as u64;
+    assert!(n >= 1 && n <= limits.max_samples + 1, "{n} samples");
+    for s in &out.samples {
+        let ok = finite(&[s.t, s.error_m])
+            && finite(&s.q)
+            && finite(&s.q_dot)
+            && [
+                s.p,
+                s.p_dot,
+                s.p_desired,
+                s.p_desired_dot,
+                s.p_desired_ddot,
+                s.error,
+            ]
+            .iter()
+            .all(|v| finite(v))
+            && s.clearance.is_none_or(f64::is_finite)
+            && s.link_clearance
+                .iter()
+                .all(|c| c.is_none_or(f64::is_finite));
+        assert!(ok, "non-finite sample at t = {}: {s:?}", s.t);
+    }
+    let r = &out.report;
+    let t = &r.tracking;
+    assert!(
+        finite(&[
+            t.max_error_m,
+            t.max_error_t_s,
+            t.mean_error_m,
+            t.rms_error_m
+        ]),
+        "{t:?}"
+    );
+    assert!(r.clearance.min_m.is_none_or(f64::is_finite), "{r:?}");
+    for j in &r.joints {
+        assert!(
+            finite(&[j.min_rad, j.max_rad, j.max_abs_velocity_rad_s]),
+            "{j:?}"
+        );
+    }
+    // Whatever fields the report grows: no NaN or inf anywhere in it.
+    let text = format!("{:?}", out.report);
+    assert!(
+        !has_non_finite(&text),
+        "non-finite figure in the report: {text}"
+    );
+    let json = serde_json::to_vec(out).expect("a run output serialises");
+    let back: serde_json::Value = serde_json::from_slice(&json).expect("and parses back");
+    assert_eq!(
+        back["samples"].as_array().map(Vec::len),
+        Some(out.samples.len())
+    );
+    let csv = sim::samples_to_csv(&out.report, &out.samples);
+    assert_eq!(csv.lines().count(), out.samples.len() + 1);
+}
+
+/// True when the `{:?}` text of a value shows a NaN or an infinity outside
+/// string literals (which may hold any name).
+pub(crate) fn has_non_finite(debug: &str) -> bool {
+    let bytes = debug.as_bytes();
+    let (mut in_string, mut escaped) = (false, false);
+    for (i, &c) in bytes.iter().enumerate() {
+        if in_string {
+            match (escaped, c) {
+                (true, _) => escaped = false,
+                (false, b'\\') => escaped = true,
+                (false, b'"') => in_string = false,
+                _ => {}
+            }
+        } else if c == b'"' {
+            in_string = true;
+        } else if (c == b'N' && debug[i..].starts_with("NaN"))
+            || (c == b'i' && debug[i..].starts_with("inf"))
+        {
+            let word = |b: Option<&u8>| b.is_some_and(|b| b.is_ascii_alphanumeric() || *b == b'_');
+            if !word(i.checked_sub(1).map(|j| &bytes[j])) && !word(bytes.get(i + 3)) {
+                return true;
+            }
+        }
+    }
+    false
+}
