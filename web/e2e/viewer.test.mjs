@@ -1,0 +1,123 @@
+// End-to-end test of the viewer at GET / in Debian's Chromium, driven by
+// playwright-core, against a running server: NULLPATH_URL (e.g.
+// http://127.0.0.1:PORT). Run by tests/browser.sh. Writes the screenshot to
+// $VIEWER_SCREENSHOT (default ../out/viewer.png).
+
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { mkdirSync } from "node:fs";
+import { dirname, resolve } from "node:path";
+import { fileURLToPath } from "node:url";
+import { chromium } from "playwright-core";
+
+const BASE = process.env.NULLPATH_URL;
+if (!BASE) throw new Error("set NULLPATH_URL to the server's base address");
+const here = dirname(fileURLToPath(import.meta.url));
+const SHOT = resolve(process.env.VIEWER_SCREENSHOT ?? resolve(here, "../../out/viewer.png"));
+const CHROMIUM = process.env.CHROMIUM ?? "/usr/bin/chromium";
+
+const minClearance = (page) => page.locator("#report-min-clearance").innerText();
+const tNow = (page) => page.evaluate(() => Number(document.body.dataset.t ?? "NaN"));
+
+/// Click re-plan and wait for the plan to finish (state ready or error).
+async function replan(page) {
+  await page.evaluate(() => (document.body.dataset.state = "stale"));
+  await page.click("#plan");
+  await page.waitForFunction(() => ["ready", "error"].includes(document.body.dataset.state ?? ""), null, {
+    timeout: 60_000,
+  });
+  return page.evaluate(() => document.body.dataset.state);
+}
+
+test("viewer", { timeout: 240_000 }, async (t) => {
+  const browser = await chromium.launch({
+    executablePath: CHROMIUM,
+    headless: true,
+    args: [
+      "--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-quic",
+      "--no-first-run", "--disable-component-update", "--disable-sync",
+      // WebGL on the CPU (no GPU here).
+      "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+    ],
+  });
+  const page = await browser.newPage({ viewport: { width: 1400, height: 820 } });
+  const consoleErrors = [];
+  page.on("console", (m) => m.type() === "error" && consoleErrors.push(m.text()));
+  page.on("pageerror", (e) => consoleErrors.push(`pageerror: ${e.message}`));
+  try {
+    await t.test("the page loads the study and plans it with no console errors", async () => {
+      const resp = await page.goto(`${BASE}/`);
+      assert.equal(resp.status(), 200);
+      await page.waitForFunction(() => document.body.dataset.state === "ready", null, { timeout: 60_000 });
+      assert.equal(await page.locator("#scenario").inputValue(), "study");
+      assert.match(await minClearance(page), /^\d+\.\d+ mm$/);
+      assert.equal(await page.locator("#report-collision").innerText(), "no");
+      const box = await page.locator("#view canvas").boundingBox();
+      assert.ok(box && box.width > 300 && box.height > 300, `3D canvas ${JSON.stringify(box)}`);
+      assert.deepEqual(consoleErrors, []);
+    });
+
+    await t.test("the study plays, pauses and scrubs", async () => {
+      const t0 = await tNow(page);
+      await page.waitForTimeout(1000);
+      const t1 = await tNow(page);
+      assert.ok(t1 > t0 + 0.5, `time cursor advances: ${t0} -> ${t1}`);
+      await page.click("#play"); // pause
+      const p0 = await tNow(page);
+      await page.waitForTimeout(400);
+      assert.equal(await tNow(page), p0, "paused: the cursor stays");
+      await page.locator("#scrub").fill("1500"); // sample 1500 of 2001 (0.04 s apart)
+      await page.waitForTimeout(200);
+      const ts = await tNow(page);
+      assert.ok(Math.abs(ts - 60) < 0.05, `scrubbed to 60 s, got ${ts}`);
+      assert.match(await page.locator("#time").innerText(), /t = 60\.00 s/);
+      await page.click("#play"); // play again
+      await page.waitForTimeout(300);
+      assert.ok((await tNow(page)) !== ts, "playing again");
+    });
+
+    await t.test("an obstacle edit re-plans and changes the min clearance", async () => {
+      const before = await minClearance(page);
+      await page.locator('[data-field="obstacles[1].radius"]').fill("0.07");
+      assert.equal(await replan(page), "ready");
+      const after = await minClearance(page);
+      assert.notEqual(after, before);
+      assert.ok(parseFloat(after) < parseFloat(before), `a wider cylinder is closer: ${before} -> ${after}`);
+      assert.deepEqual(consoleErrors, []);
+    });
+
+    await t.test("a negative radius shows the API's error next to the field", async () => {
+      const input = page.locator('[data-field="obstacles[0].radius"]');
+      await input.fill("-0.05");
+      assert.equal(await replan(page), "error");
+      const msg = page.locator('.field-error[data-for="obstacles[0].radius"]');
+      await msg.waitFor({ state: "visible" });
+      assert.match(await msg.innerText(), /radius|> ?0|positive/i);
+      assert.equal(await input.getAttribute("aria-invalid"), "true");
+      // Right after the input's label.
+      const adjacent = await input.evaluate(
+        (el) => el.closest("label").nextElementSibling?.dataset.for ?? null,
+      );
+      assert.equal(adjacent, "obstacles[0].radius");
+      assert.match(await page.locator("#status").innerText(), /^422 /);
+      // The only console error: Chromium's note of the 422 response.
+      assert.ok(consoleErrors.every((e) => /status of 422/.test(e)), consoleErrors.join("\n"));
+      // Fixed, the error goes.
+      await input.fill("0.05");
+      await page.locator('[data-field="obstacles[1].radius"]').fill("0.05"); // the study again
+      assert.equal(await replan(page), "ready");
+      assert.equal(await page.locator(".field-error").count(), 0);
+    });
+
+    await t.test("screenshot", async () => {
+      await page.click("#play"); // pause
+      await page.locator("#scrub").fill("250"); // 10 s: the arm between the cylinders
+      await page.waitForTimeout(300);
+      mkdirSync(dirname(SHOT), { recursive: true });
+      await page.screenshot({ path: SHOT });
+      console.log(`# screenshot: ${SHOT}`);
+    });
+  } finally {
+    await browser.close();
+  }
+});

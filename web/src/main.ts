@@ -1,0 +1,348 @@
+// The viewer page: load a scenario or a spec, edit it, plan, and play the result.
+
+import { api, ApiError, Plan, Spec, V3 } from "./api";
+import { Chart } from "./chart";
+import { View } from "./scene";
+
+const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
+const MAX_SAMPLES = 2000;
+
+let spec: Spec | null = null;
+let plan: Plan | null = null;
+let robotRadius = 0.063;
+let playing = true;
+let tNow = 0;
+
+const view = new View($("view"));
+const errChart = new Chart($<HTMLCanvasElement>("chart-error"), "|e| [mm]", "#1f4fd1");
+const clrChart = new Chart($<HTMLCanvasElement>("chart-clearance"), "clearance [mm]", "#2b8a3e");
+
+function setStatus(text: string, error = false): void {
+  const s = $("status");
+  s.textContent = text;
+  s.classList.toggle("error", error);
+}
+
+// --- field errors ---------------------------------------------------------------------
+
+function clearFieldErrors(): void {
+  document.querySelectorAll(".field-error").forEach((e) => e.remove());
+  document.querySelectorAll("[aria-invalid]").forEach((e) => e.removeAttribute("aria-invalid"));
+}
+
+/// Show `message` next to the input whose data-field is the longest prefix of
+/// `field` (obstacles[0].center[1] -> the input of obstacles[0].center[1] or
+/// obstacles[0].center); false when no input matches.
+function showFieldError(field: string, message: string): boolean {
+  let best: HTMLElement | null = null;
+  let bestLen = -1;
+  document.querySelectorAll<HTMLElement>("[data-field]").forEach((el) => {
+    const f = el.dataset.field!;
+    const prefix = field === f || field.startsWith(f + ".") || field.startsWith(f + "[");
+    if (prefix && f.length > bestLen) {
+      best = el;
+      bestLen = f.length;
+    }
+  });
+  if (!best) return false;
+  const el: HTMLElement = best;
+  el.setAttribute("aria-invalid", "true");
+  const msg = document.createElement("span");
+  msg.className = "field-error";
+  msg.dataset.for = el.dataset.field;
+  msg.textContent = message;
+  (el.closest("label") ?? el).insertAdjacentElement("afterend", msg);
+  return true;
+}
+
+// --- the form --------------------------------------------------------------------------
+
+function num(id: string, v: number | undefined): void {
+  $<HTMLInputElement>(id).value = v === undefined ? "" : String(v);
+}
+
+function renderForm(s: Spec): void {
+  const c = s.control;
+  $<HTMLSelectElement>("mode").value = c.mode ?? "nullspace_gradient";
+  $<HTMLInputElement>("k").value = c.k === undefined ? "" : Array.isArray(c.k) ? c.k.join(", ") : String(c.k);
+  num("k0", c.k0);
+  num("half-period", s.timing.half_period);
+  const box = $("obstacles");
+  box.innerHTML = "";
+  s.obstacles.forEach((o, i) => {
+    const fs = document.createElement("fieldset");
+    const legend = document.createElement("legend");
+    legend.textContent = `${o.name ?? `obstacle${i}`} (${o.shape})`;
+    fs.appendChild(legend);
+    const input = (label: string, field: string, value: number) => {
+      const l = document.createElement("label");
+      l.innerHTML = `<span class="k"></span>`;
+      l.querySelector("span")!.textContent = label;
+      const inp = document.createElement("input");
+      inp.type = "number";
+      inp.step = "any";
+      inp.value = String(value);
+      inp.dataset.field = `obstacles[${i}].${field}`;
+      l.appendChild(inp);
+      fs.appendChild(l);
+    };
+    if (o.center) {
+      const l = document.createElement("label");
+      l.innerHTML = `<span class="k">center [m]</span>`;
+      const wrap = document.createElement("span");
+      wrap.dataset.field = `obstacles[${i}].center`;
+      o.center.forEach((v, j) => {
+        const inp = document.createElement("input");
+        inp.type = "number";
+        inp.step = "any";
+        inp.value = String(v);
+        inp.dataset.field = `obstacles[${i}].center[${j}]`;
+        inp.setAttribute("aria-label", `center ${"xyz"[j]}`);
+        wrap.appendChild(inp);
+      });
+      l.appendChild(wrap);
+      fs.appendChild(l);
+    }
+    if (o.radius !== undefined) input("radius [m]", "radius", o.radius);
+    if (o.height !== undefined) input("height [m]", "height", o.height);
+    box.appendChild(fs);
+  });
+}
+
+class FormError extends Error {
+  constructor(readonly field: string, message: string) {
+    super(message);
+  }
+}
+
+function readNumber(el: HTMLInputElement): number {
+  const v = el.value.trim();
+  const x = Number(v);
+  if (v === "" || !Number.isFinite(x)) throw new FormError(el.dataset.field!, "not a number");
+  return x;
+}
+
+/// The spec with the form's values.
+function readForm(base: Spec): Spec {
+  const s: Spec = JSON.parse(JSON.stringify(base));
+  s.control.mode = $<HTMLSelectElement>("mode").value;
+  const kText = $<HTMLInputElement>("k").value.trim();
+  const ks = kText.split(/[\s,]+/).filter((x) => x !== "").map(Number);
+  if (!(ks.length === 1 || ks.length === 3) || ks.some((x) => !Number.isFinite(x))) {
+    throw new FormError("control.k", "one number, or three (kx, ky, kz)");
+  }
+  s.control.k = ks.length === 1 ? ks[0] : (ks as V3);
+  s.control.k0 = readNumber($("k0"));
+  s.timing.half_period = readNumber($("half-period"));
+  document.querySelectorAll<HTMLInputElement>("#obstacles input[data-field]").forEach((el) => {
+    const m = /^obstacles\[(\d+)\]\.(\w+)(?:\[(\d)\])?$/.exec(el.dataset.field!);
+    if (!m) return;
+    const o = s.obstacles[Number(m[1])] as unknown as Record<string, number | number[]>;
+    if (m[3] !== undefined) (o[m[2]] as number[])[Number(m[3])] = readNumber(el);
+    else o[m[2]] = readNumber(el);
+  });
+  return s;
+}
+
+// --- planning --------------------------------------------------------------------------
+
+async function replan(): Promise<void> {
+  if (!spec) return;
+  clearFieldErrors();
+  let edited: Spec;
+  try {
+    edited = readForm(spec);
+  } catch (e) {
+    if (e instanceof FormError) {
+      showFieldError(e.field, e.message);
+      setStatus(`${e.field}: ${e.message}`, true);
+      return;
+    }
+    throw e;
+  }
+  // Fewer samples than the spec asks for keeps the response small; the
+  // report's figures cover every control step all the same.
+  const req: Spec = JSON.parse(JSON.stringify(edited));
+  const want = edited.output?.sample_dt ?? 0.01;
+  req.output = { sample_dt: Math.max(want, edited.timing.duration / MAX_SAMPLES) };
+  document.body.dataset.state = "planning";
+  setStatus("planning…");
+  const started = performance.now();
+  try {
+    const p = await api.plan(req);
+    spec = edited;
+    setPlan(p, edited);
+    setStatus(`planned in ${((performance.now() - started) / 1000).toFixed(2)} s (${p.samples.length} samples)`);
+    document.body.dataset.state = "ready";
+  } catch (e) {
+    document.body.dataset.state = "error";
+    if (e instanceof ApiError) {
+      const placed = e.field !== null && showFieldError(e.field, e.message);
+      setStatus(`${e.status} ${e.code}${e.field ? ` (${e.field})` : ""}: ${placed ? "see the field" : e.message}`, true);
+    } else {
+      setStatus(String(e), true);
+    }
+  }
+}
+
+function setPlan(p: Plan, s: Spec): void {
+  plan = p;
+  const t = p.samples.map((x) => x.t);
+  view.setPlan(p.samples, p.report.links, s.link_radius ?? robotRadius, s.obstacles);
+  errChart.setData(t, p.samples.map((x) => x.error_m * 1e3));
+  const margin = p.report.clearance.safety_margin_m * 1e3;
+  clrChart.setData(t, p.samples.map((x) => (x.clearance === null ? null : x.clearance * 1e3)), [
+    { y: margin, color: "#e67700", label: "safety margin" },
+    { y: 0, color: "#b00020", label: "contact" },
+  ]);
+  const scrub = $<HTMLInputElement>("scrub");
+  scrub.max = String(p.samples.length - 1);
+  tNow = Math.min(tNow, t[t.length - 1]);
+  renderReport(p);
+}
+
+const mm = (m: number | null | undefined) => (m === null || m === undefined ? "–" : `${(m * 1e3).toFixed(2)} mm`);
+
+function dl(id: string, rows: [string, string, string?][]): void {
+  const el = $(id);
+  el.innerHTML = "";
+  for (const [k, v, cls] of rows) {
+    const dt = document.createElement("dt");
+    dt.textContent = k;
+    const dd = document.createElement("dd");
+    dd.textContent = v;
+    dd.id = `${id}-${k.replace(/\W+/g, "-").toLowerCase()}`;
+    if (cls) dd.className = cls;
+    el.append(dt, dd);
+  }
+}
+
+function renderReport(p: Plan): void {
+  const r = p.report;
+  const c = r.clearance;
+  dl("report", [
+    ["scenario", r.scenario],
+    ["mode", r.mode],
+    ["max error", `${mm(r.tracking.max_error_m)} at ${r.tracking.max_error_t_s.toFixed(2)} s`],
+    ["mean error", mm(r.tracking.mean_error_m)],
+    ["rms error", mm(r.tracking.rms_error_m)],
+    ["min clearance", mm(c.min_m)],
+    ["at", c.min_t_s === null ? "–" : `${c.min_t_s.toFixed(3)} s`],
+    ["pair", c.min_pair ? `${c.min_pair.link} / ${c.min_pair.obstacle}` : "–"],
+    ["below margin", `${c.time_below_margin_s.toFixed(2)} s`],
+    ["collision", c.collision ? "yes" : "no", c.collision ? "bad" : "good"],
+    ["steps", `${r.timing.steps} (${r.timing.compute_s.toFixed(2)} s)`],
+  ]);
+}
+
+// --- playback ----------------------------------------------------------------------------
+
+function sampleAt(t: number): number {
+  if (!plan) return 0;
+  const dt = plan.report.timing.sample_dt_s;
+  return Math.max(0, Math.min(plan.samples.length - 1, Math.round(t / dt)));
+}
+
+let last = performance.now();
+function frame(now: number): void {
+  const dtReal = Math.min(0.1, (now - last) / 1000);
+  last = now;
+  if (plan) {
+    const end = plan.samples[plan.samples.length - 1].t;
+    if (playing) {
+      tNow += dtReal * Number($<HTMLSelectElement>("speed").value);
+      if (tNow > end) tNow = 0;
+    }
+    const i = sampleAt(tNow);
+    const s = plan.samples[i];
+    view.show(s);
+    $<HTMLInputElement>("scrub").value = String(i);
+    $("time").textContent = `t = ${tNow.toFixed(2)} s`;
+    document.body.dataset.t = tNow.toFixed(3);
+    errChart.draw(tNow);
+    clrChart.draw(tNow);
+    dl("now", [
+      ["|e|", mm(s.error_m)],
+      ["clearance", mm(s.clearance)],
+      ["closest", s.closest ? `${s.closest.link} / ${s.closest.obstacle}` : "–"],
+    ]);
+  }
+  view.render();
+  requestAnimationFrame(frame);
+}
+
+// --- wiring ------------------------------------------------------------------------------
+
+async function loadScenario(name: string): Promise<void> {
+  clearFieldErrors();
+  setStatus(`loading ${name}…`);
+  try {
+    spec = await api.scenario(name);
+    ($<HTMLTextAreaElement>("spec-text")).value = JSON.stringify(spec, null, 2);
+    renderForm(spec);
+    tNow = 0;
+    await replan();
+  } catch (e) {
+    setStatus(e instanceof Error ? e.message : String(e), true);
+  }
+}
+
+async function useText(): Promise<void> {
+  clearFieldErrors();
+  try {
+    spec = JSON.parse($<HTMLTextAreaElement>("spec-text").value) as Spec;
+  } catch (e) {
+    showFieldError("spec", `not JSON: ${(e as Error).message}`);
+    return;
+  }
+  if (!Array.isArray(spec.obstacles)) spec.obstacles = [];
+  spec.control ??= {};
+  renderForm(spec);
+  tNow = 0;
+  await replan();
+}
+
+async function init(): Promise<void> {
+  $("play").addEventListener("click", () => {
+    playing = !playing;
+    $("play").textContent = playing ? "Pause" : "Play";
+  });
+  $("scrub").addEventListener("input", () => {
+    if (!plan) return;
+    tNow = plan.samples[Number($<HTMLInputElement>("scrub").value)].t;
+  });
+  $("plan").addEventListener("click", () => void replan());
+  $("obstacles").addEventListener("keydown", (e) => {
+    if ((e as KeyboardEvent).key === "Enter") void replan();
+  });
+  $("scenario").addEventListener("change", () => void loadScenario($<HTMLSelectElement>("scenario").value));
+  $("spec-load").addEventListener("click", () => void useText());
+  $<HTMLInputElement>("spec-file").addEventListener("change", async () => {
+    const f = $<HTMLInputElement>("spec-file").files?.[0];
+    if (!f) return;
+    $<HTMLTextAreaElement>("spec-text").value = await f.text();
+    await useText();
+  });
+  requestAnimationFrame(frame);
+  try {
+    robotRadius = (await api.robot("xarm7")).capsules[0]?.radius_m ?? robotRadius;
+    const list = await api.scenarios();
+    const sel = $<HTMLSelectElement>("scenario");
+    for (const s of list.scenarios) {
+      const o = document.createElement("option");
+      o.value = s.name;
+      o.textContent = s.name;
+      o.title = s.description ?? "";
+      sel.appendChild(o);
+    }
+    const first = list.scenarios.some((s) => s.name === "study") ? "study" : list.scenarios[0]?.name;
+    if (first) {
+      sel.value = first;
+      await loadScenario(first);
+    }
+  } catch (e) {
+    setStatus(e instanceof Error ? e.message : String(e), true);
+  }
+}
+
+void init();
