@@ -8,11 +8,13 @@
 //! - [`control`]: the task-priority null-space law and the start IK.
 //! - [`task`]: the JSON task spec and its validation.
 //! - [`sim`]: the stepping loop, samples and reports.
+//! - [`plot`]: figures of a run (SVG and PNG).
 //! - [`service`]: the axum HTTP API.
 
 pub mod control;
 pub mod geometry;
 pub mod math;
+pub mod plot;
 pub mod robot;
 pub mod service;
 pub mod sim;

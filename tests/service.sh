@@ -228,6 +228,17 @@ EOF
 ); then ok "concurrent plans identical without report.timing ($out)"
 else fail "concurrent plans identical without report.timing" "$out"; fi
 
+# --- bearer token (a second server with NULLPATH_TOKEN) -------------------------------
+TPORT=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
+NULLPATH_TOKEN=t0ken-for-tests NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$TPORT" >"$TMP/token.log" 2>&1 &
+TOKEN_PID=$!
+for _ in $(seq 300); do curl -s -f --max-time 1 -o /dev/null "http://127.0.0.1:$TPORT/healthz" && break; sleep 0.1; done
+code=$(curl -s --max-time 10 -o "$TMP/t401" -w '%{http_code}' "http://127.0.0.1:$TPORT/v1/robots")
+check_error "token server: GET /v1/robots without a token" t401 "$code" 401 unauthorized
+code=$(curl -s --max-time 10 -o "$TMP/t200" -w '%{http_code}' -H 'Authorization: Bearer t0ken-for-tests' "http://127.0.0.1:$TPORT/v1/robots")
+check_status "token server: GET /v1/robots with Authorization: Bearer" 200 "$code" t200
+kill -TERM "$TOKEN_PID"; wait "$TOKEN_PID" 2>/dev/null
+
 # --- graceful shutdown ---------------------------------------------------------------
 kill -TERM "$SERVER_PID"
 for _ in $(seq 100); do kill -0 "$SERVER_PID" 2>/dev/null || break; sleep 0.1; done

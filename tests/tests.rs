@@ -219,3 +219,18 @@ fn cli_run_json_has_the_contract_fields() {
 
 #[path = "it/router.rs"]
 mod router;
+
+#[path = "it/props.rs"]
+mod props;
+
+#[path = "it/results.rs"]
+mod results;
+
+#[path = "it/alloc.rs"]
+mod alloc;
+
+#[path = "it/modes.rs"]
+mod modes;
+
+#[path = "it/robust.rs"]
+mod robust;

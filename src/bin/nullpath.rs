@@ -31,6 +31,12 @@ enum Command {
         /// Print the full result (samples + report) as JSON on stdout.
         #[arg(long)]
         json: bool,
+        /// Write trajectory.csv, report.json and every plot (SVG + PNG) into this directory.
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// No progress bar on stderr.
+        #[arg(long, short = 'q')]
+        quiet: bool,
     },
     /// Compare analytic and numeric grad V at random collision-free configurations.
     Gradcheck {
@@ -63,6 +69,26 @@ enum Command {
         /// Largest number of control steps per plan (duration / dt).
         #[arg(long, default_value_t = 10_000_000)]
         max_steps: u64,
+        /// Longest time to receive a request body before 408 [s].
+        #[arg(long, default_value_t = 10.0)]
+        body_timeout_s: f64,
+        /// Longest time to receive request headers (or to idle between
+        /// requests on a kept-alive connection) before closing it [s].
+        #[arg(long, default_value_t = 10.0)]
+        header_timeout_s: f64,
+        /// Bearer token every /v1 route requires (default: the NULLPATH_TOKEN
+        /// environment variable; none: no authentication). Prefer the
+        /// variable: arguments are visible to other local users.
+        #[arg(long)]
+        token: Option<String>,
+    },
+    /// Run every control mode on one scenario and print a comparison table.
+    Compare {
+        /// Scenario file or embedded name; default: study.
+        scenario: Option<String>,
+        /// Print the table as JSON instead.
+        #[arg(long)]
+        json: bool,
     },
     /// Time the control step on a scenario: us per step and steps/s.
     Bench {
@@ -71,10 +97,22 @@ enum Command {
         /// Control steps to time (per gradient mode).
         #[arg(long, default_value_t = 80_000)]
         steps: u64,
+        /// Replace the obstacles by the N-obstacle scale scene (cylinders,
+        /// spheres, boxes around the study path, clear of its start).
+        #[arg(long)]
+        obstacles: Option<usize>,
+        /// Seed of the scale scene.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
     },
 }
 
 fn load(scenario: Option<&str>) -> Result<Task> {
+    let (name, spec) = load_spec(scenario)?;
+    Task::from_spec(&spec, &Limits::default()).map_err(|e| anyhow::anyhow!("scenario {name}: {e}"))
+}
+
+fn load_spec(scenario: Option<&str>) -> Result<(String, TaskSpec)> {
     let name = scenario.unwrap_or("study");
     let text = match task::scenario(name) {
         Some(text) if !std::path::Path::new(name).exists() => text.to_string(),
@@ -85,7 +123,90 @@ fn load(scenario: Option<&str>) -> Result<Task> {
         }
     };
     let spec = TaskSpec::from_json(&text).map_err(|e| anyhow::anyhow!("scenario {name}: {e}"))?;
-    Task::from_spec(&spec, &Limits::default()).map_err(|e| anyhow::anyhow!("scenario {name}: {e}"))
+    Ok((name.to_string(), spec))
+}
+
+/// One row of `compare`.
+#[derive(serde::Serialize)]
+struct CompareRow {
+    mode: &'static str,
+    max_error_m: f64,
+    mean_error_m: f64,
+    min_clearance_m: Option<f64>,
+    time_below_margin_s: f64,
+    collision: bool,
+    max_joint_speed_rad_s: f64,
+    q_dot_variation_rad_s2: f64,
+    pair_switches_per_s: f64,
+    joint_limits_crossed: usize,
+    qp_relaxed_steps: u64,
+    us_per_step: f64,
+}
+
+fn compare(scenario: Option<&str>, json: bool) -> Result<()> {
+    let (name, spec) = load_spec(scenario)?;
+    let mut rows = Vec::new();
+    for mode in nullpath::control::ControlMode::ALL {
+        let mut spec = spec.clone();
+        spec.control.mode = mode;
+        let task = Task::from_spec(&spec, &Limits::default())
+            .map_err(|e| anyhow::anyhow!("scenario {name}: {e}"))?;
+        let r = sim::run(&task)
+            .map_err(|e| anyhow::anyhow!("{}: run failed: {e}", mode.name()))?
+            .report;
+        rows.push(CompareRow {
+            mode: mode.name(),
+            max_error_m: r.tracking.max_error_m,
+            mean_error_m: r.tracking.mean_error_m,
+            min_clearance_m: r.clearance.min_m,
+            time_below_margin_s: r.clearance.time_below_margin_s,
+            collision: r.clearance.collision,
+            max_joint_speed_rad_s: r
+                .joints
+                .iter()
+                .map(|j| j.max_abs_velocity_rad_s)
+                .fold(0.0, f64::max),
+            q_dot_variation_rad_s2: r.smoothness.q_dot_variation_rad_s2,
+            pair_switches_per_s: r.smoothness.pair_switches_per_s,
+            joint_limits_crossed: r
+                .joints
+                .iter()
+                .filter(|j| j.position_limit_violated)
+                .count(),
+            qp_relaxed_steps: r.smoothness.qp_relaxed_steps,
+            us_per_step: r.timing.us_per_step,
+        });
+    }
+    if json {
+        println!("{}", serde_json::to_string_pretty(&rows)?);
+        return Ok(());
+    }
+    println!(
+        "nullpath compare: scenario '{name}' (safety margin {} m)",
+        spec.safety_margin
+    );
+    println!(
+        "| {:<18} | {:>13} | {:>14} | {:>15} | {:>12} | {:>13} | {:>17} | {:>13} | {:>13} | {:>9} |",
+        "mode", "max error mm", "mean error mm", "min clearance mm", "below margin s", "max |qd| rad/s",
+        "qd variation rad/s2", "switches /s", "limits crossed", "us/step"
+    );
+    println!("|{}|", ["-"; 10].map(|_| "---").join("|"));
+    for r in &rows {
+        println!(
+            "| {:<18} | {:>13.4} | {:>14.4} | {:>15} | {:>12.3} | {:>13.4} | {:>17.4} | {:>13.2} | {:>13} | {:>9.2} |",
+            r.mode,
+            r.max_error_m * 1e3,
+            r.mean_error_m * 1e3,
+            r.min_clearance_m.map_or("-".to_string(), |m| format!("{:.3}{}", m * 1e3, if r.collision { " (collision)" } else { "" })),
+            r.time_below_margin_s,
+            r.max_joint_speed_rad_s,
+            r.q_dot_variation_rad_s2,
+            r.pair_switches_per_s,
+            r.joint_limits_crossed,
+            r.us_per_step
+        );
+    }
+    Ok(())
 }
 
 fn mm(x: f64) -> String {
@@ -228,12 +349,68 @@ fn bench(task: &Task, steps: u64) -> Result<()> {
     Ok(())
 }
 
+/// Run `task` with a progress bar on stderr once it has taken a second
+/// (never with `quiet` or when stderr is not a terminal).
+fn run_with_progress(task: &Task, quiet: bool) -> Result<RunOutput> {
+    let show = !quiet && std::io::IsTerminal::is_terminal(&std::io::stderr());
+    let bar = indicatif::ProgressBar::hidden();
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{msg} [{bar:40}] {percent:>3}% {elapsed_precise} (eta {eta})",
+        )?
+        .progress_chars("=> "),
+    );
+    bar.set_message(format!("run {}", task.name));
+    let started = Instant::now();
+    let mut visible = false;
+    let result = sim::run_with(task, None, &mut |step, steps| {
+        if show && !visible && started.elapsed().as_secs_f64() >= 1.0 {
+            bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+            visible = true;
+        }
+        bar.set_length(steps);
+        bar.set_position(step);
+    });
+    bar.finish_and_clear();
+    result.map_err(|e| anyhow::anyhow!("run failed: {e}"))
+}
+
+/// `run --out DIR`: trajectory.csv, report.json and the plots.
+fn write_results(dir: &std::path::Path, task: &Task, out: &RunOutput) -> Result<()> {
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("cannot create the output directory {}", dir.display()))?;
+    let csv = dir.join("trajectory.csv");
+    std::fs::write(&csv, sim::samples_to_csv(&out.report, &out.samples))
+        .with_context(|| format!("cannot write {}", csv.display()))?;
+    let report = dir.join("report.json");
+    let mut text = serde_json::to_string_pretty(&out.report)?;
+    text.push('\n');
+    std::fs::write(&report, text).with_context(|| format!("cannot write {}", report.display()))?;
+    let plots = nullpath::plot::write_all(dir, task, out)?;
+    eprintln!(
+        "wrote {}, {} and {} plot files into {}",
+        csv.file_name().unwrap_or_default().to_string_lossy(),
+        report.file_name().unwrap_or_default().to_string_lossy(),
+        plots.len(),
+        dir.display()
+    );
+    Ok(())
+}
+
 fn main() -> Result<()> {
     let cli = Cli::parse();
     match cli.command {
-        Command::Run { scenario, json } => {
+        Command::Run {
+            scenario,
+            json,
+            out: out_dir,
+            quiet,
+        } => {
             let task = load(scenario.as_deref())?;
-            let out = sim::run(&task).map_err(|e| anyhow::anyhow!("run failed: {e}"))?;
+            let out = run_with_progress(&task, quiet)?;
+            if let Some(dir) = &out_dir {
+                write_results(dir, &task, &out)?;
+            }
             if json {
                 let stdout = std::io::stdout().lock();
                 serde_json::to_writer(std::io::BufWriter::new(stdout), &out)?;
@@ -303,6 +480,9 @@ fn main() -> Result<()> {
             queue_timeout_s,
             body_limit,
             max_steps,
+            body_timeout_s,
+            header_timeout_s,
+            token,
         } => {
             tracing_subscriber::fmt()
                 .with_env_filter(
@@ -312,8 +492,19 @@ fn main() -> Result<()> {
                 .with_writer(std::io::stderr)
                 .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
                 .init();
-            if !addr.ip().is_loopback() {
-                tracing::warn!(%addr, "binding a non-loopback address: the API has no authentication");
+            let token = token
+                .or_else(|| std::env::var("NULLPATH_TOKEN").ok())
+                .filter(|t| !t.is_empty());
+            if !addr.ip().is_loopback() && token.is_none() {
+                tracing::warn!(%addr, "binding a non-loopback address without --token (or NULLPATH_TOKEN): anyone who reaches it can use the API");
+            }
+            for (name, value) in [
+                ("--body-timeout-s", body_timeout_s),
+                ("--header-timeout-s", header_timeout_s),
+            ] {
+                if !(value.is_finite() && value > 0.0 && value < 1e6) {
+                    bail!("{name} must be in (0, 1e6) s");
+                }
             }
             if !(timeout_s.is_finite() && timeout_s > 0.0 && timeout_s < 1e6) {
                 bail!("--timeout-s must be in (0, 1e6) s");
@@ -329,13 +520,26 @@ fn main() -> Result<()> {
             config.queue_timeout = std::time::Duration::from_secs_f64(queue_timeout_s);
             config.body_limit = body_limit;
             config.limits.max_steps = max_steps;
+            config.body_timeout = std::time::Duration::from_secs_f64(body_timeout_s);
+            config.header_timeout = std::time::Duration::from_secs_f64(header_timeout_s);
+            config.token = token.map(nullpath::service::Token::new);
             let runtime = tokio::runtime::Builder::new_multi_thread()
                 .enable_all()
                 .build()?;
             runtime.block_on(nullpath::service::serve(addr, config))?;
         }
-        Command::Bench { scenario, steps } => {
-            let task = load(scenario.as_deref())?;
+        Command::Compare { scenario, json } => compare(scenario.as_deref(), json)?,
+        Command::Bench {
+            scenario,
+            steps,
+            obstacles,
+            seed,
+        } => {
+            let mut task = load(scenario.as_deref())?;
+            if let Some(n) = obstacles {
+                let scene = nullpath::geometry::scale_scene(seed, n);
+                task.world = nullpath::geometry::World::new(&scene)?;
+            }
             bench(&task, steps)?;
         }
     }

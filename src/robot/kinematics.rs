@@ -41,6 +41,23 @@ impl Robot {
         poses_w.resize(self.dof() + 1, Pose::identity());
         poses_w[0] = Pose::identity();
         for (i, joint) in self.joints.iter().enumerate() {
+            if joint.axis_is_z {
+                // (R_w_prev R_prev_joint) Rz(q): the last product only mixes
+                // two columns (12 multiplications instead of 27).
+                let (s, c) = q[i].sin_cos();
+                let pose_w_prev = &poses_w[i];
+                let a = pose_w_prev.rotation.matrix() * joint.pose_prev_joint.rotation.matrix();
+                let (a0, a1) = (a.column(0), a.column(1));
+                let r = nalgebra::Matrix3::from_columns(&[
+                    a0 * c + a1 * s,
+                    a1 * c - a0 * s,
+                    a.column(2).into_owned(),
+                ]);
+                let t =
+                    pose_w_prev * nalgebra::Point3::from(joint.pose_prev_joint.translation.vector);
+                poses_w[i + 1] = Pose::from_parts(t.into(), Rot3::from_matrix_unchecked(r));
+                continue;
+            }
             let rot = joint_rotation(joint.axis_is_z, &joint.axis, q[i]);
             let pose_prev_i = Pose::from_parts(
                 joint.pose_prev_joint.translation,

@@ -7,6 +7,7 @@ mod dto;
 mod error;
 mod openapi;
 mod routes;
+mod view;
 
 use std::net::SocketAddr;
 use std::sync::Arc;
@@ -32,6 +33,43 @@ pub struct ServiceConfig {
     pub body_limit: usize,
     /// Validation caps (steps, samples, obstacles).
     pub limits: Limits,
+    /// Longest time to receive a request body (slow clients get 408).
+    pub body_timeout: Duration,
+    /// Longest time to receive a request's headers, and to wait for the
+    /// next request on a kept-alive connection (then it is closed).
+    pub header_timeout: Duration,
+    /// Bearer token every `/v1` route requires (`None`: no authentication).
+    pub token: Option<Token>,
+}
+
+/// A bearer token; its `Debug` does not show it.
+#[derive(Clone, PartialEq, Eq)]
+pub struct Token(String);
+
+impl Token {
+    /// A token from its text.
+    pub fn new(token: impl Into<String>) -> Self {
+        Self(token.into())
+    }
+
+    /// Constant-time comparison with a presented token (the time does not
+    /// depend on where they differ).
+    pub fn matches(&self, presented: &[u8]) -> bool {
+        let expected = self.0.as_bytes();
+        let mut diff = expected.len() ^ presented.len();
+        for i in 0..expected.len().max(presented.len()) {
+            let a = expected.get(i).copied().unwrap_or(0);
+            let b = presented.get(i).copied().unwrap_or(0);
+            diff |= usize::from(a ^ b);
+        }
+        std::hint::black_box(diff) == 0
+    }
+}
+
+impl std::fmt::Debug for Token {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Token(<redacted>)")
+    }
 }
 
 impl Default for ServiceConfig {
@@ -42,6 +80,9 @@ impl Default for ServiceConfig {
             queue_timeout: Duration::from_secs(5),
             body_limit: 1 << 20,
             limits: Limits::default(),
+            body_timeout: Duration::from_secs(10),
+            header_timeout: Duration::from_secs(10),
+            token: None,
         }
     }
 }
@@ -70,13 +111,45 @@ pub fn app(state: AppState) -> Router {
 }
 
 /// Bind `addr`, serve until SIGINT/SIGTERM, then finish in-flight requests.
+///
+/// The accept loop is hyper's own rather than `axum::serve`, which offers no
+/// header read timeout: a client that never finishes its headers (slow
+/// loris) is disconnected after `header_timeout`.
 pub async fn serve(addr: SocketAddr, config: ServiceConfig) -> std::io::Result<()> {
     let listener = tokio::net::TcpListener::bind(addr).await?;
-    tracing::info!(addr = %listener.local_addr()?, max_concurrency = config.max_concurrency, "nullpath serving");
+    tracing::info!(addr = %listener.local_addr()?, max_concurrency = config.max_concurrency,
+        auth = config.token.is_some(), "nullpath serving");
+    let header_timeout = config.header_timeout;
     let router = app(AppState::new(config));
-    axum::serve(listener, router)
-        .with_graceful_shutdown(shutdown_signal())
-        .await?;
+    let graceful = hyper_util::server::graceful::GracefulShutdown::new();
+    let mut shutdown = std::pin::pin!(shutdown_signal());
+    loop {
+        let stream = tokio::select! {
+            accepted = listener.accept() => match accepted {
+                Ok((stream, _peer)) => stream,
+                Err(e) => {
+                    // Out of file descriptors and the like: back off, go on.
+                    tracing::warn!(error = %e, "accept failed");
+                    tokio::time::sleep(Duration::from_millis(50)).await;
+                    continue;
+                }
+            },
+            _ = &mut shutdown => break,
+        };
+        let service = hyper_util::service::TowerToHyperService::new(router.clone());
+        let conn = hyper::server::conn::http1::Builder::new()
+            .timer(hyper_util::rt::TokioTimer::new())
+            .header_read_timeout(header_timeout)
+            .serve_connection(hyper_util::rt::TokioIo::new(stream), service);
+        let conn = graceful.watch(conn);
+        tokio::spawn(async move {
+            if let Err(e) = conn.await {
+                tracing::debug!(error = %e, "connection closed with an error");
+            }
+        });
+    }
+    drop(listener);
+    graceful.shutdown().await;
     tracing::info!("nullpath stopped");
     Ok(())
 }

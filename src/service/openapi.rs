@@ -19,6 +19,7 @@ use crate::task::spec;
         routes::scenarios,
         routes::scenario_by_name,
         routes::plan,
+        routes::plot,
         routes::kinematics,
         routes::clearance
     ),

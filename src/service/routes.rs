@@ -25,20 +25,59 @@ use crate::task::{self, Task, TaskSpec};
 pub(super) fn router(state: AppState) -> Router {
     let body_limit = state.config.body_limit;
     Router::new()
+        .route("/", get(super::view::index))
+        .route("/assets/app.js", get(super::view::app_js))
         .route("/healthz", get(healthz))
         .route("/v1/robots", get(robots))
         .route("/v1/robots/{name}", get(robot_by_name))
         .route("/v1/scenarios", get(scenarios))
         .route("/v1/scenarios/{name}", get(scenario_by_name))
         .route("/v1/plan", post(plan))
+        .route("/v1/plot/{figure}", post(plot))
         .route("/v1/kinematics", post(kinematics))
         .route("/v1/clearance", post(clearance))
         .route("/openapi.json", get(openapi))
         .fallback(not_found)
         .method_not_allowed_fallback(method_not_allowed)
         .layer(axum::extract::DefaultBodyLimit::max(body_limit))
+        .layer(middleware::from_fn_with_state(state.clone(), require_token))
         .layer(middleware::from_fn(log_request))
         .with_state(state)
+}
+
+/// With a configured token, every route but `/healthz`, `/openapi.json` and
+/// the viewer page (so every `/v1` route, known or not) needs
+/// `Authorization: Bearer <token>`: 401 otherwise.
+async fn require_token(State(state): State<AppState>, req: Request, next: Next) -> Response {
+    let Some(token) = &state.config.token else {
+        return next.run(req).await;
+    };
+    if matches!(
+        req.uri().path(),
+        "/healthz" | "/openapi.json" | "/" | "/assets/app.js"
+    ) {
+        return next.run(req).await;
+    }
+    let presented = req
+        .headers()
+        .get(header::AUTHORIZATION)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.trim().split_once(' '))
+        .and_then(|(scheme, t)| scheme.eq_ignore_ascii_case("bearer").then(|| t.trim()));
+    if presented.is_some_and(|t| token.matches(t.as_bytes())) {
+        return next.run(req).await;
+    }
+    let mut resp = ApiError::new(
+        StatusCode::UNAUTHORIZED,
+        "unauthorized",
+        "missing or wrong token: send Authorization: Bearer <token>",
+    )
+    .into_response();
+    resp.headers_mut().insert(
+        header::WWW_AUTHENTICATE,
+        axum::http::HeaderValue::from_static("Bearer"),
+    );
+    resp
 }
 
 async fn log_request(req: Request, next: Next) -> Response {
@@ -64,14 +103,15 @@ async fn method_not_allowed() -> ApiError {
     )
 }
 
-/// A JSON body: checks the content type (415), the size (413) and the
-/// syntax (400); type errors are 422 with the field path.
+/// A JSON body: checks the content type (415), the size (413), the time it
+/// takes to arrive (408) and the syntax (400); type errors are 422 with the
+/// field path.
 pub(super) struct JsonBody<T>(pub(super) T);
 
-impl<S: Send + Sync, T: DeserializeOwned> FromRequest<S> for JsonBody<T> {
+impl<T: DeserializeOwned> FromRequest<AppState> for JsonBody<T> {
     type Rejection = ApiError;
 
-    async fn from_request(req: Request, state: &S) -> Result<Self, Self::Rejection> {
+    async fn from_request(req: Request, state: &AppState) -> Result<Self, Self::Rejection> {
         let is_json = req
             .headers()
             .get(header::CONTENT_TYPE)
@@ -89,7 +129,19 @@ impl<S: Send + Sync, T: DeserializeOwned> FromRequest<S> for JsonBody<T> {
                 "expected Content-Type: application/json",
             ));
         }
-        let bytes = Bytes::from_request(req, state).await.map_err(|rejection| {
+        let body_timeout = state.config.body_timeout;
+        let read = tokio::time::timeout(body_timeout, Bytes::from_request(req, state));
+        let bytes = read.await.map_err(|_| {
+            ApiError::new(
+                StatusCode::REQUEST_TIMEOUT,
+                "body_timeout",
+                format!(
+                    "the request body did not arrive within {} s",
+                    body_timeout.as_secs_f64()
+                ),
+            )
+        })?;
+        let bytes = bytes.map_err(|rejection| {
             if rejection.status() == StatusCode::PAYLOAD_TOO_LARGE {
                 ApiError::new(
                     StatusCode::PAYLOAD_TOO_LARGE,
@@ -108,11 +160,20 @@ impl<S: Send + Sync, T: DeserializeOwned> FromRequest<S> for JsonBody<T> {
 
 /// Sets a cancel flag when dropped: a request whose client went away, or
 /// that timed out, stops its computation.
-struct CancelOnDrop(Arc<AtomicBool>);
+struct CancelOnDrop {
+    cancel: Arc<AtomicBool>,
+    /// The computation finished (or panicked) before the guard was dropped.
+    finished: bool,
+}
 
 impl Drop for CancelOnDrop {
     fn drop(&mut self) {
-        self.0.store(true, Ordering::Relaxed);
+        if !self.finished {
+            tracing::info!(
+                "request ended before its computation (client gone or time limit): cancelling it"
+            );
+        }
+        self.cancel.store(true, Ordering::Relaxed);
     }
 }
 
@@ -129,10 +190,22 @@ async fn compute<T: Send + 'static>(
         .map_err(|_| ApiError::unavailable("busy", "all workers are busy; retry later", 1))?
         .map_err(|_| ApiError::internal())?;
     let cancel = Arc::new(AtomicBool::new(false));
-    let guard = CancelOnDrop(cancel.clone());
+    let mut guard = CancelOnDrop {
+        cancel: cancel.clone(),
+        finished: false,
+    };
     let handle = tokio::task::spawn_blocking(move || {
         let _permit = permit;
-        work(&cancel)
+        let started = Instant::now();
+        let result = work(&cancel);
+        if cancel.load(Ordering::Relaxed) {
+            let ran_ms = started.elapsed().as_secs_f64() * 1e3;
+            tracing::info!(
+                ran_ms = format!("{ran_ms:.1}"),
+                "cancelled computation stopped; its worker is free"
+            );
+        }
+        result
     });
     let result = match tokio::time::timeout_at(deadline, handle).await {
         Err(_) => Err(ApiError::unavailable(
@@ -141,10 +214,14 @@ async fn compute<T: Send + 'static>(
             5,
         )),
         Ok(Err(join)) => {
+            guard.finished = true;
             tracing::error!(error = %join, "computation panicked");
             Err(ApiError::internal())
         }
-        Ok(Ok(r)) => r,
+        Ok(Ok(r)) => {
+            guard.finished = true;
+            r
+        }
     };
     drop(guard);
     result
@@ -217,17 +294,21 @@ fn wants_csv(headers: &HeaderMap) -> bool {
 }
 
 /// Compute a trajectory: samples and report (or CSV with `Accept: text/csv`).
-#[utoipa::path(post, path = "/v1/plan", request_body = TaskSpec, responses(
+#[utoipa::path(post, path = "/v1/plan", request_body = TaskSpec,
+    params(("include" = Option<String>, Query, description = "`geometry`: add to each sample `segments` (capsule axis endpoints [ax,ay,az,bx,by,bz] per link, m), `closest_points` (point_on_link, point_on_obstacle, normal) and, with moving obstacles, `obstacle_offsets`; for the viewer at `/`")),
+    responses(
     (status = 200, body = sim::RunOutput, description = "samples and report; text/csv with Accept: text/csv"),
     (status = 400, body = ErrorBody), (status = 413, body = ErrorBody), (status = 415, body = ErrorBody),
     (status = 422, body = ErrorBody), (status = 503, body = ErrorBody, description = "busy or over the time limit; Retry-After")))]
 pub(super) async fn plan(
     State(state): State<AppState>,
     headers: HeaderMap,
+    uri: axum::http::Uri,
     JsonBody(spec): JsonBody<TaskSpec>,
 ) -> Result<Response, ApiError> {
     let limits = state.config.limits;
     let csv = wants_csv(&headers);
+    let geometry = super::view::wants_geometry(uri.query())?;
     let (body, content_type) = compute(&state, move |cancel| {
         let task = Task::from_spec(&spec, &limits)?;
         let out = sim::run_with(&task, Some(cancel), &mut |_, _| {})?;
@@ -236,6 +317,12 @@ pub(super) async fn plan(
                 sim::samples_to_csv(&out.report, &out.samples).into_bytes(),
                 "text/csv",
             ))
+        } else if geometry {
+            let doc = super::view::with_geometry(&task, &out).map_err(|e| {
+                tracing::error!(error = %e, "serialising a plan failed");
+                ApiError::internal()
+            })?;
+            Ok((doc.to_string().into_bytes(), "application/json"))
         } else {
             let bytes = serde_json::to_vec(&out).map_err(|e| {
                 tracing::error!(error = %e, "serialising a plan failed");
@@ -246,6 +333,35 @@ pub(super) async fn plan(
     })
     .await?;
     Ok(([(header::CONTENT_TYPE, content_type)], body).into_response())
+}
+
+/// Compute a trajectory and draw one figure of it as SVG.
+#[utoipa::path(post, path = "/v1/plot/{figure}", request_body = TaskSpec,
+    params(("figure" = String, Path, description = "position, tracking_error, joints, joint_velocities, clearance or views")),
+    responses(
+    (status = 200, content_type = "image/svg+xml", body = String, description = "the figure as an SVG document"),
+    (status = 400, body = ErrorBody), (status = 404, body = ErrorBody, description = "unknown figure"),
+    (status = 413, body = ErrorBody), (status = 415, body = ErrorBody),
+    (status = 422, body = ErrorBody), (status = 503, body = ErrorBody, description = "busy or over the time limit; Retry-After")))]
+pub(super) async fn plot(
+    State(state): State<AppState>,
+    Path(figure): Path<String>,
+    JsonBody(spec): JsonBody<TaskSpec>,
+) -> Result<Response, ApiError> {
+    let figure: crate::plot::Figure = figure
+        .parse()
+        .map_err(|e: crate::plot::PlotError| ApiError::not_found(e.to_string()))?;
+    let limits = state.config.limits;
+    let svg = compute(&state, move |cancel| {
+        let task = Task::from_spec(&spec, &limits)?;
+        let out = sim::run_with(&task, Some(cancel), &mut |_, _| {})?;
+        crate::plot::render_svg(figure, &task, &out).map_err(|e| {
+            tracing::error!(error = %e, "drawing a plot failed");
+            ApiError::internal()
+        })
+    })
+    .await?;
+    Ok(([(header::CONTENT_TYPE, "image/svg+xml")], svg).into_response())
 }
 
 fn check_q(robot: &robot::Robot, q: &[f64]) -> Result<(), ApiError> {

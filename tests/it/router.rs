@@ -145,6 +145,35 @@ async fn plan_json_and_csv() {
 }
 
 #[tokio::test]
+async fn plot_returns_svg_and_unknown_figure_is_404() {
+    let body = short_study(0.5).to_string().into_bytes();
+    for figure in ["clearance", "views"] {
+        let (s, h, b) = send(
+            state(),
+            Method::POST,
+            &format!("/v1/plot/{figure}"),
+            Some("application/json"),
+            body.clone(),
+        )
+        .await;
+        assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+        assert_eq!(h[header::CONTENT_TYPE], "image/svg+xml");
+        let svg = String::from_utf8(b).unwrap();
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+        assert!(svg.contains("study"), "the title names the scenario");
+    }
+    let (s, _, v) = post_json(state(), "/v1/plot/nope", &short_study(0.5)).await;
+    assert_eq!(s, StatusCode::NOT_FOUND);
+    assert_error(&v, "not_found", None);
+    // The body is validated like /v1/plan's.
+    let mut bad = short_study(0.5);
+    bad["control"]["dt"] = json!(-1.0);
+    let (s, _, v) = post_json(state(), "/v1/plot/joints", &bad).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
+    assert_error(&v, "invalid_spec", Some("control.dt"));
+}
+
+#[tokio::test]
 async fn kinematics_and_clearance() {
     let ready = json!(nullpath::robot::xarm7_ready_pose());
     // Off the ready pose's symmetry (there both cylinders tie for the min).
@@ -356,6 +385,7 @@ async fn openapi_lists_every_endpoint() {
         "/v1/scenarios",
         "/v1/scenarios/{name}",
         "/v1/plan",
+        "/v1/plot/{figure}",
         "/v1/kinematics",
         "/v1/clearance",
     ] {
@@ -367,4 +397,227 @@ async fn openapi_lists_every_endpoint() {
             "{schema} missing"
         );
     }
+}
+
+async fn send_with(
+    state: AppState,
+    method: Method,
+    uri: &str,
+    headers: &[(&str, &str)],
+    body: Body,
+) -> (StatusCode, axum::http::HeaderMap, Value) {
+    let mut req = Request::builder().method(method).uri(uri);
+    for (k, v) in headers {
+        req = req.header(*k, *v);
+    }
+    let resp = app(state).oneshot(req.body(body).unwrap()).await.unwrap();
+    let (status, headers) = (resp.status(), resp.headers().clone());
+    let bytes = resp.into_body().collect().await.unwrap().to_bytes();
+    (
+        status,
+        headers,
+        serde_json::from_slice(&bytes).unwrap_or(Value::Null),
+    )
+}
+
+#[tokio::test]
+async fn a_token_guards_every_v1_route_but_not_health_or_openapi() {
+    let state = AppState::new(ServiceConfig {
+        token: Some(nullpath::service::Token::new("s3cret-token")),
+        ..Default::default()
+    });
+    let auth = ("authorization", "Bearer s3cret-token");
+    let json_ct = ("content-type", "application/json");
+    for uri in ["/healthz", "/openapi.json", "/"] {
+        let (s, _, _) = send_with(state.clone(), Method::GET, uri, &[], Body::empty()).await;
+        assert_eq!(s, StatusCode::OK, "{uri} stays open");
+    }
+    // Other spellings of a /v1 path are no way around it.
+    for uri in ["//v1/robots", "/%761/robots", "/V1/robots", "/v1/robots/"] {
+        let (s, _, _) = send_with(state.clone(), Method::GET, uri, &[], Body::empty()).await;
+        assert_eq!(s, StatusCode::UNAUTHORIZED, "{uri}");
+    }
+    let plan = || Body::from(short_study(0.1).to_string());
+    for (method, uri, headers) in [
+        (Method::GET, "/v1/robots", vec![]),
+        (
+            Method::GET,
+            "/v1/robots",
+            vec![("authorization", "Bearer wrong")],
+        ),
+        (
+            Method::GET,
+            "/v1/robots",
+            vec![("authorization", "Bearer s3cret-toke")],
+        ),
+        (
+            Method::GET,
+            "/v1/robots",
+            vec![("authorization", "Basic s3cret-token")],
+        ),
+        (
+            Method::GET,
+            "/v1/robots",
+            vec![("authorization", "s3cret-token")],
+        ),
+        (Method::GET, "/v1/scenarios/study", vec![]),
+        (Method::GET, "/v1/no-such-route", vec![]),
+        (Method::POST, "/v1/plan", vec![json_ct]),
+    ] {
+        let (s, h, v) = send_with(state.clone(), method.clone(), uri, &headers, plan()).await;
+        assert_eq!(
+            s,
+            StatusCode::UNAUTHORIZED,
+            "{method} {uri} {headers:?}: {v}"
+        );
+        assert_error(&v, "unauthorized", None);
+        assert_eq!(h[header::WWW_AUTHENTICATE], "Bearer");
+    }
+    let (s, _, v) = send_with(
+        state.clone(),
+        Method::GET,
+        "/v1/robots",
+        &[auth],
+        Body::empty(),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let lower = ("authorization", "bearer s3cret-token");
+    let (s, _, _) = send_with(
+        state.clone(),
+        Method::GET,
+        "/v1/robots",
+        &[lower],
+        Body::empty(),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "the scheme is case-insensitive");
+    let (s, _, v) = send_with(
+        state.clone(),
+        Method::POST,
+        "/v1/plan",
+        &[auth, json_ct],
+        plan(),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    // With the token, errors are the route's own again.
+    let (s, _, _) = send_with(
+        state,
+        Method::GET,
+        "/v1/no-such-route",
+        &[auth],
+        Body::empty(),
+    )
+    .await;
+    assert_eq!(s, StatusCode::NOT_FOUND);
+    // And the token never shows in the configuration's Debug output.
+    let config = ServiceConfig {
+        token: Some(nullpath::service::Token::new("s3cret-token")),
+        ..Default::default()
+    };
+    assert!(!format!("{config:?}").contains("s3cret"));
+}
+
+#[test]
+fn token_comparison_needs_the_exact_token() {
+    let t = nullpath::service::Token::new("abc");
+    assert!(t.matches(b"abc"));
+    for other in [&b""[..], b"ab", b"abd", b"abcd", b"ABC"] {
+        assert!(!t.matches(other), "{other:?}");
+    }
+}
+
+#[tokio::test]
+async fn a_body_that_stops_arriving_is_408() {
+    let state = AppState::new(ServiceConfig {
+        body_timeout: Duration::from_millis(200),
+        ..Default::default()
+    });
+    // The first bytes arrive, then nothing (the sender stays open).
+    let (mut tx, body) = http_body_util::channel::Channel::<axum::body::Bytes>::new(4);
+    tx.send_data(axum::body::Bytes::from_static(b"{\"path\": "))
+        .await
+        .unwrap();
+    let started = std::time::Instant::now();
+    let (s, _, v) = send_with(
+        state,
+        Method::POST,
+        "/v1/plan",
+        &[("content-type", "application/json")],
+        Body::new(body),
+    )
+    .await;
+    assert_eq!(s, StatusCode::REQUEST_TIMEOUT, "{v}");
+    assert_error(&v, "body_timeout", None);
+    let waited = started.elapsed();
+    assert!(
+        waited >= Duration::from_millis(200) && waited < Duration::from_secs(5),
+        "{waited:?}"
+    );
+    drop(tx);
+}
+
+#[tokio::test]
+async fn the_viewer_page_and_its_script_are_served() {
+    let (s, h, b) = send(state(), Method::GET, "/", None, vec![]).await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(h[header::CONTENT_TYPE]
+        .to_str()
+        .unwrap()
+        .starts_with("text/html"));
+    let html = String::from_utf8(b).unwrap();
+    assert!(html.contains(r#"<script type="module" src="/assets/app.js"></script>"#));
+    let (s, h, b) = send(state(), Method::GET, "/assets/app.js", None, vec![]).await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(h[header::CONTENT_TYPE]
+        .to_str()
+        .unwrap()
+        .starts_with("application/javascript"));
+    assert!(b.len() > 10_000 && String::from_utf8(b).unwrap().contains("WebGL"));
+    // The page and its script need no token; the API still does.
+    let locked = || {
+        AppState::new(ServiceConfig {
+            token: Some(nullpath::service::Token::new("s3cret")),
+            ..Default::default()
+        })
+    };
+    let (s, _, _) = send(locked(), Method::GET, "/", None, vec![]).await;
+    assert_eq!(s, StatusCode::OK);
+    let (s, _, _) = send(locked(), Method::GET, "/assets/app.js", None, vec![]).await;
+    assert_eq!(s, StatusCode::OK);
+    let (s, _, _) = send(locked(), Method::GET, "/v1/scenarios", None, vec![]).await;
+    assert_eq!(s, StatusCode::UNAUTHORIZED);
+}
+
+#[tokio::test]
+async fn plan_include_geometry_adds_segments_and_witnesses() {
+    let (s, _, v) = post_json(state(), "/v1/plan?include=geometry", &short_study(1.0)).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let links = v["report"]["links"].as_array().unwrap().len();
+    let samples = v["samples"].as_array().unwrap();
+    assert!(!samples.is_empty());
+    for sample in samples {
+        let segs = sample["segments"].as_array().unwrap();
+        assert_eq!(segs.len(), links);
+        assert!(segs.iter().all(|s| s.as_array().unwrap().len() == 6));
+        let cp = &sample["closest_points"];
+        let a = cp["point_on_link"].as_array().unwrap();
+        let b = cp["point_on_obstacle"].as_array().unwrap();
+        let dist = a
+            .iter()
+            .zip(b)
+            .map(|(x, y)| (x.as_f64().unwrap() - y.as_f64().unwrap()).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        let clearance = sample["clearance"].as_f64().unwrap();
+        assert!((dist - clearance).abs() < 1e-5, "{dist} vs {clearance}");
+        assert!(sample.get("obstacle_offsets").is_none());
+    }
+    // Without the option, the samples are as before.
+    let (_, _, plain) = post_json(state(), "/v1/plan", &short_study(1.0)).await;
+    assert!(plain["samples"][0].get("segments").is_none());
+    let (s, _, v) = post_json(state(), "/v1/plan?include=bogus", &short_study(1.0)).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
+    assert_error(&v, "invalid_spec", Some("include"));
 }
