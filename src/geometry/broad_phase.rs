@@ -25,10 +25,11 @@ use super::world::{ClosestPair, ObstacleId};
 use crate::math::Vec3;
 
 /// Scenes with at most this many obstacles are scanned linearly by
-/// [`super::World::closest_pair`] (measured with `benches/step.rs`: at 20
-/// obstacles the scan is still about 10 % faster than the BVH); larger ones
-/// go through the BVH.
-pub const LINEAR_SCAN_MAX: usize = 32;
+/// [`super::World::closest_pair`]; larger ones go through the BVH. Measured
+/// (callgrind, control step on scale scenes): with the step's cache the BVH
+/// is even at 4 obstacles (-5 %) and ahead from 8 (-26 %; -49 % at 20), so
+/// the embedded 2-obstacle scenarios keep the scan (and its tie order).
+pub const LINEAR_SCAN_MAX: usize = 4;
 
 /// Padding [m] of every leaf box against rounding in its computation.
 const AABB_PAD: f64 = 1e-9;
