@@ -49,6 +49,55 @@ pub struct DenseQp {
     lambda: Vec<f64>,
     /// Iterations of the last solve.
     pub iterations: usize,
+    // Scratch (sized n or n x n) so that a solve allocates nothing.
+    chol: Vec<f64>,
+    hn: Vec<f64>,
+    m: Vec<f64>,
+    ap: Vec<f64>,
+    hinv_ap: Vec<f64>,
+    z: Vec<f64>,
+    r: Vec<f64>,
+}
+
+/// In-place Cholesky of the k x k row-major matrix `m` (lower factor kept).
+fn cholesky_in_place(m: &mut [f64], k: usize) -> bool {
+    for j in 0..k {
+        let mut d = m[j * k + j];
+        for p in 0..j {
+            d -= m[j * k + p] * m[j * k + p];
+        }
+        if d.is_nan() || d <= 0.0 || !d.is_finite() {
+            return false;
+        }
+        let d = d.sqrt();
+        m[j * k + j] = d;
+        for i in j + 1..k {
+            let mut v = m[i * k + j];
+            for p in 0..j {
+                v -= m[i * k + p] * m[j * k + p];
+            }
+            m[i * k + j] = v / d;
+        }
+    }
+    true
+}
+
+/// Solve L L^T x = b in place (L from [`cholesky_in_place`]).
+fn cholesky_solve(l: &[f64], k: usize, b: &mut [f64]) {
+    for i in 0..k {
+        let mut v = b[i];
+        for p in 0..i {
+            v -= l[i * k + p] * b[p];
+        }
+        b[i] = v / l[i * k + i];
+    }
+    for i in (0..k).rev() {
+        let mut v = b[i];
+        for p in i + 1..k {
+            v -= l[p * k + i] * b[p];
+        }
+        b[i] = v / l[i * k + i];
+    }
 }
 
 impl DenseQp {
@@ -63,9 +112,16 @@ impl DenseQp {
             rows: 0,
             x: DVector::zeros(n),
             hinv: DMatrix::zeros(n, n),
-            active: Vec::with_capacity(n),
-            lambda: Vec::with_capacity(n),
+            active: Vec::with_capacity(n + 1),
+            lambda: Vec::with_capacity(n + 1),
             iterations: 0,
+            chol: vec![0.0; n * n],
+            hn: vec![0.0; n * (n + 1)],
+            m: vec![0.0; (n + 1) * (n + 1)],
+            ap: vec![0.0; n],
+            hinv_ap: vec![0.0; n],
+            z: vec![0.0; n],
+            r: vec![0.0; n + 1],
         }
     }
 
@@ -108,19 +164,32 @@ impl DenseQp {
     }
 
     /// Solve; the solution is in `self.x`. `tol` is the feasibility tolerance
-    /// on each row (scaled by the row norm).
+    /// on each row (scaled by the row norm). Allocates nothing.
     pub fn solve(&mut self, tol: f64) -> QpStatus {
         let n = self.n;
-        let Some(chol) = self.h.clone().cholesky() else {
+        // H^-1 through an in-place Cholesky factor.
+        for i in 0..n {
+            for j in 0..n {
+                self.chol[i * n + j] = self.h[(i, j)];
+            }
+        }
+        if !cholesky_in_place(&mut self.chol, n) {
             return QpStatus::NotConvex;
-        };
-        self.hinv = chol.inverse();
+        }
+        for j in 0..n {
+            for i in 0..n {
+                self.z[i] = if i == j { 1.0 } else { 0.0 };
+            }
+            cholesky_solve(&self.chol, n, &mut self.z);
+            for i in 0..n {
+                self.hinv[(i, j)] = self.z[i];
+            }
+        }
         // Unconstrained minimum.
-        self.x = -(&self.hinv * &self.c);
+        self.x.gemv(-1.0, &self.hinv, &self.c, 0.0);
         self.active.clear();
         self.lambda.clear();
         self.iterations = 0;
-        let row_norm = |qp: &Self, j: usize| qp.a.row(j).norm().max(1e-300);
         loop {
             // Most violated constraint (scaled).
             let mut p = None;
@@ -129,7 +198,7 @@ impl DenseQp {
                 if self.active.contains(&j) {
                     continue;
                 }
-                let s = self.slack(j) / row_norm(self, j);
+                let s = self.slack(j) / self.a.row(j).norm().max(1e-300);
                 if s < worst {
                     worst = s;
                     p = Some(j);
@@ -143,42 +212,57 @@ impl DenseQp {
                 if self.iterations > 50 * (self.rows + n) + 100 {
                     return QpStatus::MaxIterations;
                 }
-                let ap: DVector<f64> = self.a.row(p).transpose();
-                let hinv_ap = &self.hinv * &ap;
+                for i in 0..n {
+                    self.ap[i] = self.a[(p, i)];
+                }
+                for i in 0..n {
+                    self.hinv_ap[i] = (0..n).map(|j| self.hinv[(i, j)] * self.ap[j]).sum();
+                }
                 let k = self.active.len();
                 // r = (N^T Hinv N)^-1 N^T Hinv a_p ; z = Hinv a_p - Hinv N r.
-                let (z, r) = if k == 0 {
-                    (hinv_ap.clone(), DVector::zeros(0))
-                } else {
-                    let nmat = DMatrix::from_fn(n, k, |i, c| self.a[(self.active[c], i)]);
-                    let hn = &self.hinv * &nmat;
-                    let m = nmat.transpose() * &hn;
-                    let rhs = nmat.transpose() * &hinv_ap;
-                    match m.clone().cholesky() {
-                        Some(cm) => {
-                            let r = cm.solve(&rhs);
-                            (&hinv_ap - &hn * &r, r)
+                self.z.copy_from_slice(&self.hinv_ap);
+                if k > 0 {
+                    // hn = Hinv N (n x k, column c at hn[c * n ..]).
+                    for (c, &row) in self.active.iter().enumerate() {
+                        for i in 0..n {
+                            self.hn[c * n + i] =
+                                (0..n).map(|j| self.hinv[(i, j)] * self.a[(row, j)]).sum();
                         }
-                        None => match m.lu().solve(&rhs) {
-                            Some(r) => (&hinv_ap - &hn * &r, r),
-                            None => return QpStatus::Infeasible,
-                        },
                     }
-                };
+                    // m = N^T Hinv N (k x k), r = N^T Hinv a_p.
+                    for (c1, &row1) in self.active.iter().enumerate() {
+                        for c2 in 0..k {
+                            self.m[c1 * k + c2] = (0..n)
+                                .map(|i| self.a[(row1, i)] * self.hn[c2 * n + i])
+                                .sum();
+                        }
+                        self.r[c1] = (0..n).map(|i| self.a[(row1, i)] * self.hinv_ap[i]).sum();
+                    }
+                    if !cholesky_in_place(&mut self.m[..k * k], k) {
+                        return QpStatus::Infeasible;
+                    }
+                    cholesky_solve(&self.m[..k * k], k, &mut self.r[..k]);
+                    for c in 0..k {
+                        for i in 0..n {
+                            self.z[i] -= self.hn[c * n + i] * self.r[c];
+                        }
+                    }
+                }
                 // Dual step length: largest t keeping the active multipliers >= 0.
                 let mut t1 = f64::INFINITY;
                 let mut block = None;
-                for (i, ri) in r.iter().enumerate() {
-                    if *ri > 1e-14 {
-                        let t = self.lambda[i] / ri;
+                for i in 0..k {
+                    if self.r[i] > 1e-14 {
+                        let t = self.lambda[i] / self.r[i];
                         if t < t1 {
                             t1 = t;
                             block = Some(i);
                         }
                     }
                 }
-                let za = z.dot(&ap);
-                let scale = ap.norm() * hinv_ap.norm();
+                let za: f64 = (0..n).map(|i| self.z[i] * self.ap[i]).sum();
+                let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                let scale = norm(&self.ap) * norm(&self.hinv_ap);
                 let dependent = za <= 1e-12 * scale.max(1e-300);
                 let t2 = if dependent {
                     f64::INFINITY
@@ -190,10 +274,12 @@ impl DenseQp {
                     return QpStatus::Infeasible;
                 }
                 if !dependent {
-                    self.x += &z * t;
+                    for i in 0..n {
+                        self.x[i] += t * self.z[i];
+                    }
                 }
-                for (i, ri) in r.iter().enumerate() {
-                    self.lambda[i] -= t * ri;
+                for i in 0..k {
+                    self.lambda[i] -= t * self.r[i];
                 }
                 lambda_p += t;
                 if t2 <= t1 {

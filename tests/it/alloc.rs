@@ -119,10 +119,8 @@ fn counting_allocator_sees_allocations_of_this_thread() {
     assert_eq!(n, 1);
 }
 
-/// The modes whose step must not allocate (`qp` still does: its dense
-/// active-set solver builds temporaries).
-const ALLOCATION_FREE: [ControlMode; 2] =
-    [ControlMode::NullspaceGradient, ControlMode::NullspaceSmooth];
+/// The modes whose step must not allocate: all of them.
+const ALLOCATION_FREE: [ControlMode; 3] = ControlMode::ALL;
 
 fn assert_no_allocation(task: &Task, steps: usize) {
     for mode in ALLOCATION_FREE {
