@@ -397,7 +397,19 @@ fn write_results(dir: &std::path::Path, task: &Task, out: &RunOutput) -> Result<
     Ok(())
 }
 
-fn main() -> Result<()> {
+fn main() -> std::process::ExitCode {
+    // Errors are for users: the message with its causes, never a backtrace
+    // (anyhow would print one whenever RUST_BACKTRACE is set).
+    match run_cli() {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("Error: {e:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+fn run_cli() -> Result<()> {
     let cli = Cli::parse();
     match cli.command {
         Command::Run {

@@ -7,7 +7,11 @@
 //! - `nullspace_smooth`: the same with the soft-min
 //!   V_s = -1/beta ln sum_i exp(-beta d_i), whose gradient
 //!   sum_i w_i grad d_i (w = softmax(-beta d)) is continuous when the
-//!   closest pair changes.
+//!   closest pair changes. Its null-space term is integrated implicitly
+//!   (backward Euler, weights at the distances predicted for the end of the
+//!   step; see [`super::implicit`]), which stays stable at a sharp beta, so
+//!   the arm can sit on a tie without chattering. With the numeric gradient
+//!   or `smooth_step = explicit` the step is the explicit k0 N grad V_s.
 //! - `qp`: min |J q_dot - (p_d_dot + K e)|^2 + w |q_dot - q_dot_ref|^2, with
 //!   q_dot_ref the `nullspace_smooth` velocity (so without active
 //!   constraints the QP returns exactly the smooth law: it tracks as well),
@@ -23,6 +27,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::implicit::ImplicitStep;
 use super::qp::{DenseQp, QpStatus};
 use crate::geometry::{ClosestPair, ObstacleId, ProximityCache, World};
 use crate::math::{Jac3, Mat3, Pose, Vec3, VecN};
@@ -61,6 +66,20 @@ impl ControlMode {
     }
 }
 
+/// How `nullspace_smooth` (and the reference velocity of `qp`) integrates
+/// its null-space term.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum SmoothStep {
+    /// Backward Euler: weights at the distances predicted for the end of
+    /// the step; stable at any sharpness (see [`super::implicit`]).
+    #[default]
+    Implicit,
+    /// Forward Euler, u = k0 N grad V_s(q): chatters at ties once
+    /// beta k0 dt |a_1 - a_2|^2 / 4 > 2 (about beta > 1e5 1/m on the study).
+    Explicit,
+}
+
 /// How grad V is computed.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
@@ -93,8 +112,11 @@ pub struct ControlOptions {
     pub gradient: GradientMode,
     /// Step of the numeric gradient [rad].
     pub numeric_step: f64,
-    /// Soft-min sharpness beta [1/m] (`nullspace_smooth`, `qp`).
+    /// Soft-min sharpness beta [1/m] (`nullspace_smooth`, `qp`): pairs
+    /// farther than a few 1/beta from the closest one carry no weight.
     pub smooth_sharpness: f64,
+    /// Integration of the smooth null-space term (`nullspace_smooth`, `qp`).
+    pub smooth_step: SmoothStep,
     /// Influence distance d_i [m]: pairs closer get a damper row (`qp`).
     pub influence_distance: f64,
     /// Safety margin d_s [m] that the dampers keep (`qp`).
@@ -120,7 +142,8 @@ impl Default for ControlOptions {
             mode: ControlMode::NullspaceGradient,
             gradient: GradientMode::Analytic,
             numeric_step: 1e-6,
-            smooth_sharpness: 1.0e4,
+            smooth_sharpness: 1.0e6,
+            smooth_step: SmoothStep::Implicit,
             influence_distance: 0.1,
             safety_margin: 0.02,
             damper_gain: 0.05,
@@ -129,6 +152,12 @@ impl Default for ControlOptions {
         }
     }
 }
+
+/// Bound [m/s] on how fast a link point and an obstacle approach each other,
+/// for the candidate pairs of the smooth criterion: the xArm 7's tool speed
+/// limit is 1 m/s, and an obstacle moving at up to 1 m/s. A faster pair is
+/// only noticed one step later.
+pub(crate) const PAIR_SPEED_BOUND: f64 = 2.0;
 
 /// Errors of a control step.
 #[derive(Debug, thiserror::Error, PartialEq)]
@@ -204,13 +233,19 @@ impl ClearanceEval {
         }
     }
 
-    /// Soft-min criterion V_s [m] at the last update and the pairs that carry
-    /// weight (those within 20 / beta of the minimum; farther ones weigh
-    /// < 2e-9 and are left out). None without obstacles.
-    pub fn soft_min(&self, world: &World, beta: f64, pairs: &mut Vec<ClosestPair>) -> Option<f64> {
+    /// Soft-min criterion V_s [m] at the last update and the pairs that may
+    /// carry weight: those within 20 / beta + `band` [m] of the minimum
+    /// (farther ones weigh < 2e-9 and are left out). None without obstacles.
+    pub fn soft_min(
+        &self,
+        world: &World,
+        beta: f64,
+        band: f64,
+        pairs: &mut Vec<ClosestPair>,
+    ) -> Option<f64> {
         let closest = self.closest(world, None)?;
         let d_min = closest.proximity.distance;
-        self.pairs_below(world, d_min + 20.0 / beta, pairs);
+        self.pairs_below(world, d_min + 20.0 / beta + band, pairs);
         if pairs.is_empty() {
             pairs.push(closest);
         }
@@ -269,6 +304,9 @@ pub struct Controller {
     proximity_cache: ProximityCache,
     pairs: Vec<ClosestPair>,
     probe_pairs: Vec<ClosestPair>,
+    /// Task part J+ (p_d_dot + K e) of q_dot [rad/s].
+    task_velocity: VecN,
+    implicit: ImplicitStep,
     qp: DenseQp,
 }
 
@@ -289,6 +327,8 @@ impl Controller {
             proximity_cache: ProximityCache::new(),
             pairs: Vec::with_capacity(64),
             probe_pairs: Vec::with_capacity(64),
+            task_velocity: VecN::zeros(n),
+            implicit: ImplicitStep::new(n, 64),
             qp: DenseQp::new(n, 2 * n + 64),
         }
     }
@@ -330,6 +370,14 @@ impl Controller {
         self.pair_grad.clone()
     }
 
+    /// Distance band [m] beyond the soft-min's own 20 / beta in which pairs
+    /// are candidates: a pair can close in on the closest one by at most
+    /// 2 dt v_rel within a step (v_rel = [`PAIR_SPEED_BOUND`]), and the
+    /// implicit step looks at the end of the step.
+    fn candidate_band(&self) -> f64 {
+        2.0 * self.options.dt * PAIR_SPEED_BOUND
+    }
+
     /// The mode's criterion at `q` on the probe scratch.
     fn probe_value(&mut self, robot: &Robot, world: &World, q_index: usize, value: f64) -> f64 {
         let saved = self.q_probe[q_index];
@@ -339,7 +387,12 @@ impl Controller {
         } else {
             self.probe.update(robot, &self.q_probe);
             self.probe
-                .soft_min(world, self.options.smooth_sharpness, &mut self.probe_pairs)
+                .soft_min(
+                    world,
+                    self.options.smooth_sharpness,
+                    self.candidate_band(),
+                    &mut self.probe_pairs,
+                )
                 .unwrap_or(f64::INFINITY)
         };
         self.q_probe[q_index] = saved;
@@ -361,7 +414,8 @@ impl Controller {
         let smooth = self.options.mode != ControlMode::NullspaceGradient;
         let closest = if smooth {
             let beta = self.options.smooth_sharpness;
-            self.eval.soft_min(world, beta, &mut self.pairs)?;
+            let band = self.candidate_band();
+            self.eval.soft_min(world, beta, band, &mut self.pairs)?;
             let closest = *self
                 .pairs
                 .iter()
@@ -443,12 +497,20 @@ impl Controller {
         }
         let m: Mat3 = jjt + Mat3::identity() * lambda2;
         let chol = m.cholesky().ok_or(ControllerError::Singular)?;
-        // q_dot = J+ v + (I - J+ J) g = g + J^T M^-1 (v - J g), g = k0 grad V.
-        q_dot.copy_from(&self.grad);
-        *q_dot *= self.options.k0;
-        let jg: Vec3 = &self.jac_ee * &*q_dot;
-        let w = chol.solve(&(v - jg));
-        q_dot.gemv_tr(1.0, &self.jac_ee, &w, 1.0);
+        let implicit = self.options.mode != ControlMode::NullspaceGradient
+            && self.options.smooth_step == SmoothStep::Implicit
+            && self.options.gradient == GradientMode::Analytic
+            && self.pairs.len() > 1;
+        if implicit {
+            self.implicit_step(robot, world, &chol, &v, q_dot);
+        } else {
+            // q_dot = J+ v + (I - J+ J) g = g + J^T M^-1 (v - J g), g = k0 grad V.
+            q_dot.copy_from(&self.grad);
+            *q_dot *= self.options.k0;
+            let jg: Vec3 = &self.jac_ee * &*q_dot;
+            let w = chol.solve(&(v - jg));
+            q_dot.gemv_tr(1.0, &self.jac_ee, &w, 1.0);
+        }
         let qp_relaxed =
             self.options.mode == ControlMode::Qp && self.qp_step(robot, world, q, &v, q_dot);
         Ok(StepOutput {
@@ -459,6 +521,56 @@ impl Controller {
             damping: lambda2.sqrt(),
             qp_relaxed,
         })
+    }
+
+    /// The smooth mode's step with several candidate pairs: q_dot = J+ v + u,
+    /// u the backward-Euler null-space velocity (see [`super::implicit`]).
+    fn implicit_step(
+        &mut self,
+        robot: &Robot,
+        world: &World,
+        chol: &nalgebra::Cholesky<f64, nalgebra::U3>,
+        v: &Vec3,
+        q_dot: &mut VecN,
+    ) {
+        let o = self.options;
+        let w = chol.solve(v);
+        self.task_velocity.gemv_tr(1.0, &self.jac_ee, &w, 0.0);
+        let d_ref = self
+            .pairs
+            .iter()
+            .map(|p| p.proximity.distance)
+            .fold(f64::INFINITY, f64::min);
+        self.implicit.clear();
+        for pair in &self.pairs {
+            Self::pair_gradient_into(
+                robot,
+                &self.eval,
+                pair,
+                &mut self.jac_point,
+                &mut self.pair_grad,
+            );
+            // Distance rate without null-space motion: task motion of the
+            // link point minus the obstacle's own motion along the normal.
+            let rate = self.pair_grad.dot(&self.task_velocity)
+                - world.velocity(pair.obstacle).dot(&pair.proximity.normal);
+            // a = N grad d = grad d - J^T M^-1 J grad d.
+            let jg: Vec3 = &self.jac_ee * &self.pair_grad;
+            let y = chol.solve(&jg);
+            self.pair_grad.gemv_tr(-1.0, &self.jac_ee, &y, 1.0);
+            self.implicit.push_pair(
+                self.pair_grad.as_slice(),
+                pair.proximity.distance - d_ref + o.dt * rate,
+            );
+        }
+        self.implicit.solve(o.k0, o.smooth_sharpness, o.dt);
+        for ((qd, t), u) in q_dot
+            .iter_mut()
+            .zip(self.task_velocity.iter())
+            .zip(self.implicit.velocity())
+        {
+            *qd = t + u;
+        }
     }
 
     /// Build and solve the step's QP around the reference velocity in

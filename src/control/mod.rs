@@ -2,11 +2,12 @@
 //! gradient, and damped-least-squares inverse kinematics for the start.
 
 mod ik;
+pub mod implicit;
 mod law;
 pub mod qp;
 
 pub use ik::{solve_position_ik, IkOptions, IkResult};
 pub use law::{
     ClearanceEval, ControlMode, ControlOptions, Controller, ControllerError, GradientMode,
-    StepOutput,
+    SmoothStep, StepOutput,
 };

@@ -60,7 +60,7 @@ pub struct DenseQp {
 }
 
 /// In-place Cholesky of the k x k row-major matrix `m` (lower factor kept).
-fn cholesky_in_place(m: &mut [f64], k: usize) -> bool {
+pub(crate) fn cholesky_in_place(m: &mut [f64], k: usize) -> bool {
     for j in 0..k {
         let mut d = m[j * k + j];
         for p in 0..j {
@@ -83,7 +83,7 @@ fn cholesky_in_place(m: &mut [f64], k: usize) -> bool {
 }
 
 /// Solve L L^T x = b in place (L from [`cholesky_in_place`]).
-fn cholesky_solve(l: &[f64], k: usize, b: &mut [f64]) {
+pub(crate) fn cholesky_solve(l: &[f64], k: usize, b: &mut [f64]) {
     for i in 0..k {
         let mut v = b[i];
         for p in 0..i {

@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use crate::control::{ControlMode, GradientMode, IkOptions};
+use crate::control::{ControlMode, GradientMode, IkOptions, SmoothStep};
 
 /// A whole task: robot, start, path, timing, control, obstacles, output.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
@@ -164,8 +164,12 @@ pub struct ControlSpec {
     pub singularity_threshold: f64,
     /// Damping lambda [m] added at zero manipulability.
     pub max_damping: f64,
-    /// Soft-min sharpness beta [1/m] (`nullspace_smooth`, `qp`).
+    /// Soft-min sharpness beta [1/m] (`nullspace_smooth`, `qp`); default 1e6.
     pub smooth_sharpness: f64,
+    /// Integration of the smooth null-space term: `implicit` (backward
+    /// Euler, default; stable at any sharpness) or `explicit` (forward
+    /// Euler; chatters at ties when the sharpness is high).
+    pub smooth_step: SmoothStep,
     /// Influence distance [m]: pairs closer get a velocity damper (`qp`);
     /// must exceed `safety_margin`.
     pub influence_distance: f64,
@@ -192,6 +196,7 @@ impl Default for ControlSpec {
             singularity_threshold: o.singularity_threshold,
             max_damping: o.max_damping,
             smooth_sharpness: o.smooth_sharpness,
+            smooth_step: o.smooth_step,
             influence_distance: o.influence_distance,
             damper_gain: o.damper_gain,
             joint_limit_gain: o.joint_limit_gain,

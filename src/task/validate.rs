@@ -348,6 +348,7 @@ impl Task {
             gradient: c.gradient,
             numeric_step: c.numeric_step,
             smooth_sharpness: positive(c.smooth_sharpness, "control.smooth_sharpness")?,
+            smooth_step: c.smooth_step,
             influence_distance,
             safety_margin,
             damper_gain: nonneg(c.damper_gain, "control.damper_gain")?,

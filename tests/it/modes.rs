@@ -31,6 +31,32 @@ fn smooth_mode_removes_the_chattering_of_the_study_law() {
     );
     assert!(!smooth.clearance.collision);
     assert!(smooth.tracking.max_error_m <= 0.05e-3);
+    // Equal or better minimum clearance than the study's law.
+    assert!(
+        smooth.clearance.min_m.unwrap() >= gradient.clearance.min_m.unwrap(),
+        "min clearance: smooth {:?} vs gradient {:?} m",
+        smooth.clearance.min_m,
+        gradient.clearance.min_m
+    );
+}
+
+/// The explicit soft-min step chatters at the default sharpness (the flow
+/// is stiff at ties), the implicit one does not: the reason for the
+/// implicit step.
+#[test]
+fn the_implicit_step_is_what_keeps_a_sharp_soft_min_smooth() {
+    let implicit = run("study", ControlMode::NullspaceSmooth, |_| {});
+    let explicit = run("study", ControlMode::NullspaceSmooth, |s| {
+        s.control.smooth_step = nullpath::control::SmoothStep::Explicit;
+    });
+    let (tv_i, tv_e) = (
+        implicit.smoothness.q_dot_variation_rad_s2,
+        explicit.smoothness.q_dot_variation_rad_s2,
+    );
+    assert!(
+        tv_i * 100.0 < tv_e,
+        "q_dot variation: implicit {tv_i} vs explicit {tv_e}"
+    );
 }
 
 #[test]
