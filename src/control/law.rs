@@ -211,26 +211,10 @@ impl ClearanceEval {
             .map_or(f64::INFINITY, |c| c.proximity.distance)
     }
 
-    /// Every pair with distance below `limit` [m] (exact; pruned by the
-    /// lower bound), appended to `out` (cleared first).
+    /// Every pair with distance below `limit` [m] at the last update
+    /// (exact; see [`World::pairs_below`]), appended to `out` (cleared first).
     pub fn pairs_below(&self, world: &World, limit: f64, out: &mut Vec<ClosestPair>) {
-        out.clear();
-        for (c, ((a, b), r)) in self.segments_w.iter().zip(&self.radii).enumerate() {
-            for o in 0..world.len() {
-                let id = ObstacleId(o);
-                if world.lower_bound(a, b, *r, id) >= limit {
-                    continue;
-                }
-                let proximity = world.proximity(a, b, *r, id);
-                if proximity.distance < limit {
-                    out.push(ClosestPair {
-                        capsule: c,
-                        obstacle: id,
-                        proximity,
-                    });
-                }
-            }
-        }
+        world.pairs_below(&self.segments_w, &self.radii, limit, out);
     }
 
     /// Soft-min criterion V_s [m] at the last update and the pairs that may
@@ -302,6 +286,9 @@ pub struct Controller {
     hint: Option<(usize, ObstacleId)>,
     /// Broad-phase candidates per capsule between steps (large scenes).
     proximity_cache: ProximityCache,
+    /// The same for the soft-min's pairs and for the QP's damper pairs.
+    soft_min_cache: ProximityCache,
+    damper_cache: ProximityCache,
     pairs: Vec<ClosestPair>,
     probe_pairs: Vec<ClosestPair>,
     /// Task part J+ (p_d_dot + K e) of q_dot [rad/s].
@@ -325,6 +312,8 @@ impl Controller {
             q_probe: vec![0.0; n],
             hint: None,
             proximity_cache: ProximityCache::new(),
+            soft_min_cache: ProximityCache::new(),
+            damper_cache: ProximityCache::new(),
             pairs: Vec::with_capacity(64),
             probe_pairs: Vec::with_capacity(64),
             task_velocity: VecN::zeros(n),
@@ -414,13 +403,25 @@ impl Controller {
         let smooth = self.options.mode != ControlMode::NullspaceGradient;
         let closest = if smooth {
             let beta = self.options.smooth_sharpness;
-            let band = self.candidate_band();
-            self.eval.soft_min(world, beta, band, &mut self.pairs)?;
-            let closest = *self
-                .pairs
-                .iter()
-                .min_by(|a, b| a.proximity.distance.total_cmp(&b.proximity.distance))
-                .expect("soft_min keeps at least the closest pair");
+            // The pairs of ClearanceEval::soft_min, through the step's hint
+            // and proximity caches.
+            let closest = world.closest_pair_cached(
+                &self.eval.segments_w,
+                &self.eval.radii,
+                self.hint,
+                &mut self.proximity_cache,
+            )?;
+            let limit = closest.proximity.distance + 20.0 / beta + self.candidate_band();
+            world.pairs_below_cached(
+                &self.eval.segments_w,
+                &self.eval.radii,
+                limit,
+                &mut self.soft_min_cache,
+                &mut self.pairs,
+            );
+            if self.pairs.is_empty() {
+                self.pairs.push(closest);
+            }
             if method == GradientMode::Analytic {
                 let d_min = closest.proximity.distance;
                 let mut sum = 0.0;
@@ -616,8 +617,13 @@ impl Controller {
         }
         let bound_rows = qp.rows;
         // Velocity dampers for every pair within the influence distance.
-        self.eval
-            .pairs_below(world, o.influence_distance, &mut self.pairs);
+        world.pairs_below_cached(
+            &self.eval.segments_w,
+            &self.eval.radii,
+            o.influence_distance,
+            &mut self.damper_cache,
+            &mut self.pairs,
+        );
         let span = (o.influence_distance - o.safety_margin).max(1e-9);
         for pair in &self.pairs {
             Self::pair_gradient_into(

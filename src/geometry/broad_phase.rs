@@ -75,6 +75,25 @@ impl ProximityCache {
     pub fn new() -> Self {
         Self::default()
     }
+
+    /// One entry per capsule; every entry invalid if the tree changed.
+    fn prepare(&mut self, capsules: usize, version: u64) {
+        if self.capsules.len() != capsules {
+            self.capsules.resize_with(capsules, || CapsuleCache {
+                valid: false,
+                a: Vec3::zeros(),
+                b: Vec3::zeros(),
+                radius: 0.0,
+                reach: f64::NEG_INFINITY,
+                ids: Vec::with_capacity(CACHE_CAPACITY),
+            });
+            self.version = 0;
+        }
+        if self.version != version {
+            self.capsules.iter_mut().for_each(|e| e.valid = false);
+            self.version = version;
+        }
+    }
 }
 
 /// The candidates of one capsule: every obstacle whose signed distance to
@@ -320,6 +339,91 @@ impl BroadPhase {
         }
     }
 
+    /// Every obstacle that capsule (a, b, r) may be closer to than `limit`
+    /// [m]: `f` gets each obstacle whose node bounds and own lower bound do
+    /// not rule it out (a superset of the pairs below `limit`; the caller
+    /// makes the exact query).
+    pub(crate) fn for_each_below(
+        &self,
+        a: &Vec3,
+        b: &Vec3,
+        r: f64,
+        limit: f64,
+        cores: &[(Core, f64)],
+        mut f: impl FnMut(ObstacleId),
+    ) {
+        let bound = CapsuleBound::new(a, b, r);
+        self.bvh.traverse(|node| {
+            if bound.lower_bound(node) >= limit {
+                return TraversalAction::Prune;
+            }
+            if let Some(leaf) = node.leaf_data() {
+                let (core, core_radius) = &cores[leaf as usize];
+                if lower_bound_capsule_core(a, b, r, core, *core_radius) < limit {
+                    f(ObstacleId(leaf as usize));
+                }
+            }
+            TraversalAction::Continue
+        });
+    }
+
+    /// [`BroadPhase::for_each_below`] for every capsule, with temporal
+    /// coherence: each capsule keeps the obstacles below `limit` + 5 mm
+    /// when its list was last filled, and while `limit` <= that reach minus
+    /// how far the capsule has moved since (the signed distance is
+    /// 1-Lipschitz in the endpoint displacement) no other obstacle can be
+    /// below `limit`, so only the list is scanned. `f` gets (capsule,
+    /// obstacle) for every candidate. No allocation after the first call
+    /// (a capsule with more than 256 candidates is not cached).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn for_each_below_cached(
+        &self,
+        segments_w: &[(Vec3, Vec3)],
+        radii: &[f64],
+        limit: f64,
+        cores: &[(Core, f64)],
+        cache: &mut ProximityCache,
+        mut f: impl FnMut(usize, ObstacleId),
+    ) {
+        cache.prepare(segments_w.len(), self.version);
+        for (c, ((a, b), &r)) in segments_w.iter().zip(radii).enumerate() {
+            let entry = &mut cache.capsules[c];
+            let conclusive = entry.valid && entry.radius == r && {
+                let moved = (a - entry.a).norm().max((b - entry.b).norm());
+                limit <= entry.reach - moved
+            };
+            if !conclusive {
+                let reach = limit + CACHE_MARGIN;
+                entry.ids.clear();
+                let mut overflow = false;
+                self.for_each_below(a, b, r, reach, cores, |id| {
+                    if entry.ids.len() == CACHE_CAPACITY {
+                        overflow = true;
+                    } else {
+                        entry.ids.push(id.0 as u32);
+                    }
+                });
+                if overflow {
+                    // Too many to cache: answer from a direct query.
+                    entry.valid = false;
+                    self.for_each_below(a, b, r, limit, cores, |id| f(c, id));
+                    continue;
+                }
+                entry.valid = reach.is_finite();
+                entry.a = *a;
+                entry.b = *b;
+                entry.radius = r;
+                entry.reach = reach;
+            }
+            for &leaf in &entry.ids {
+                let (core, core_radius) = &cores[leaf as usize];
+                if lower_bound_capsule_core(a, b, r, core, *core_radius) < limit {
+                    f(c, ObstacleId(leaf as usize));
+                }
+            }
+        }
+    }
+
     /// [`BroadPhase::closest_pair`] with temporal coherence, the same
     /// minimum: a capsule whose cached candidates (every obstacle that was
     /// below `reach` when they were collected) are still conclusive only
@@ -341,23 +445,7 @@ impl BroadPhase {
         cache: &mut ProximityCache,
         exact: impl Fn(&Vec3, &Vec3, f64, ObstacleId) -> Proximity,
     ) -> Option<ClosestPair> {
-        if cache.capsules.len() != segments_w.len() {
-            cache
-                .capsules
-                .resize_with(segments_w.len(), || CapsuleCache {
-                    valid: false,
-                    a: Vec3::zeros(),
-                    b: Vec3::zeros(),
-                    radius: 0.0,
-                    reach: f64::NEG_INFINITY,
-                    ids: Vec::with_capacity(CACHE_CAPACITY),
-                });
-            cache.version = 0;
-        }
-        if cache.version != self.version {
-            cache.capsules.iter_mut().for_each(|e| e.valid = false);
-            cache.version = self.version;
-        }
+        cache.prepare(segments_w.len(), self.version);
         for (c, ((a, b), &r)) in segments_w.iter().zip(radii).enumerate() {
             let entry = &mut cache.capsules[c];
             let best_d = best.map_or(f64::INFINITY, |p| p.proximity.distance);
@@ -482,6 +570,40 @@ mod tests {
         }
     }
 
+    /// `World::pairs_below` through the BVH finds exactly the pairs a brute
+    /// force scan finds, with the same proximities.
+    #[test]
+    fn bvh_pairs_below_equal_brute_force_on_2000_obstacles() {
+        let world = World::new(&scale_scene(2, 2000)).unwrap();
+        let mut rng = Lcg::new(21);
+        let radii = vec![0.063; 5];
+        let mut out = Vec::new();
+        let mut found = 0;
+        for k in 0..30 {
+            let segs = random_segments(&mut rng, 5);
+            let limit = brute_force(&world, &segs, &radii) + rng.uniform(0.0, 0.1);
+            world.pairs_below(&segs, &radii, limit, &mut out);
+            let mut want = Vec::new();
+            for (c, (a, b)) in segs.iter().enumerate() {
+                for o in 0..world.len() {
+                    let p = world.proximity(a, b, radii[c], ObstacleId(o));
+                    if p.distance < limit {
+                        want.push((c, o, p));
+                    }
+                }
+            }
+            let mut got: Vec<_> = out
+                .iter()
+                .map(|p| (p.capsule, p.obstacle.0, p.proximity))
+                .collect();
+            got.sort_by_key(|(c, o, _)| (*c, *o));
+            assert_eq!(got, want, "case {k}");
+            assert!(!want.is_empty());
+            found += want.len();
+        }
+        assert!(found > 30, "{found}");
+    }
+
     #[test]
     fn cached_closest_pair_equals_brute_force_along_a_motion() {
         // A slowly moving, turning arm-like chain through 2000 obstacles: the
@@ -512,6 +634,46 @@ mod tests {
             );
             hint = Some((got.capsule, got.obstacle));
         }
+    }
+
+    /// The cached pairs-below query along a motion, with a limit that
+    /// changes from step to step (as the soft-min's does) and a fixed one
+    /// (as the dampers'), equals the brute-force scan at every step; the
+    /// cache must actually be used (some steps scan only their lists).
+    #[test]
+    fn cached_pairs_below_equal_brute_force_along_a_motion() {
+        let world = World::new(&scale_scene(3, 2000)).unwrap();
+        let radii = vec![0.063; 4];
+        let (mut moving_cache, mut fixed_cache) = (ProximityCache::new(), ProximityCache::new());
+        let mut out = Vec::new();
+        let mut reused = 0;
+        for k in 0..300 {
+            let t = k as f64 * 0.002;
+            let base = Vec3::new(0.3 + 0.2 * t.sin(), 0.3 * (0.7 * t).cos(), 0.45);
+            let segs: Vec<(Vec3, Vec3)> = (0..4)
+                .map(|i| {
+                    let phi = 0.8 * i as f64 + t;
+                    let a = base + Vec3::new(0.0, 0.0, 0.1 * i as f64);
+                    (a, a + Vec3::new(0.25 * phi.cos(), 0.25 * phi.sin(), 0.05))
+                })
+                .collect();
+            let moving_limit = brute_force(&world, &segs, &radii) + 0.004;
+            for (limit, cache) in [(moving_limit, &mut moving_cache), (0.1, &mut fixed_cache)] {
+                // A refill stores the capsule's current endpoint, which moves.
+                let before: Vec<Vec3> = cache.capsules.iter().map(|e| e.a).collect();
+                world.pairs_below_cached(&segs, &radii, limit, cache, &mut out);
+                let after: Vec<Vec3> = cache.capsules.iter().map(|e| e.a).collect();
+                reused += before.iter().zip(&after).filter(|(a, b)| a == b).count();
+                let mut want = Vec::new();
+                world.pairs_below(&segs, &radii, limit, &mut want);
+                let key = |p: &ClosestPair| (p.capsule, p.obstacle.0);
+                let mut got = out.clone();
+                got.sort_by_key(key);
+                want.sort_by_key(key);
+                assert_eq!(got, want, "step {k}, limit {limit}");
+            }
+        }
+        assert!(reused > 1000, "cache reused {reused} times");
     }
 
     #[test]

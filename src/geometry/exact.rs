@@ -52,7 +52,8 @@ pub enum Core {
     Cylinder {
         /// Centre of the axis [m].
         center: Vector3<f64>,
-        /// Axis direction (normalised before use).
+        /// Axis direction, of unit length: the queries rely on it and do not
+        /// normalise it again on every call ([`super::World`] normalises it once).
         axis: Vector3<f64>,
         /// Radius [m].
         radius: f64,
@@ -110,7 +111,12 @@ fn point_cylinder(p: &V3, center: &V3, axis: &V3, radius: f64, half_height: f64)
         (false, true) => (drho, radial / rho),
         (true, false) => (dz, axis * 1f64.copysign(z)),
         (true, true) => {
-            let dist = dz.hypot(drho);
+            // hypot (slow in libm) only where the squares could overflow.
+            let dist = if dz < 1e150 && drho < 1e150 {
+                (dz * dz + drho * drho).sqrt()
+            } else {
+                dz.hypot(drho)
+            };
             (dist, (axis * dz.copysign(z) + radial * (drho / rho)) / dist)
         }
     };
@@ -289,9 +295,12 @@ fn distance_capsule_core_counted(
             radius,
             half_height,
         } => {
-            let unit = axis.normalize();
+            debug_assert!(
+                (axis.norm_squared() - 1.0).abs() < 1e-12,
+                "unit cylinder axis"
+            );
             minimize_along(a, b, |p| {
-                point_cylinder(p, center, &unit, *radius, *half_height)
+                point_cylinder(p, center, axis, *radius, *half_height)
             })
         }
         Core::Cuboid {
@@ -329,7 +338,7 @@ pub fn lower_bound_capsule_core(
             radius,
             half_height,
         } => {
-            let h = axis.normalize() * *half_height;
+            let h = axis * *half_height;
             seg_dist(center - h, center + h) - radius
         }
         Core::Cuboid {
@@ -375,7 +384,7 @@ mod tests {
     fn cylinder(center: V3, axis: V3, radius: f64, half_height: f64) -> Core {
         Core::Cylinder {
             center,
-            axis,
+            axis: axis.normalize(),
             radius,
             half_height,
         }

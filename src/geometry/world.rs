@@ -127,6 +127,22 @@ impl std::fmt::Debug for World {
     }
 }
 
+/// `v` scaled to unit length, or None when it is not finite or shorter than
+/// 1e-12 m. Scaled by its largest component first, so that huge finite
+/// vectors (1e300) do not overflow to an infinite norm.
+fn unit_vector(v: &Vec3) -> Option<Vec3> {
+    if !finite(v) {
+        return None;
+    }
+    let m = v.amax();
+    if m.is_nan() || m == 0.0 {
+        return None;
+    }
+    let scaled = v / m;
+    let n = scaled.norm();
+    (m * n > 1e-12).then(|| scaled / n)
+}
+
 fn finite(v: &Vec3) -> bool {
     v.iter().all(|x| x.is_finite())
 }
@@ -150,10 +166,9 @@ impl Obstacle {
                 if !finite(center) {
                     return bad_vec("center");
                 }
-                let n = axis.norm();
-                if !finite(axis) || n.is_nan() || n <= 1e-12 {
+                let Some(unit) = unit_vector(axis) else {
                     return bad_vec("axis");
-                }
+                };
                 if !positive(*radius) {
                     return bad_size("radius");
                 }
@@ -162,7 +177,7 @@ impl Obstacle {
                 }
                 ObstacleShape::Cylinder {
                     center: *center,
-                    axis: axis / n,
+                    axis: unit,
                     radius: *radius,
                     height: *height,
                 }
@@ -344,10 +359,9 @@ impl World {
                 period,
                 phase,
             } => {
-                let n = axis.norm();
-                if !finite(axis) || n.is_nan() || n <= 1e-12 {
+                let Some(unit) = unit_vector(axis) else {
                     return bad("motion.axis");
-                }
+                };
                 if !amplitude.is_finite() {
                     return bad("motion.amplitude");
                 }
@@ -361,7 +375,7 @@ impl World {
                     return bad("motion.phase");
                 }
                 self.motions[index] = Motion::Sine {
-                    axis: axis / n,
+                    axis: unit,
                     amplitude: *amplitude,
                     period: *period,
                     phase: *phase,
@@ -526,6 +540,74 @@ impl World {
             .closest_pair_cached(segments_w, radii, &self.cores, best, hint, cache, exact)
     }
 
+    /// Every pair (capsule i: segment `segments_w[i]`, radius `radii[i]`;
+    /// obstacle) with signed distance below `limit` [m], appended to `out`
+    /// (cleared first), by capsule. Exact; candidates are pruned by lower
+    /// bounds, through the broad phase above [`LINEAR_SCAN_MAX`] obstacles.
+    pub fn pairs_below(
+        &self,
+        segments_w: &[(Vec3, Vec3)],
+        radii: &[f64],
+        limit: f64,
+        out: &mut Vec<ClosestPair>,
+    ) {
+        out.clear();
+        for (c, ((a, b), &r)) in segments_w.iter().zip(radii).enumerate() {
+            let mut check = |id: ObstacleId| {
+                let proximity = self.proximity(a, b, r, id);
+                if proximity.distance < limit {
+                    out.push(ClosestPair {
+                        capsule: c,
+                        obstacle: id,
+                        proximity,
+                    });
+                }
+            };
+            if self.len() > LINEAR_SCAN_MAX {
+                self.broad
+                    .for_each_below(a, b, r, limit, &self.cores, &mut check);
+            } else {
+                for o in 0..self.len() {
+                    let id = ObstacleId(o);
+                    if self.lower_bound(a, b, r, id) < limit {
+                        check(id);
+                    }
+                }
+            }
+        }
+    }
+
+    /// [`World::pairs_below`] with the caller's [`ProximityCache`] (one per
+    /// kind of query: its lists are relative to `limit`), the same pairs in
+    /// the same order for a scene under [`LINEAR_SCAN_MAX`]; above it,
+    /// every capsule rescans only its cached candidates while they are
+    /// provably complete.
+    pub fn pairs_below_cached(
+        &self,
+        segments_w: &[(Vec3, Vec3)],
+        radii: &[f64],
+        limit: f64,
+        cache: &mut ProximityCache,
+        out: &mut Vec<ClosestPair>,
+    ) {
+        if self.len() <= LINEAR_SCAN_MAX {
+            return self.pairs_below(segments_w, radii, limit, out);
+        }
+        out.clear();
+        self.broad
+            .for_each_below_cached(segments_w, radii, limit, &self.cores, cache, |c, id| {
+                let (a, b) = &segments_w[c];
+                let proximity = self.proximity(a, b, radii[c], id);
+                if proximity.distance < limit {
+                    out.push(ClosestPair {
+                        capsule: c,
+                        obstacle: id,
+                        proximity,
+                    });
+                }
+            });
+    }
+
     /// The closest pair over all capsules (segments `segments_w[i]`, radii
     /// `radii[i]`) and obstacles, or `None` without obstacles or capsules.
     ///
@@ -627,6 +709,44 @@ mod tests {
                 what: "center"
             }
         );
+    }
+
+    /// Axes are normalised without overflow; zero and tiny ones are refused.
+    #[test]
+    fn axes_become_unit_vectors_even_when_huge() {
+        let with_axis = |axis: Vec3| {
+            let mut o = cylinder("c", 0.3, 0.0);
+            if let ObstacleShape::Cylinder { axis: a, .. } = &mut o.shape {
+                *a = axis;
+            }
+            World::new(&[o])
+        };
+        let world = with_axis(Vec3::new(1e300, 0.0, 1e300)).unwrap();
+        let ObstacleShape::Cylinder { axis, .. } = world.obstacles()[0].shape else {
+            panic!("a cylinder");
+        };
+        assert_relative_eq!(axis, Vec3::new(1.0, 0.0, 1.0).normalize(), epsilon = 1e-15);
+        let far = world.proximity(
+            &Vec3::new(1.0, 0.0, 0.4),
+            &Vec3::new(1.0, 0.1, 0.4),
+            0.0,
+            ObstacleId(0),
+        );
+        assert!(far.distance.is_finite() && far.distance > 0.0);
+        for bad in [
+            Vec3::zeros(),
+            Vec3::new(1e-13, 0.0, 0.0),
+            Vec3::new(f64::INFINITY, 0.0, 0.0),
+        ] {
+            assert_eq!(
+                with_axis(bad).unwrap_err(),
+                GeometryError::BadVector {
+                    index: 0,
+                    what: "axis"
+                },
+                "{bad:?}"
+            );
+        }
     }
 
     #[test]
