@@ -231,14 +231,19 @@ pub(super) fn instants(n: usize, count: usize) -> Vec<usize> {
 
 /// Everything one view draws, in world metres projected.
 struct Scene {
-    /// Obstacle outlines and names.
-    obstacles: Vec<(Vec<(f64, f64)>, String)>,
+    /// Obstacle outlines, names (empty: no label) and, for a moving
+    /// obstacle drawn at one of the instants, that instant's colour.
+    obstacles: Vec<ObstacleDrawing>,
     /// Per drawn instant: its colour, and each capsule's (axis a, axis b, outline).
     arms: Vec<(RGBColor, u32, Vec<Segment2>)>,
     /// Desired and actual end-effector paths.
     desired: Vec<(f64, f64)>,
     actual: Vec<(f64, f64)>,
 }
+
+/// An obstacle outline, its label (empty: none) and the colour of the
+/// instant it is drawn at (moving obstacles only).
+type ObstacleDrawing = (Vec<(f64, f64)>, String, Option<RGBColor>);
 
 /// A projected capsule: axis endpoints and outline.
 type Segment2 = ((f64, f64), (f64, f64), Vec<(f64, f64)>);
@@ -249,7 +254,7 @@ impl Scene {
         let pts = || {
             self.obstacles
                 .iter()
-                .flat_map(|(o, _)| o.iter())
+                .flat_map(|(o, _, _)| o.iter())
                 .chain(
                     self.arms
                         .iter()
@@ -299,10 +304,43 @@ fn drawn_instants(out: &RunOutput) -> Vec<(usize, RGBColor, u32, String)> {
     list
 }
 
+/// Obstacle outlines: a static obstacle once, a moving one where it is at
+/// each drawn instant (its motion is a translation, and so is its outline's).
+fn obstacle_outlines(
+    task: &Task,
+    out: &RunOutput,
+    view: View,
+    instants: &[(usize, RGBColor, u32, String)],
+) -> Vec<ObstacleDrawing> {
+    let world = &task.world;
+    let mut list = Vec::new();
+    for (k, o) in world.obstacles().iter().enumerate() {
+        let outline = obstacle_outline(&o.shape, view);
+        let motion = world.motion(crate::geometry::ObstacleId(k));
+        if motion.is_static() {
+            list.push((outline, o.name.clone(), None));
+            continue;
+        }
+        for (n, (i, colour, _, _)) in instants.iter().enumerate() {
+            let d = view.project(&motion.offset(out.samples[*i].t));
+            let moved = outline.iter().map(|p| (p.0 + d.0, p.1 + d.1)).collect();
+            let name = if n == 0 {
+                o.name.clone()
+            } else {
+                String::new()
+            };
+            list.push((moved, name, Some(*colour)));
+        }
+    }
+    list
+}
+
 fn scene(task: &Task, out: &RunOutput, view: View) -> Scene {
     let robot = &task.robot;
     let mut poses = Vec::with_capacity(robot.dof() + 1);
-    let arms = drawn_instants(out)
+    let instants = drawn_instants(out);
+    let obstacles = obstacle_outlines(task, out, view, &instants);
+    let arms = instants
         .into_iter()
         .map(|(i, colour, width, _)| {
             let segs = link_segments(robot, &out.samples[i].q, &mut poses)
@@ -316,12 +354,7 @@ fn scene(task: &Task, out: &RunOutput, view: View) -> Scene {
         })
         .collect();
     Scene {
-        obstacles: task
-            .world
-            .obstacles()
-            .iter()
-            .map(|o| (obstacle_outline(&o.shape, view), o.name.clone()))
-            .collect(),
+        obstacles,
         arms,
         desired: out
             .samples
@@ -381,15 +414,23 @@ fn draw_view<DB: DrawingBackend>(
     // Obstacle names below their outlines; names that would overlap (e.g.
     // two cylinders one behind the other) share one label.
     let mut labels: Vec<((f64, f64), String)> = Vec::new();
-    for (outline, name) in &scene.obstacles {
+    for (outline, name, instant) in &scene.obstacles {
+        // A moving obstacle: lighter, edged in the colour of its instant.
+        let (fill, edge) = match instant {
+            None => (OBSTACLE_FILL.mix(0.6), OBSTACLE_EDGE.stroke_width(2)),
+            Some(colour) => (OBSTACLE_FILL.mix(0.2), colour.stroke_width(2)),
+        };
         chart.draw_series(std::iter::once(Polygon::new(
             outline.clone(),
-            OBSTACLE_FILL.mix(0.6).filled(),
+            fill.filled(),
         )))?;
         chart.draw_series(std::iter::once(PathElement::new(
             closed(outline.clone()),
-            OBSTACLE_EDGE.stroke_width(2),
+            edge,
         )))?;
+        if name.is_empty() {
+            continue;
+        }
         if let (Some((x0, x1)), Some((y0, _))) = (
             style::bounds(outline.iter().map(|p| p.0)),
             style::bounds(outline.iter().map(|p| p.1)),
@@ -452,6 +493,7 @@ fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     items: &[(usize, RGBColor, u32, String)],
     radius_note: &str,
+    moving: bool,
 ) -> DrawResult<DB> {
     let font = style::legend_font();
     let mut y = 60;
@@ -485,6 +527,18 @@ fn draw_legend<DB: DrawingBackend>(
     ))?;
     row(area, y, "obstacle")?;
     y += 28;
+    if moving {
+        area.draw(&Rectangle::new(
+            [(x, y - 8), (x + 34, y + 8)],
+            OBSTACLE_FILL.mix(0.2).filled(),
+        ))?;
+        area.draw(&Rectangle::new(
+            [(x, y - 8), (x + 34, y + 8)],
+            items.first().map_or(OBSTACLE_EDGE, |i| i.1).stroke_width(2),
+        ))?;
+        row(area, y, "moving: at each instant")?;
+        y += 28;
+    }
     area.draw(&PathElement::new(
         vec![(x, y), (x + 34, y)],
         DESIRED_PATH.mix(0.7).stroke_width(6),
@@ -568,12 +622,62 @@ pub(super) fn views<DB: DrawingBackend>(
         Some((r, _)) => format!("radius {:.0} mm,", r * 1e3),
         None => "no capsules,".to_string(),
     };
-    draw_legend(&legend, &drawn_instants(out), &radius_note)
+    draw_legend(
+        &legend,
+        &drawn_instants(out),
+        &radius_note,
+        task.world.is_moving(),
+    )
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A moving obstacle is outlined at every drawn instant, where its
+    /// motion has taken it then; a static one once, at its pose.
+    #[test]
+    fn moving_obstacles_are_drawn_where_they_are_at_each_instant() {
+        let mut spec =
+            crate::task::TaskSpec::from_json(crate::task::scenario("moving_obstacles").unwrap())
+                .unwrap();
+        spec.timing.duration = 4.0;
+        let mut task = Task::from_spec(&spec, &crate::task::Limits::default()).unwrap();
+        // Keep obstacle 1 still: one static and one moving obstacle.
+        let still = crate::geometry::ObstacleId(1);
+        task.world
+            .set_motion(still, crate::geometry::Motion::Static)
+            .unwrap();
+        let out = crate::sim::run(&task).unwrap();
+        let instants = drawn_instants(&out);
+        let moving = crate::geometry::ObstacleId(0);
+        let motion = *task.world.motion(moving);
+        assert!(!motion.is_static());
+        for view in [View::Top, View::Side] {
+            let list = obstacle_outlines(&task, &out, view, &instants);
+            assert_eq!(list.len(), instants.len() + 1);
+            let at_rest = obstacle_outline(&task.world.obstacles()[0].shape, view);
+            for (n, ((outline, name, colour), (i, c, _, _))) in
+                list.iter().zip(&instants).enumerate()
+            {
+                let d = view.project(&motion.offset(out.samples[*i].t));
+                assert_eq!(*colour, Some(*c));
+                for (p, q) in outline.iter().zip(&at_rest) {
+                    approx::assert_relative_eq!(p.0, q.0 + d.0, epsilon = 1e-15);
+                    approx::assert_relative_eq!(p.1, q.1 + d.1, epsilon = 1e-15);
+                }
+                // Only the first instant carries the name.
+                assert_eq!(name.is_empty(), n > 0);
+            }
+            let (outline, name, colour) = list.last().unwrap();
+            assert_eq!(*colour, None);
+            assert_eq!(name, &task.world.obstacles()[1].name);
+            assert_eq!(
+                outline,
+                &obstacle_outline(&task.world.obstacles()[1].shape, view)
+            );
+        }
+    }
 
     #[test]
     fn stadium_is_the_capsule_outline() {
