@@ -10,8 +10,9 @@
 //!   closest pair changes. Its null-space term is integrated implicitly
 //!   (backward Euler, weights at the distances predicted for the end of the
 //!   step; see [`super::implicit`]), which stays stable at a sharp beta, so
-//!   the arm can sit on a tie without chattering. With the numeric gradient
-//!   or `smooth_step = explicit` the step is the explicit k0 N grad V_s.
+//!   the arm can sit on a tie without chattering (with `gradient = numeric`
+//!   the pairs' gradients come from central differences). With
+//!   `smooth_step = explicit` the step is the explicit k0 N grad V_s.
 //! - `qp`: min |J q_dot - (p_d_dot + K e)|^2 + w |q_dot - q_dot_ref|^2, with
 //!   q_dot_ref the `nullspace_smooth` velocity (so without active
 //!   constraints the QP returns exactly the smooth law: it tracks as well),
@@ -293,6 +294,8 @@ pub struct Controller {
     probe_pairs: Vec<ClosestPair>,
     /// Task part J+ (p_d_dot + K e) of q_dot [rad/s].
     task_velocity: VecN,
+    /// Numeric per-pair gradients, row-major pairs x joints [m/rad].
+    pair_grads: Vec<f64>,
     implicit: ImplicitStep,
     qp: DenseQp,
 }
@@ -317,6 +320,7 @@ impl Controller {
             pairs: Vec::with_capacity(64),
             probe_pairs: Vec::with_capacity(64),
             task_velocity: VecN::zeros(n),
+            pair_grads: Vec::with_capacity(64 * n),
             implicit: ImplicitStep::new(n, 64),
             qp: DenseQp::new(n, 2 * n + 64),
         }
@@ -500,10 +504,9 @@ impl Controller {
         let chol = m.cholesky().ok_or(ControllerError::Singular)?;
         let implicit = self.options.mode != ControlMode::NullspaceGradient
             && self.options.smooth_step == SmoothStep::Implicit
-            && self.options.gradient == GradientMode::Analytic
             && self.pairs.len() > 1;
         if implicit {
-            self.implicit_step(robot, world, &chol, &v, q_dot);
+            self.implicit_step(robot, world, q, &chol, &v, q_dot);
         } else {
             // q_dot = J+ v + (I - J+ J) g = g + J^T M^-1 (v - J g), g = k0 grad V.
             q_dot.copy_from(&self.grad);
@@ -530,11 +533,17 @@ impl Controller {
         &mut self,
         robot: &Robot,
         world: &World,
+        q: &[f64],
         chol: &nalgebra::Cholesky<f64, nalgebra::U3>,
         v: &Vec3,
         q_dot: &mut VecN,
     ) {
         let o = self.options;
+        let n = robot.dof();
+        let numeric = o.gradient == GradientMode::Numeric;
+        if numeric {
+            self.numeric_pair_gradients(robot, world, q);
+        }
         let w = chol.solve(v);
         self.task_velocity.gemv_tr(1.0, &self.jac_ee, &w, 0.0);
         let d_ref = self
@@ -543,14 +552,20 @@ impl Controller {
             .map(|p| p.proximity.distance)
             .fold(f64::INFINITY, f64::min);
         self.implicit.clear();
-        for pair in &self.pairs {
-            Self::pair_gradient_into(
-                robot,
-                &self.eval,
-                pair,
-                &mut self.jac_point,
-                &mut self.pair_grad,
-            );
+        for (i, pair) in self.pairs.iter().enumerate() {
+            if numeric {
+                self.pair_grad
+                    .as_mut_slice()
+                    .copy_from_slice(&self.pair_grads[i * n..(i + 1) * n]);
+            } else {
+                Self::pair_gradient_into(
+                    robot,
+                    &self.eval,
+                    pair,
+                    &mut self.jac_point,
+                    &mut self.pair_grad,
+                );
+            }
             // Distance rate without null-space motion: task motion of the
             // link point minus the obstacle's own motion along the normal.
             let rate = self.pair_grad.dot(&self.task_velocity)
@@ -571,6 +586,30 @@ impl Controller {
             .zip(self.implicit.velocity())
         {
             *qd = t + u;
+        }
+    }
+
+    /// Central differences (step `numeric_step`) of every pair's distance
+    /// at `q`, into `pair_grads` (row i: pair i): one forward-kinematics
+    /// update per probe, shared by the pairs.
+    fn numeric_pair_gradients(&mut self, robot: &Robot, world: &World, q: &[f64]) {
+        let n = robot.dof();
+        let h = self.options.numeric_step;
+        self.pair_grads.clear();
+        self.pair_grads.resize(self.pairs.len() * n, 0.0);
+        self.q_probe.copy_from_slice(q);
+        for (j, &qj) in q.iter().enumerate() {
+            for sign in [1.0, -1.0] {
+                self.q_probe[j] = qj + sign * h;
+                self.probe.update(robot, &self.q_probe);
+                for (i, pair) in self.pairs.iter().enumerate() {
+                    let (a, b) = &self.probe.segments_w[pair.capsule];
+                    let r = self.probe.radii[pair.capsule];
+                    let d = world.proximity(a, b, r, pair.obstacle).distance;
+                    self.pair_grads[i * n + j] += sign * d / (2.0 * h);
+                }
+            }
+            self.q_probe[j] = qj;
         }
     }
 

@@ -59,6 +59,32 @@ fn the_implicit_step_is_what_keeps_a_sharp_soft_min_smooth() {
     );
 }
 
+/// The smooth law with numeric pair gradients (central differences) is the
+/// same law: over the first 30 s of the study (its minimum is at 25.3 s)
+/// it gives the same minimum clearance and no chattering either.
+#[test]
+fn smooth_mode_with_numeric_gradients_follows_the_analytic_run() {
+    let short = |s: &mut TaskSpec| s.timing.duration = 30.0;
+    let analytic = run("study", ControlMode::NullspaceSmooth, short);
+    let numeric = run("study", ControlMode::NullspaceSmooth, |s| {
+        short(s);
+        s.control.gradient = nullpath::control::GradientMode::Numeric;
+    });
+    let (a, n) = (
+        analytic.clearance.min_m.unwrap(),
+        numeric.clearance.min_m.unwrap(),
+    );
+    assert!((a - n).abs() < 1e-7, "min clearance {a} vs {n} m");
+    let (tv_a, tv_n) = (
+        analytic.smoothness.q_dot_variation_rad_s2,
+        numeric.smoothness.q_dot_variation_rad_s2,
+    );
+    assert!(
+        (tv_a - tv_n).abs() < 1e-3 * tv_a,
+        "q_dot variation {tv_a} vs {tv_n}"
+    );
+}
+
 #[test]
 fn qp_keeps_the_margin_in_the_narrow_gap_where_the_study_law_does_not() {
     let gradient = run("narrow_gap", ControlMode::NullspaceGradient, |_| {});
