@@ -294,7 +294,7 @@ pub struct Controller {
     probe_pairs: Vec<ClosestPair>,
     /// Task part J+ (p_d_dot + K e) of q_dot [rad/s].
     task_velocity: VecN,
-    /// Numeric per-pair gradients, row-major pairs x joints [m/rad].
+    /// The soft-min pairs' gradients, row-major pairs x joints [m/rad].
     pair_grads: Vec<f64>,
     implicit: ImplicitStep,
     qp: DenseQp,
@@ -404,18 +404,28 @@ impl Controller {
     ) -> Option<ClosestPair> {
         self.eval.update(robot, q);
         self.grad.fill(0.0);
-        let smooth = self.options.mode != ControlMode::NullspaceGradient;
-        let closest = if smooth {
+        let closest = world.closest_pair_cached(
+            &self.eval.segments_w,
+            &self.eval.radii,
+            self.hint,
+            &mut self.proximity_cache,
+        )?;
+        let analytic = method == GradientMode::Analytic;
+        if self.options.mode == ControlMode::NullspaceGradient {
+            if analytic {
+                Self::pair_gradient_into(
+                    robot,
+                    &self.eval,
+                    &closest,
+                    &mut self.jac_point,
+                    &mut self.grad,
+                );
+            }
+        } else {
+            // The pairs of ClearanceEval::soft_min, through the step's caches.
             let beta = self.options.smooth_sharpness;
-            // The pairs of ClearanceEval::soft_min, through the step's hint
-            // and proximity caches.
-            let closest = world.closest_pair_cached(
-                &self.eval.segments_w,
-                &self.eval.radii,
-                self.hint,
-                &mut self.proximity_cache,
-            )?;
-            let limit = closest.proximity.distance + 20.0 / beta + self.candidate_band();
+            let d_min = closest.proximity.distance;
+            let limit = d_min + 20.0 / beta + self.candidate_band();
             world.pairs_below_cached(
                 &self.eval.segments_w,
                 &self.eval.radii,
@@ -426,12 +436,13 @@ impl Controller {
             if self.pairs.is_empty() {
                 self.pairs.push(closest);
             }
-            if method == GradientMode::Analytic {
-                let d_min = closest.proximity.distance;
+            if analytic {
+                // Each pair's gradient (kept for the implicit step) and the
+                // soft-min's, sum_i w_i grad d_i.
+                let n = robot.dof();
+                self.pair_grads.clear();
                 let mut sum = 0.0;
                 for pair in &self.pairs {
-                    let w = (-beta * (pair.proximity.distance - d_min)).exp();
-                    sum += w;
                     Self::pair_gradient_into(
                         robot,
                         &self.eval,
@@ -439,29 +450,15 @@ impl Controller {
                         &mut self.jac_point,
                         &mut self.pair_grad,
                     );
+                    self.pair_grads.extend_from_slice(self.pair_grad.as_slice());
+                    let w = (-beta * (pair.proximity.distance - d_min)).exp();
+                    sum += w;
                     self.grad.axpy(w, &self.pair_grad, 1.0);
                 }
                 self.grad /= sum;
+                debug_assert_eq!(self.pair_grads.len(), self.pairs.len() * n);
             }
-            closest
-        } else {
-            let closest = world.closest_pair_cached(
-                &self.eval.segments_w,
-                &self.eval.radii,
-                self.hint,
-                &mut self.proximity_cache,
-            )?;
-            if method == GradientMode::Analytic {
-                Self::pair_gradient_into(
-                    robot,
-                    &self.eval,
-                    &closest,
-                    &mut self.jac_point,
-                    &mut self.grad,
-                );
-            }
-            closest
-        };
+        }
         if method == GradientMode::Numeric {
             let h = self.options.numeric_step;
             self.q_probe.copy_from_slice(q);
@@ -540,8 +537,8 @@ impl Controller {
     ) {
         let o = self.options;
         let n = robot.dof();
-        let numeric = o.gradient == GradientMode::Numeric;
-        if numeric {
+        // The analytic pair gradients are those of `clearance_gradient`.
+        if o.gradient == GradientMode::Numeric {
             self.numeric_pair_gradients(robot, world, q);
         }
         let w = chol.solve(v);
@@ -553,19 +550,9 @@ impl Controller {
             .fold(f64::INFINITY, f64::min);
         self.implicit.clear();
         for (i, pair) in self.pairs.iter().enumerate() {
-            if numeric {
-                self.pair_grad
-                    .as_mut_slice()
-                    .copy_from_slice(&self.pair_grads[i * n..(i + 1) * n]);
-            } else {
-                Self::pair_gradient_into(
-                    robot,
-                    &self.eval,
-                    pair,
-                    &mut self.jac_point,
-                    &mut self.pair_grad,
-                );
-            }
+            self.pair_grad
+                .as_mut_slice()
+                .copy_from_slice(&self.pair_grads[i * n..(i + 1) * n]);
             // Distance rate without null-space motion: task motion of the
             // link point minus the obstacle's own motion along the normal.
             let rate = self.pair_grad.dot(&self.task_velocity)

@@ -536,6 +536,18 @@ mod tests {
             .collect()
     }
 
+    /// Four link-like segments, moving and turning slowly with `t`.
+    fn arm_like_chain(t: f64) -> Vec<(Vec3, Vec3)> {
+        let base = Vec3::new(0.3 + 0.2 * t.sin(), 0.3 * (0.7 * t).cos(), 0.45);
+        (0..4)
+            .map(|i| {
+                let phi = 0.8 * i as f64 + t;
+                let a = base + Vec3::new(0.0, 0.0, 0.1 * i as f64);
+                (a, a + Vec3::new(0.25 * phi.cos(), 0.25 * phi.sin(), 0.05))
+            })
+            .collect()
+    }
+
     fn brute_force(world: &World, segs: &[(Vec3, Vec3)], radii: &[f64]) -> f64 {
         let mut brute = f64::INFINITY;
         for (c, (a, b)) in segs.iter().enumerate() {
@@ -613,15 +625,7 @@ mod tests {
         let radii = vec![0.063; 4];
         let mut hint = None;
         for k in 0..400 {
-            let t = k as f64 * 0.004;
-            let base = Vec3::new(0.3 + 0.2 * t.sin(), 0.3 * (0.7 * t).cos(), 0.45);
-            let segs: Vec<(Vec3, Vec3)> = (0..4)
-                .map(|i| {
-                    let phi = 0.8 * i as f64 + t;
-                    let a = base + Vec3::new(0.0, 0.0, 0.1 * i as f64);
-                    (a, a + Vec3::new(0.25 * phi.cos(), 0.25 * phi.sin(), 0.05))
-                })
-                .collect();
+            let segs = arm_like_chain(k as f64 * 0.004);
             let brute = brute_force(&world, &segs, &radii);
             let got = world
                 .closest_pair_cached(&segs, &radii, hint, &mut cache)
@@ -648,15 +652,7 @@ mod tests {
         let mut out = Vec::new();
         let mut reused = 0;
         for k in 0..300 {
-            let t = k as f64 * 0.002;
-            let base = Vec3::new(0.3 + 0.2 * t.sin(), 0.3 * (0.7 * t).cos(), 0.45);
-            let segs: Vec<(Vec3, Vec3)> = (0..4)
-                .map(|i| {
-                    let phi = 0.8 * i as f64 + t;
-                    let a = base + Vec3::new(0.0, 0.0, 0.1 * i as f64);
-                    (a, a + Vec3::new(0.25 * phi.cos(), 0.25 * phi.sin(), 0.05))
-                })
-                .collect();
+            let segs = arm_like_chain(k as f64 * 0.002);
             let moving_limit = brute_force(&world, &segs, &radii) + 0.004;
             for (limit, cache) in [(moving_limit, &mut moving_cache), (0.1, &mut fixed_cache)] {
                 // A refill stores the capsule's current endpoint, which moves.
