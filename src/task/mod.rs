@@ -2,6 +2,7 @@
 //! ([`spec`]), and its validation into a [`Task`] the engine can run.
 
 pub mod spec;
+mod tagged;
 mod validate;
 
 pub use spec::{parse_json, TaskSpec};

@@ -101,7 +101,7 @@ pub struct StartSpec {
 }
 
 /// The geometric path of the end-effector [m].
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum PathSpec {
     /// Straight segment.
@@ -206,7 +206,7 @@ impl Default for ControlSpec {
 }
 
 /// Motion of an obstacle (a translation from its spec position; run time t).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum MotionSpec {
     /// Constant velocity.
@@ -233,7 +233,7 @@ fn z_axis() -> [f64; 3] {
 }
 
 /// An obstacle, by shape (world frame, metres).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
 #[serde(tag = "shape", rename_all = "snake_case", deny_unknown_fields)]
 pub enum ObstacleSpec {
     /// Solid cylinder.
@@ -326,6 +326,111 @@ impl Default for OutputSpec {
     }
 }
 
+// Deserialisation of the three tagged enums through their externally tagged
+// mirrors (see `super::tagged`): same names, fields and defaults; the
+// compiler checks each mirror against its enum.
+
+#[derive(Deserialize)]
+#[serde(remote = "PathSpec", rename_all = "snake_case", deny_unknown_fields)]
+enum PathSpecDef {
+    Line { from: [f64; 3], to: [f64; 3] },
+    Polyline { points: Vec<[f64; 3]> },
+}
+
+#[derive(Deserialize)]
+struct PathSpecWire(#[serde(with = "PathSpecDef")] PathSpec);
+
+impl<'de> Deserialize<'de> for PathSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        super::tagged::deserialize::<D, PathSpecWire>(d, "type", &["line", "polyline"]).map(|w| w.0)
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(remote = "MotionSpec", rename_all = "snake_case", deny_unknown_fields)]
+enum MotionSpecDef {
+    Linear {
+        velocity: [f64; 3],
+    },
+    Sine {
+        axis: [f64; 3],
+        amplitude: f64,
+        period: f64,
+        #[serde(default)]
+        phase: f64,
+    },
+}
+
+#[derive(Deserialize)]
+struct MotionSpecWire(#[serde(with = "MotionSpecDef")] MotionSpec);
+
+impl<'de> Deserialize<'de> for MotionSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        super::tagged::deserialize::<D, MotionSpecWire>(d, "type", &["linear", "sine"]).map(|w| w.0)
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(
+    remote = "ObstacleSpec",
+    rename_all = "snake_case",
+    deny_unknown_fields
+)]
+enum ObstacleSpecDef {
+    Cylinder {
+        #[serde(default)]
+        name: Option<String>,
+        #[serde(default)]
+        motion: Option<MotionSpec>,
+        center: [f64; 3],
+        radius: f64,
+        height: f64,
+        #[serde(default = "z_axis")]
+        axis: [f64; 3],
+    },
+    Sphere {
+        #[serde(default)]
+        name: Option<String>,
+        #[serde(default)]
+        motion: Option<MotionSpec>,
+        center: [f64; 3],
+        radius: f64,
+    },
+    Capsule {
+        #[serde(default)]
+        name: Option<String>,
+        #[serde(default)]
+        motion: Option<MotionSpec>,
+        from: [f64; 3],
+        to: [f64; 3],
+        radius: f64,
+    },
+    Box {
+        #[serde(default)]
+        name: Option<String>,
+        #[serde(default)]
+        motion: Option<MotionSpec>,
+        center: [f64; 3],
+        half_extents: [f64; 3],
+        #[serde(default)]
+        rpy: [f64; 3],
+    },
+}
+
+#[derive(Deserialize)]
+struct ObstacleSpecWire(#[serde(with = "ObstacleSpecDef")] ObstacleSpec);
+
+impl<'de> Deserialize<'de> for ObstacleSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        super::tagged::deserialize::<D, ObstacleSpecWire>(
+            d,
+            "shape",
+            &["cylinder", "sphere", "capsule", "box"],
+        )
+        .map(|w| w.0)
+    }
+}
+
 impl TaskSpec {
     /// Parse JSON text; the error names the offending field path.
     pub fn from_json(text: &str) -> Result<Self, super::SpecError> {
@@ -350,22 +455,31 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, super
     value.map_err(|e| {
         let path = e.path().to_string();
         let inner = e.into_inner();
-        let field = if path == "." { String::new() } else { path };
+        let outer = if path == "." { String::new() } else { path };
+        // Only text that is not JSON is a syntax error, whatever the
+        // deserialiser met first (serde_json calls a wrong type for an enum,
+        // `"gradient": 3`, a syntax error: found by fuzzing; a tagged enum
+        // given an unfinished array reports the wrong type before the end).
+        if let Err(syntax) = serde_json::from_str::<serde::de::IgnoredAny>(text) {
+            return super::SpecError {
+                field: outer,
+                message: syntax.to_string(),
+                kind: SpecErrorKind::Syntax,
+            };
+        }
         let (kind, message) = match inner.classify() {
             Category::Data => (SpecErrorKind::Invalid, inner.to_string()),
-            // serde_json calls a wrong type for an enum (`"gradient": 3`) a
-            // syntax error; only text that is not JSON is one (found by fuzzing).
-            _ if serde_json::from_str::<serde::de::IgnoredAny>(text).is_ok() => (
+            Category::Syntax | Category::Eof | Category::Io => (
                 SpecErrorKind::Invalid,
                 format!("invalid type or value (expected one of the documented names): {inner}"),
             ),
-            Category::Syntax | Category::Eof | Category::Io => {
-                (SpecErrorKind::Syntax, inner.to_string())
-            }
         };
+        // A tagged enum's variant carries the rest of the path (see
+        // `super::tagged`).
+        let (inner_path, message) = super::tagged::split_path(&message);
         super::SpecError {
-            field,
-            message,
+            field: super::tagged::join(&outer, inner_path),
+            message: message.to_string(),
             kind,
         }
     })
