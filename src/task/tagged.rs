@@ -122,7 +122,8 @@ mod tests {
     fn errors_inside_tagged_enums_name_the_full_field() {
         let sine =
             serde_json::json!({"type": "sine", "axis": [0, 1, 0], "amplitude": "a", "period": 8});
-        let cases: Vec<(Box<dyn FnOnce(&mut Value)>, &str, &str)> = vec![
+        type Edit = Box<dyn FnOnce(&mut Value)>;
+        let cases: Vec<(Edit, &str, &str)> = vec![
             (
                 Box::new(|v| v["path"]["from"] = "x".into()),
                 "path.from",
