@@ -163,7 +163,23 @@ fn check_output(out: &RunOutput, limits: &Limits) {
         Some(out.samples.len())
     );
     let csv = sim::samples_to_csv(&out.report, &out.samples);
-    assert_eq!(csv.lines().count(), out.samples.len() + 1);
+    assert_eq!(csv_records(&csv), out.samples.len() + 1, "{csv}");
+}
+
+/// Records of RFC 4180 text: line ends outside double quotes (a quoted
+/// name may hold a newline; found by fuzzing).
+pub(crate) fn csv_records(csv: &str) -> usize {
+    let mut quoted = false;
+    let mut records = 0;
+    for c in csv.chars() {
+        match c {
+            '"' => quoted = !quoted,
+            '\n' if !quoted => records += 1,
+            _ => {}
+        }
+    }
+    assert!(!quoted, "unterminated quote in the CSV");
+    records
 }
 
 /// True when the `{:?}` text of a value shows a NaN or an infinity outside
