@@ -404,6 +404,8 @@ impl Controller {
     ) -> Option<ClosestPair> {
         self.eval.update(robot, q);
         self.grad.fill(0.0);
+        // No pairs survive from an earlier step (or world) when this one has none.
+        self.pairs.clear();
         let closest = world.closest_pair_cached(
             &self.eval.segments_w,
             &self.eval.radii,
@@ -762,6 +764,40 @@ mod tests {
             let nmr = ctrl.gradient().clone();
             let rel = (&a - &nmr).norm() / a.norm().max(1e-12);
             assert!(rel < 1e-6, "relative difference {rel}");
+        }
+    }
+
+    /// A controller that has seen obstacles, stepped in an empty world,
+    /// keeps no stale pairs: the null-space term vanishes, in every mode.
+    #[test]
+    fn no_pairs_survive_into_an_empty_world() {
+        let robot = embedded("xarm7").unwrap();
+        let (world, empty) = (study_world(), World::new(&[]).unwrap());
+        let q = xarm7_ready_pose().to_vec();
+        let p = robot.ee_position(&robot.forward_kinematics(&q).unwrap());
+        let desired = DesiredState {
+            position: p,
+            velocity: Vec3::new(0.0, 0.05, 0.0),
+            acceleration: Vec3::zeros(),
+        };
+        for mode in ControlMode::ALL {
+            let options = ControlOptions {
+                mode,
+                // Every pair within reach takes part in the soft-min.
+                smooth_sharpness: 1.0,
+                ..Default::default()
+            };
+            let mut ctrl = Controller::new(&robot, options);
+            let mut q_dot = VecN::zeros(7);
+            ctrl.step(&robot, &world, &q, &desired, &mut q_dot).unwrap();
+            let out = ctrl.step(&robot, &empty, &q, &desired, &mut q_dot).unwrap();
+            assert!(out.closest.is_none());
+            assert_eq!(ctrl.gradient().amax(), 0.0, "{mode:?}");
+            // Only the task part: J q_dot = the task velocity.
+            let mut jac = Jac3::zeros(7);
+            robot.ee_jacobian_into(&robot.forward_kinematics(&q).unwrap(), &mut jac);
+            let err = (&jac * &q_dot - desired.velocity).amax();
+            assert!(err < 1e-9, "{mode:?}: {err}");
         }
     }
 
