@@ -12,3 +12,30 @@ pub(crate) fn reference_path(file: &str) -> std::path::PathBuf {
 }
 
 pub(crate) use crate::math::Lcg;
+
+/// `n` random segments: first endpoint uniform in the box `lo`..`hi` [m],
+/// second endpoint within +-`reach` [m] of it on each axis.
+pub(crate) fn random_segments(
+    rng: &mut Lcg,
+    n: usize,
+    lo: [f64; 3],
+    hi: [f64; 3],
+    reach: f64,
+) -> Vec<(crate::math::Vec3, crate::math::Vec3)> {
+    use crate::math::Vec3;
+    (0..n)
+        .map(|_| {
+            let a = Vec3::new(
+                rng.uniform(lo[0], hi[0]),
+                rng.uniform(lo[1], hi[1]),
+                rng.uniform(lo[2], hi[2]),
+            );
+            let b = a + Vec3::new(
+                rng.uniform(-reach, reach),
+                rng.uniform(-reach, reach),
+                rng.uniform(-reach, reach),
+            );
+            (a, b)
+        })
+        .collect()
+}

@@ -20,9 +20,10 @@ cd "$(dirname "$0")/.."
 
 N=${1:-10000} C=${2:-64} THREADS=2
 TIMEOUT_S=3   # the server's body and header timeouts for this test [s]
+source tests/lib.sh
 TMP=$(mktemp -d)
 LOG=$TMP/server.log
-PASS=0 FAILED=0 SERVER_PID= WRK_PID=
+SERVER_PID= WRK_PID=
 
 cleanup() {
     [ -n "$WRK_PID" ] && kill "$WRK_PID" 2>/dev/null
@@ -36,9 +37,6 @@ cleanup() {
 }
 trap cleanup EXIT
 
-ok() { PASS=$((PASS + 1)); echo "ok - $1"; }
-fail() { FAILED=$((FAILED + 1)); echo "FAIL - $1${2:+: $2}"; }
-finish() { echo "$PASS passed, $FAILED failed"; [ "$FAILED" -eq 0 ]; exit $?; }
 
 # --- tools and build -----------------------------------------------------------
 if ! command -v wrk >/dev/null; then
@@ -51,16 +49,12 @@ done
 cargo build --release --bin nullpath -q || { fail "cargo build --release"; finish; }
 
 start_server() {
-    PORT=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
+    PORT=$(free_port)
     BASE=http://127.0.0.1:$PORT
     NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$PORT" \
         --body-timeout-s "$TIMEOUT_S" --header-timeout-s "$TIMEOUT_S" >>"$LOG" 2>&1 &
     SERVER_PID=$!
-    for _ in $(seq 300); do
-        curl -s -f --max-time 1 -o /dev/null "$BASE/healthz" && return 0
-        kill -0 "$SERVER_PID" 2>/dev/null || break
-        sleep 0.1
-    done
+    wait_healthy "$BASE" "$SERVER_PID" && return 0
     fail "server ready within 30 s"; finish
 }
 

@@ -5,9 +5,10 @@
 set -u
 cd "$(dirname "$0")/.."
 
+source tests/lib.sh
 TMP=$(mktemp -d)
 LOG=$TMP/server.log
-PASS=0 FAILED=0 SERVER_PID=
+SERVER_PID=
 
 cleanup() {
     local rc=$?
@@ -21,9 +22,6 @@ cleanup() {
 }
 trap cleanup EXIT
 
-ok() { PASS=$((PASS + 1)); echo "ok - $1"; }
-fail() { FAILED=$((FAILED + 1)); echo "FAIL - $1${2:+: $2}"; }
-finish() { echo "$PASS passed, $FAILED failed"; [ "$FAILED" -eq 0 ]; exit $?; }
 body() { head -c 400 "$TMP/$1" 2>/dev/null | tr '\n' ' '; }
 
 # Python prelude: d = the JSON document of argv[1]; helpers for the checks.
@@ -84,15 +82,11 @@ s = json.load(open(sys.argv[1])); exec(sys.argv[3]); json.dump(s, open(sys.argv[
 
 # --- build and start ---------------------------------------------------------
 cargo build --release --bin nullpath -q || { fail "cargo build --release"; finish; }
-PORT=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
+PORT=$(free_port)
 BASE=http://127.0.0.1:$PORT
 NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$PORT" >"$LOG" 2>&1 &
 SERVER_PID=$!
-for _ in $(seq 300); do
-    curl -s -f --max-time 1 -o /dev/null "$BASE/healthz" && break
-    kill -0 "$SERVER_PID" 2>/dev/null || break
-    sleep 0.1
-done
+wait_healthy "$BASE" "$SERVER_PID"  # checked just below
 
 # --- read-only endpoints -------------------------------------------------------
 http health GET /healthz
@@ -229,10 +223,10 @@ EOF
 else fail "concurrent plans identical without report.timing" "$out"; fi
 
 # --- bearer token (a second server with NULLPATH_TOKEN) -------------------------------
-TPORT=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
+TPORT=$(free_port)
 NULLPATH_TOKEN=t0ken-for-tests NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$TPORT" >"$TMP/token.log" 2>&1 &
 TOKEN_PID=$!
-for _ in $(seq 300); do curl -s -f --max-time 1 -o /dev/null "http://127.0.0.1:$TPORT/healthz" && break; sleep 0.1; done
+wait_healthy "http://127.0.0.1:$TPORT" "$TOKEN_PID"  # the checks below fail otherwise
 code=$(curl -s --max-time 10 -o "$TMP/t401" -w '%{http_code}' "http://127.0.0.1:$TPORT/v1/robots")
 check_error "token server: GET /v1/robots without a token" t401 "$code" 401 unauthorized
 code=$(curl -s --max-time 10 -o "$TMP/t200" -w '%{http_code}' -H 'Authorization: Bearer t0ken-for-tests' "http://127.0.0.1:$TPORT/v1/robots")

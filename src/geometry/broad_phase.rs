@@ -519,21 +519,7 @@ mod tests {
     use crate::math::Lcg;
 
     fn random_segments(rng: &mut Lcg, n: usize) -> Vec<(Vec3, Vec3)> {
-        (0..n)
-            .map(|_| {
-                let a = Vec3::new(
-                    rng.uniform(-0.2, 1.0),
-                    rng.uniform(-0.7, 0.7),
-                    rng.uniform(0.0, 1.0),
-                );
-                let b = a + Vec3::new(
-                    rng.uniform(-0.3, 0.3),
-                    rng.uniform(-0.3, 0.3),
-                    rng.uniform(-0.3, 0.3),
-                );
-                (a, b)
-            })
-            .collect()
+        crate::test_support::random_segments(rng, n, [-0.2, -0.7, 0.0], [1.0, 0.7, 1.0], 0.3)
     }
 
     /// Four link-like segments, moving and turning slowly with `t`.

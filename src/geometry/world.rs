@@ -759,21 +759,13 @@ mod tests {
         .unwrap();
         let mut rng = crate::test_support::Lcg::new(3);
         for _ in 0..500 {
-            let segs: Vec<(Vec3, Vec3)> = (0..5)
-                .map(|_| {
-                    let a = Vec3::new(
-                        rng.uniform(-0.8, 0.8),
-                        rng.uniform(-0.8, 0.8),
-                        rng.uniform(0.0, 1.0),
-                    );
-                    let b = a + Vec3::new(
-                        rng.uniform(-0.3, 0.3),
-                        rng.uniform(-0.3, 0.3),
-                        rng.uniform(-0.3, 0.3),
-                    );
-                    (a, b)
-                })
-                .collect();
+            let segs = crate::test_support::random_segments(
+                &mut rng,
+                5,
+                [-0.8, -0.8, 0.0],
+                [0.8, 0.8, 1.0],
+                0.3,
+            );
             let radii = vec![0.063; 5];
             let mut brute = f64::INFINITY;
             for (c, (a, b)) in segs.iter().enumerate() {
