@@ -187,7 +187,7 @@ fn compare(scenario: Option<&str>, json: bool) -> Result<()> {
     );
     println!(
         "| {:<18} | {:>13} | {:>14} | {:>15} | {:>12} | {:>13} | {:>17} | {:>13} | {:>13} | {:>9} |",
-        "mode", "max error mm", "mean error mm", "min clearance mm", "below margin s", "max |qd| rad/s",
+        "mode", "max error mm", "mean error mm", "min clearance mm", "below margin s", "max abs qd rad/s",
         "qd variation rad/s2", "switches /s", "limits crossed", "us/step"
     );
     println!("|{}|", ["-"; 10].map(|_| "---").join("|"));
