@@ -109,11 +109,6 @@ impl ImplicitStep {
         &self.u
     }
 
-    /// The weights w_i(u) of the last solve.
-    pub fn weights(&self) -> &[f64] {
-        &self.w
-    }
-
     /// Phi at u (or at the trial point), writing the weights w there.
     fn objective(&mut self, at_trial: bool, k0: f64, beta: f64, dt: f64) -> f64 {
         let n = self.n;

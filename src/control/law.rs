@@ -160,6 +160,13 @@ impl Default for ControlOptions {
 /// only noticed one step later.
 pub(crate) const PAIR_SPEED_BOUND: f64 = 2.0;
 
+/// Distance [m] below which pairs take part in the soft-min around the
+/// closest distance `d_min`: pairs beyond 20 / beta weigh < 2e-9, plus the
+/// candidate `band`.
+fn soft_min_reach(d_min: f64, beta: f64, band: f64) -> f64 {
+    d_min + 20.0 / beta + band
+}
+
 /// Errors of a control step.
 #[derive(Debug, thiserror::Error, PartialEq)]
 #[non_exhaustive]
@@ -230,7 +237,7 @@ impl ClearanceEval {
     ) -> Option<f64> {
         let closest = self.closest(world, None)?;
         let d_min = closest.proximity.distance;
-        self.pairs_below(world, d_min + 20.0 / beta + band, pairs);
+        self.pairs_below(world, soft_min_reach(d_min, beta, band), pairs);
         if pairs.is_empty() {
             pairs.push(closest);
         }
@@ -427,7 +434,7 @@ impl Controller {
             // The pairs of ClearanceEval::soft_min, through the step's caches.
             let beta = self.options.smooth_sharpness;
             let d_min = closest.proximity.distance;
-            let limit = d_min + 20.0 / beta + self.candidate_band();
+            let limit = soft_min_reach(d_min, beta, self.candidate_band());
             world.pairs_below_cached(
                 &self.eval.segments_w,
                 &self.eval.radii,

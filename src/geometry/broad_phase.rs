@@ -108,6 +108,19 @@ struct CapsuleCache {
     ids: Vec<u32>,
 }
 
+impl CapsuleCache {
+    /// True when the list provably holds every obstacle closer than `need`
+    /// [m] to capsule (a, b, r): need <= reach minus how far the capsule
+    /// moved since the list was filled (the signed distance is 1-Lipschitz
+    /// in the largest endpoint displacement).
+    fn covers(&self, a: &Vec3, b: &Vec3, r: f64, need: f64) -> bool {
+        self.valid && self.radius == r && {
+            let moved = (a - self.a).norm().max((b - self.b).norm());
+            need <= self.reach - moved
+        }
+    }
+}
+
 /// An exact candidate found at a leaf, ranked by its signed distance.
 struct Candidate(Proximity);
 
@@ -367,6 +380,48 @@ impl BroadPhase {
         });
     }
 
+    /// Refill `entry` with the obstacles whose lower bound to capsule
+    /// (a, b, r) is below `reach` [m]; the entry stays invalid when the reach
+    /// is not finite or the list would exceed [`CACHE_CAPACITY`].
+    fn fill(
+        &self,
+        entry: &mut CapsuleCache,
+        a: &Vec3,
+        b: &Vec3,
+        r: f64,
+        reach: f64,
+        cores: &[(Core, f64)],
+    ) {
+        entry.ids.clear();
+        entry.valid = false;
+        if !reach.is_finite() {
+            return;
+        }
+        let bound = CapsuleBound::new(a, b, r);
+        let mut overflow = false;
+        self.bvh.traverse(|node| {
+            if bound.lower_bound(node) >= reach {
+                return TraversalAction::Prune;
+            }
+            if let Some(leaf) = node.leaf_data() {
+                if entry.ids.len() == CACHE_CAPACITY {
+                    overflow = true;
+                    return TraversalAction::EarlyExit;
+                }
+                let (core, core_radius) = &cores[leaf as usize];
+                if lower_bound_capsule_core(a, b, r, core, *core_radius) < reach {
+                    entry.ids.push(leaf);
+                }
+            }
+            TraversalAction::Continue
+        });
+        entry.valid = !overflow;
+        entry.a = *a;
+        entry.b = *b;
+        entry.radius = r;
+        entry.reach = reach;
+    }
+
     /// [`BroadPhase::for_each_below`] for every capsule, with temporal
     /// coherence: each capsule keeps the obstacles below `limit` + 5 mm
     /// when its list was last filled, and while `limit` <= that reach minus
@@ -388,32 +443,13 @@ impl BroadPhase {
         cache.prepare(segments_w.len(), self.version);
         for (c, ((a, b), &r)) in segments_w.iter().zip(radii).enumerate() {
             let entry = &mut cache.capsules[c];
-            let conclusive = entry.valid && entry.radius == r && {
-                let moved = (a - entry.a).norm().max((b - entry.b).norm());
-                limit <= entry.reach - moved
-            };
-            if !conclusive {
-                let reach = limit + CACHE_MARGIN;
-                entry.ids.clear();
-                let mut overflow = false;
-                self.for_each_below(a, b, r, reach, cores, |id| {
-                    if entry.ids.len() == CACHE_CAPACITY {
-                        overflow = true;
-                    } else {
-                        entry.ids.push(id.0 as u32);
-                    }
-                });
-                if overflow {
-                    // Too many to cache: answer from a direct query.
-                    entry.valid = false;
+            if !entry.covers(a, b, r, limit) {
+                self.fill(entry, a, b, r, limit + CACHE_MARGIN, cores);
+                if !entry.valid {
+                    // Too many to cache (or no finite limit): a direct query.
                     self.for_each_below(a, b, r, limit, cores, |id| f(c, id));
                     continue;
                 }
-                entry.valid = reach.is_finite();
-                entry.a = *a;
-                entry.b = *b;
-                entry.radius = r;
-                entry.reach = reach;
             }
             for &leaf in &entry.ids {
                 let (core, core_radius) = &cores[leaf as usize];
@@ -449,64 +485,31 @@ impl BroadPhase {
         for (c, ((a, b), &r)) in segments_w.iter().zip(radii).enumerate() {
             let entry = &mut cache.capsules[c];
             let best_d = best.map_or(f64::INFINITY, |p| p.proximity.distance);
-            if entry.valid && entry.radius == r {
-                let moved = (a - entry.a).norm().max((b - entry.b).norm());
-                if best_d <= entry.reach - moved {
-                    for &leaf in &entry.ids {
-                        let id = ObstacleId(leaf as usize);
-                        if skip == Some((c, id)) {
-                            continue;
-                        }
-                        let best_d = best.map_or(f64::INFINITY, |p| p.proximity.distance);
-                        let (core, core_radius) = &cores[id.0];
-                        if lower_bound_capsule_core(a, b, r, core, *core_radius) >= best_d {
-                            continue;
-                        }
-                        let proximity = exact(a, b, r, id);
-                        if proximity.distance < best_d {
-                            best = Some(ClosestPair {
-                                capsule: c,
-                                obstacle: id,
-                                proximity,
-                            });
-                        }
+            if entry.covers(a, b, r, best_d) {
+                for &leaf in &entry.ids {
+                    let id = ObstacleId(leaf as usize);
+                    if skip == Some((c, id)) {
+                        continue;
                     }
-                    continue;
+                    let best_d = best.map_or(f64::INFINITY, |p| p.proximity.distance);
+                    let (core, core_radius) = &cores[id.0];
+                    if lower_bound_capsule_core(a, b, r, core, *core_radius) >= best_d {
+                        continue;
+                    }
+                    let proximity = exact(a, b, r, id);
+                    if proximity.distance < best_d {
+                        best = Some(ClosestPair {
+                            capsule: c,
+                            obstacle: id,
+                            proximity,
+                        });
+                    }
                 }
+                continue;
             }
             best = self.closest_to_capsule(c, a, b, r, cores, best, skip, &exact);
             let reach = best.map_or(f64::INFINITY, |p| p.proximity.distance) + CACHE_MARGIN;
-            entry.ids.clear();
-            entry.valid = false;
-            if !reach.is_finite() {
-                continue;
-            }
-            let bound = CapsuleBound::new(a, b, r);
-            let mut overflow = false;
-            self.bvh.traverse(|node| {
-                if bound.lower_bound(node) >= reach {
-                    return TraversalAction::Prune;
-                }
-                if let Some(leaf) = node.leaf_data() {
-                    if entry.ids.len() == CACHE_CAPACITY {
-                        overflow = true;
-                        return TraversalAction::EarlyExit;
-                    }
-                    let (core, core_radius) = &cores[leaf as usize];
-                    if lower_bound_capsule_core(a, b, r, core, *core_radius) < reach {
-                        entry.ids.push(leaf);
-                    }
-                }
-                TraversalAction::Continue
-            });
-            *entry = CapsuleCache {
-                valid: !overflow,
-                a: *a,
-                b: *b,
-                radius: r,
-                reach,
-                ids: std::mem::take(&mut entry.ids),
-            };
+            self.fill(entry, a, b, r, reach, cores);
         }
         best
     }
