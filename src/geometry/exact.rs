@@ -6,7 +6,7 @@
 //! Parry's generic GJK is only accurate to about 1e-5 m; the routines here are exact to about
 //! 1e-12 m and allocate nothing.
 //!
-//! Conventions (the same as the reference data in `shared/reference/clearance_cases.json`):
+//! Conventions (the same as the reference data in `tests/fixtures/reference/clearance_cases.json`):
 //! - SI units (metres); the signed distance is > 0 when separated and minus the penetration
 //!   depth when penetrating. It equals the distance between the link axis and the core minus both
 //!   radii, which is exact whenever the axis stays outside the core.
@@ -365,10 +365,8 @@ mod tests {
     const SQRT2: f64 = std::f64::consts::SQRT_2;
 
     fn reference() -> Value {
-        let dir = std::env::var("NULLPATH_REFERENCE_DIR").unwrap_or_else(|_| {
-            concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/reference").to_string()
-        });
-        let path = format!("{dir}/clearance_cases.json");
+        let path = crate::test_support::reference_path("clearance_cases.json");
+        let path = path.display();
         let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
         serde_json::from_str(&text).expect("valid JSON")
     }
