@@ -366,8 +366,8 @@ mod tests {
 
     fn reference() -> Value {
         let path = crate::test_support::reference_path("clearance_cases.json");
-        let path = path.display();
-        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+        let text =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         serde_json::from_str(&text).expect("valid JSON")
     }
 

@@ -5,6 +5,7 @@
 pub mod broad_phase;
 mod convert;
 pub mod exact;
+pub mod hull;
 mod motion;
 mod scene;
 mod world;

@@ -1,9 +1,13 @@
 //! Forward kinematics of every frame and the analytic position Jacobian of
-//! any point fixed on any link.
+//! any point fixed on any link (revolute and prismatic joints), and the
+//! 6 x n Jacobian (linear and angular rows) of a point.
 
 use crate::math::{Jac3, Pose, Rot3, Vec3};
 
-use super::Robot;
+use super::{JointKind, Robot};
+
+/// A 6 x n Jacobian: rows vx, vy, vz, wx, wy, wz in world axes.
+pub type Jac6 = nalgebra::Matrix6xX<f64>;
 
 /// Errors of kinematic queries.
 #[derive(Debug, thiserror::Error, PartialEq)]
@@ -58,11 +62,18 @@ impl Robot {
                 poses_w[i + 1] = Pose::from_parts(t.into(), Rot3::from_matrix_unchecked(r));
                 continue;
             }
-            let rot = joint_rotation(joint.axis_is_z, &joint.axis, q[i]);
-            let pose_prev_i = Pose::from_parts(
-                joint.pose_prev_joint.translation,
-                joint.pose_prev_joint.rotation * rot,
-            );
+            let pose_prev_i = match joint.kind {
+                JointKind::Revolute => Pose::from_parts(
+                    joint.pose_prev_joint.translation,
+                    joint.pose_prev_joint.rotation * joint_rotation(false, &joint.axis, q[i]),
+                ),
+                JointKind::Prismatic => Pose::from_parts(
+                    (joint.pose_prev_joint.translation.vector
+                        + joint.pose_prev_joint.rotation * (joint.axis.into_inner() * q[i]))
+                        .into(),
+                    joint.pose_prev_joint.rotation,
+                ),
+            };
             poses_w[i + 1] = poses_w[i] * pose_prev_i;
         }
     }
@@ -95,7 +106,8 @@ impl Robot {
 
     /// Position Jacobian (3xn, world axes) of the point `p_w` [m] taken as
     /// fixed on frame `frame`: column j is axis_w_j x (p_w - o_w_j) for the
-    /// joints that move that frame (j <= frame), zero for the others.
+    /// revolute joints that move that frame (j <= frame), axis_w_j for the
+    /// prismatic ones, zero for the others.
     /// Written into `jac` (no allocation when it is 3xn already).
     pub fn point_jacobian_into(&self, poses_w: &[Pose], frame: usize, p_w: &Vec3, jac: &mut Jac3) {
         let n = self.dof();
@@ -111,12 +123,47 @@ impl Robot {
                 } else {
                     pose.rotation * joint.axis.into_inner()
                 };
-                axis_w.cross(&(p_w - pose.translation.vector))
+                match joint.kind {
+                    JointKind::Revolute => axis_w.cross(&(p_w - pose.translation.vector)),
+                    JointKind::Prismatic => axis_w,
+                }
             } else {
                 Vec3::zeros()
             };
             jac.set_column(j, &col);
         }
+    }
+
+    /// 6 x n Jacobian of the point `p_w` [m] fixed on frame `frame`: the
+    /// position rows of [`Robot::point_jacobian_into`] over the angular
+    /// rows (axis_w_j for revolute joints moving the frame, 0 otherwise).
+    pub fn point_jacobian6(&self, poses_w: &[Pose], frame: usize, p_w: &Vec3) -> Jac6 {
+        let n = self.dof();
+        let mut lin = Jac3::zeros(n);
+        self.point_jacobian_into(poses_w, frame, p_w, &mut lin);
+        let mut jac = Jac6::zeros(n);
+        for j in 0..n {
+            jac.fixed_view_mut::<3, 1>(0, j).copy_from(&lin.column(j));
+            if j < frame && self.joints[j].kind == JointKind::Revolute {
+                let axis_w = poses_w[j + 1].rotation * self.joints[j].axis.into_inner();
+                jac.fixed_view_mut::<3, 1>(3, j).copy_from(&axis_w);
+            }
+        }
+        jac
+    }
+
+    /// 6 x n Jacobian of the end-effector point (the tip link's origin).
+    pub fn ee_jacobian6(&self, poses_w: &[Pose]) -> Jac6 {
+        let p = self.ee_position(poses_w);
+        self.point_jacobian6(poses_w, self.dof(), &p)
+    }
+
+    /// World pose of every carried link (in `Robot::links` order).
+    pub fn link_poses(&self, poses_w: &[Pose]) -> Vec<Pose> {
+        self.links
+            .iter()
+            .map(|l| poses_w[l.frame] * l.pose_frame_link)
+            .collect()
     }
 
     /// Position Jacobian of the end-effector point (3xn).

@@ -1,11 +1,16 @@
-//! Robot model: joints, limits and link capsules, built from URDF.
+//! Robot model: joints, limits, the links the chain carries, their
+//! capsules, the self-collision pairs and named states; built once from
+//! URDF (+ SRDF, meshes, a capsule file) by [`Robot::load`].
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
-use nalgebra::Unit;
+use nalgebra::{Point3, Unit};
 use serde::Deserialize;
 
-use crate::math::{rot_from_rpy, Pose, Vec3};
+use super::collision::{fit_link, link_points, FitOptions, LinkFit, MeshSource, NoMeshes};
+use super::srdf::{parse_srdf, sample_disabled_pairs, AcmOptions, DisabledPair};
+use super::urdf::{parse_tree, pose_from_urdf};
+use crate::math::{Pose, Vec3};
 
 /// Errors while building a robot model.
 #[derive(Debug, thiserror::Error)]
@@ -53,8 +58,47 @@ pub enum RobotError {
         /// What is wrong, with the offending entry.
         message: String,
     },
+    /// The URDF's links do not form one tree (loop, two roots, a joint
+    /// naming an undefined link, a name defined twice).
+    #[error("URDF: {message}")]
+    UrdfTree {
+        /// What is wrong, naming the link or joint.
+        message: String,
+    },
+    /// A movable joint the chain depends on mimics another joint.
+    #[error("joint '{joint}' mimics '{leader}'; mimic joints are not supported")]
+    Mimic {
+        /// The mimicking joint.
+        joint: String,
+        /// The joint it follows.
+        leader: String,
+    },
+    /// A link's collision geometry is invalid.
+    #[error("link '{link}': collision geometry: {message}")]
+    Collision {
+        /// Link name.
+        link: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A collision mesh is missing or unreadable.
+    #[error("link '{link}': mesh '{file}': {reason}")]
+    Mesh {
+        /// Link name.
+        link: String,
+        /// The filename as the URDF writes it.
+        file: String,
+        /// Why it could not be used.
+        reason: String,
+    },
+    /// The SRDF could not be parsed or names an unknown link.
+    #[error("SRDF: {message}")]
+    Srdf {
+        /// What is wrong.
+        message: String,
+    },
     /// The chain has no movable joint.
-    #[error("the chain from '{base}' to '{tip}' has no revolute joint")]
+    #[error("the chain from '{base}' to '{tip}' has no movable joint")]
     NoJoints {
         /// Base link.
         base: String,
@@ -63,23 +107,35 @@ pub enum RobotError {
     },
 }
 
-/// One revolute joint of the chain.
+/// How a joint moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, utoipa::ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum JointKind {
+    /// Rotation about the axis by q [rad] (URDF revolute or continuous).
+    Revolute,
+    /// Translation along the axis by q [m].
+    Prismatic,
+}
+
+/// One movable joint of the chain.
 #[derive(Clone, Debug)]
 pub struct Joint {
     /// URDF joint name.
     pub name: String,
+    /// Revolute or prismatic.
+    pub kind: JointKind,
     /// Pose of the joint frame (q = 0) in the previous movable frame; fixed
     /// joints between two movable ones are folded in.
     pub pose_prev_joint: Pose,
-    /// Rotation axis in the joint frame (unit).
+    /// Rotation (or translation) axis in the joint frame (unit).
     pub axis: Unit<Vec3>,
     /// True when the axis is exactly +z (fast path).
     pub(crate) axis_is_z: bool,
-    /// Lower position limit [rad] (-inf for continuous joints).
+    /// Lower position limit [rad or m] (-inf for continuous joints).
     pub lower: f64,
-    /// Upper position limit [rad] (+inf for continuous joints).
+    /// Upper position limit [rad or m] (+inf for continuous joints).
     pub upper: f64,
-    /// Velocity limit [rad/s] (+inf when the URDF gives none).
+    /// Velocity limit [rad/s or m/s] (+inf when the URDF gives none).
     pub velocity_limit: f64,
 }
 
@@ -96,6 +152,54 @@ pub struct LinkCapsule {
     pub b_frame: Vec3,
     /// Radius [m].
     pub radius: f64,
+}
+
+/// A link carried by the chain (on it, or hanging off it).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RobotLink {
+    /// URDF link name.
+    pub name: String,
+    /// Index of the frame it moves with (0 = base, i = after joint i).
+    pub frame: usize,
+    /// Pose of the link frame in that frame.
+    pub pose_frame_link: Pose,
+    /// Its parent link (index into `Robot::links`); None for the base.
+    pub parent: Option<usize>,
+}
+
+/// What a robot is built from (URDF text, optional SRDF and capsule file).
+#[derive(Clone, Copy, Debug)]
+pub struct RobotDescription<'a> {
+    /// The URDF XML.
+    pub urdf: &'a str,
+    /// Base link (default: the SRDF's first chain, else the URDF's root).
+    pub base_link: Option<&'a str>,
+    /// Tip link (default: the SRDF's first chain, else the end of the
+    /// longest chain of movable joints).
+    pub tip_link: Option<&'a str>,
+    /// SRDF XML: disabled collision pairs and named states.
+    pub srdf: Option<&'a str>,
+    /// Capsule file JSON; overrides the capsules fitted to the geometry.
+    pub capsules_json: Option<&'a str>,
+    /// Capsule fitting options.
+    pub fit: FitOptions,
+    /// How disabled pairs are computed without an SRDF.
+    pub acm: AcmOptions,
+}
+
+impl<'a> RobotDescription<'a> {
+    /// A description with the given base and tip and defaults otherwise.
+    pub fn new(urdf: &'a str, base_link: &'a str, tip_link: &'a str) -> Self {
+        Self {
+            urdf,
+            base_link: Some(base_link),
+            tip_link: Some(tip_link),
+            srdf: None,
+            capsules_json: None,
+            fit: FitOptions::default(),
+            acm: AcmOptions::default(),
+        }
+    }
 }
 
 /// An immutable serial-chain robot model.
@@ -116,6 +220,17 @@ pub struct Robot {
     pub pose_n_tip: Pose,
     /// Link collision capsules.
     pub capsules: Vec<LinkCapsule>,
+    /// Every link the chain carries, parents before children.
+    pub links: Vec<RobotLink>,
+    /// Link pairs left out of self-collision (from the SRDF, else sampled).
+    pub disabled_pairs: Vec<DisabledPair>,
+    /// Capsule pairs (i < j, indices into `capsules`) checked for
+    /// self-collision: different links, not disabled.
+    pub self_pairs: Vec<(usize, usize)>,
+    /// Named configurations (SRDF group states covering every joint).
+    pub named_states: Vec<(String, Vec<f64>)>,
+    /// Fit figures of the capsules fitted to collision geometry.
+    pub fits: Vec<LinkFit>,
 }
 
 /// Capsule file format (see assets/robots/xarm7.capsules.json).
@@ -142,16 +257,58 @@ struct CapsuleEntry {
 /// Default link capsule radius [m] when none is given (the study's 0.063).
 pub const DEFAULT_LINK_RADIUS: f64 = 0.063;
 
-fn pose_from_urdf(origin: &urdf_rs::Pose) -> Pose {
-    let t = Vec3::new(origin.xyz[0], origin.xyz[1], origin.xyz[2]);
-    let r = rot_from_rpy(origin.rpy[0], origin.rpy[1], origin.rpy[2]);
-    Pose::from_parts(t.into(), r)
+fn checked_origin(j: &urdf_rs::Joint) -> Result<Pose, RobotError> {
+    let origin = pose_from_urdf(&j.origin);
+    if !origin.translation.vector.iter().all(|v| v.is_finite())
+        || !origin.rotation.matrix().iter().all(|v| v.is_finite())
+    {
+        return Err(RobotError::InvalidJoint {
+            joint: j.name.clone(),
+            what: "origin",
+        });
+    }
+    Ok(origin)
+}
+
+fn checked_axis(j: &urdf_rs::Joint) -> Result<Unit<Vec3>, RobotError> {
+    let axis = Vec3::new(j.axis.xyz[0], j.axis.xyz[1], j.axis.xyz[2]);
+    let norm = axis.norm();
+    if !norm.is_finite() || norm < 1e-12 {
+        return Err(RobotError::InvalidJoint {
+            joint: j.name.clone(),
+            what: "axis",
+        });
+    }
+    Ok(Unit::new_normalize(axis))
+}
+
+/// The motion of a joint off the chain held at 0 (clamped into its limits).
+fn held_motion(j: &urdf_rs::Joint) -> Result<Pose, RobotError> {
+    use urdf_rs::JointType as T;
+    let q = match j.joint_type {
+        T::Revolute | T::Prismatic if j.limit.lower <= j.limit.upper => {
+            0.0_f64.clamp(j.limit.lower, j.limit.upper)
+        }
+        _ => 0.0,
+    };
+    Ok(match j.joint_type {
+        T::Revolute | T::Continuous if q != 0.0 => Pose::from_parts(
+            Vec3::zeros().into(),
+            crate::math::Rot3::from_axis_angle(&checked_axis(j)?, q),
+        ),
+        T::Prismatic if q != 0.0 => Pose::from_parts(
+            (checked_axis(j)?.into_inner() * q).into(),
+            crate::math::Rot3::identity(),
+        ),
+        _ => Pose::identity(),
+    })
 }
 
 impl Robot {
     /// Build the chain from `base_link` to `tip_link` of a URDF, with capsules
     /// generated by the default rule (one per non-zero segment between
-    /// consecutive joint-frame origins, radius [`DEFAULT_LINK_RADIUS`]).
+    /// consecutive joint-frame origins, radius [`DEFAULT_LINK_RADIUS`]) when
+    /// no link has collision geometry (meshes are not available here).
     pub fn from_urdf(urdf: &str, base_link: &str, tip_link: &str) -> Result<Self, RobotError> {
         Self::from_urdf_with_capsules(urdf, base_link, tip_link, None)
     }
@@ -163,69 +320,98 @@ impl Robot {
         tip_link: &str,
         capsules_json: Option<&str>,
     ) -> Result<Self, RobotError> {
-        let model = urdf_rs::read_from_string(urdf).map_err(|e| RobotError::UrdfParse {
-            message: e.to_string(),
-        })?;
-        for link in [base_link, tip_link] {
-            if !model.links.iter().any(|l| l.name == link) {
-                return Err(RobotError::LinkNotFound { link: link.into() });
-            }
-        }
+        Self::load(
+            &RobotDescription {
+                capsules_json,
+                ..RobotDescription::new(urdf, base_link, tip_link)
+            },
+            &NoMeshes,
+        )
+    }
+
+    /// Build a robot from its description; meshes named by `<collision>`
+    /// come from `meshes`.
+    pub fn load(desc: &RobotDescription<'_>, meshes: &dyn MeshSource) -> Result<Self, RobotError> {
+        let tree = parse_tree(desc.urdf)?;
+        let srdf = desc.srdf.map(parse_srdf).transpose()?;
+        let model = &tree.model;
+        let find = |link: &str| {
+            tree.link_index
+                .get(link)
+                .copied()
+                .ok_or_else(|| RobotError::LinkNotFound { link: link.into() })
+        };
+        let base = match desc.base_link {
+            Some(b) => find(b)?,
+            None => match srdf.as_ref().and_then(|s| s.chains.first()) {
+                Some((_, b, _)) => find(b)?,
+                None => tree.root,
+            },
+        };
+        let tip = match desc.tip_link {
+            Some(t) => find(t)?,
+            None => match srdf.as_ref().and_then(|s| s.chains.first()) {
+                Some((_, _, t)) => find(t)?,
+                None => tree.default_tip(base),
+            },
+        };
+        let (base_link, tip_link) = (
+            tree.link_name(base).to_string(),
+            tree.link_name(tip).to_string(),
+        );
         // Walk up from the tip to the base through parent joints.
-        let by_child: HashMap<&str, &urdf_rs::Joint> = model
-            .joints
-            .iter()
-            .map(|j| (j.child.link.as_str(), j))
-            .collect();
         let mut chain = Vec::new();
-        let mut link = tip_link;
-        while link != base_link {
-            let joint = by_child.get(link).ok_or_else(|| RobotError::NoChain {
-                base: base_link.into(),
-                tip: tip_link.into(),
+        let mut link = tip;
+        while link != base {
+            let j = tree.parent_joint[link].ok_or_else(|| RobotError::NoChain {
+                base: base_link.clone(),
+                tip: tip_link.clone(),
             })?;
-            if chain.len() > model.joints.len() {
-                return Err(RobotError::NoChain {
-                    base: base_link.into(),
-                    tip: tip_link.into(),
-                });
-            }
-            chain.push(*joint);
-            link = joint.parent.link.as_str();
+            chain.push(j);
+            link = tree.link_index[&model.joints[j].parent.link];
         }
         chain.reverse();
+        let chain_movable: HashSet<&str> = chain
+            .iter()
+            .map(|&j| &model.joints[j])
+            .filter(|j| j.joint_type != urdf_rs::JointType::Fixed)
+            .map(|j| j.name.as_str())
+            .collect();
 
         let mut joints = Vec::new();
-        let mut frame_links = vec![base_link.to_string()];
-        // Where every link on the chain sits: (frame index, pose in that frame).
-        let mut link_frames: HashMap<String, (usize, Pose)> = HashMap::new();
-        link_frames.insert(base_link.into(), (0, Pose::identity()));
+        let mut frame_links = vec![base_link.clone()];
+        // Where every carried link sits: (frame index, pose in that frame).
+        let mut links: Vec<RobotLink> = vec![RobotLink {
+            name: base_link.clone(),
+            frame: 0,
+            pose_frame_link: Pose::identity(),
+            parent: None,
+        }];
         let mut pending = Pose::identity();
-        for j in chain {
-            let origin = pose_from_urdf(&j.origin);
-            if !origin.translation.vector.iter().all(|v| v.is_finite())
-                || !origin.rotation.matrix().iter().all(|v| v.is_finite())
-            {
-                return Err(RobotError::InvalidJoint {
-                    joint: j.name.clone(),
-                    what: "origin",
-                });
-            }
+        for &ji in &chain {
+            let j = &model.joints[ji];
+            let origin = checked_origin(j)?;
+            let parent = links.len() - 1;
             match j.joint_type {
                 urdf_rs::JointType::Fixed => {
                     pending *= origin;
-                    link_frames.insert(j.child.link.clone(), (joints.len(), pending));
+                    links.push(RobotLink {
+                        name: j.child.link.clone(),
+                        frame: joints.len(),
+                        pose_frame_link: pending,
+                        parent: Some(parent),
+                    });
                 }
-                urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
-                    let axis = Vec3::new(j.axis.xyz[0], j.axis.xyz[1], j.axis.xyz[2]);
-                    let norm = axis.norm();
-                    if !norm.is_finite() || norm < 1e-12 {
-                        return Err(RobotError::InvalidJoint {
+                urdf_rs::JointType::Revolute
+                | urdf_rs::JointType::Continuous
+                | urdf_rs::JointType::Prismatic => {
+                    if let Some(m) = &j.mimic {
+                        return Err(RobotError::Mimic {
                             joint: j.name.clone(),
-                            what: "axis",
+                            leader: m.joint.clone(),
                         });
                     }
-                    let axis = Unit::new_normalize(axis);
+                    let axis = checked_axis(j)?;
                     let (lower, upper) = if j.joint_type == urdf_rs::JointType::Continuous {
                         (f64::NEG_INFINITY, f64::INFINITY)
                     } else {
@@ -242,10 +428,16 @@ impl Robot {
                     } else {
                         f64::INFINITY
                     };
+                    let kind = if j.joint_type == urdf_rs::JointType::Prismatic {
+                        JointKind::Prismatic
+                    } else {
+                        JointKind::Revolute
+                    };
                     joints.push(Joint {
                         name: j.name.clone(),
+                        kind,
                         pose_prev_joint: pending * origin,
-                        axis_is_z: axis.into_inner() == Vec3::z(),
+                        axis_is_z: kind == JointKind::Revolute && axis.into_inner() == Vec3::z(),
                         axis,
                         lower,
                         upper,
@@ -253,7 +445,12 @@ impl Robot {
                     });
                     pending = Pose::identity();
                     frame_links.push(j.child.link.clone());
-                    link_frames.insert(j.child.link.clone(), (joints.len(), Pose::identity()));
+                    links.push(RobotLink {
+                        name: j.child.link.clone(),
+                        frame: joints.len(),
+                        pose_frame_link: Pose::identity(),
+                        parent: Some(parent),
+                    });
                 }
                 ref other => {
                     return Err(RobotError::UnsupportedJoint {
@@ -265,23 +462,122 @@ impl Robot {
         }
         if joints.is_empty() {
             return Err(RobotError::NoJoints {
-                base: base_link.into(),
-                tip: tip_link.into(),
+                base: base_link,
+                tip: tip_link,
             });
+        }
+        // Links hanging off the chain (hand, fingers, camera, ...): carried
+        // by their parent's frame; movable joints off the chain are held at
+        // 0 (clamped into their limits).
+        let on_chain: HashSet<String> = links.iter().map(|l| l.name.clone()).collect();
+        let mut stack: Vec<usize> = (0..links.len()).rev().collect();
+        while let Some(li) = stack.pop() {
+            let parent_link = tree.link_index[&links[li].name];
+            for &ji in &tree.child_joints[parent_link] {
+                let j = &model.joints[ji];
+                if on_chain.contains(&j.child.link) {
+                    continue;
+                }
+                if let Some(m) = &j.mimic {
+                    if j.joint_type != urdf_rs::JointType::Fixed
+                        && chain_movable.contains(m.joint.as_str())
+                    {
+                        return Err(RobotError::Mimic {
+                            joint: j.name.clone(),
+                            leader: m.joint.clone(),
+                        });
+                    }
+                }
+                let held = held_motion(j)?;
+                let pose = links[li].pose_frame_link * checked_origin(j)? * held;
+                links.push(RobotLink {
+                    name: j.child.link.clone(),
+                    frame: links[li].frame,
+                    pose_frame_link: pose,
+                    parent: Some(li),
+                });
+                stack.push(links.len() - 1);
+            }
         }
         let mut robot = Robot {
             name: model.name.clone(),
-            base_link: base_link.into(),
-            tip_link: tip_link.into(),
+            base_link,
+            tip_link,
             joints,
             frame_links,
             pose_n_tip: pending,
             capsules: Vec::new(),
+            links,
+            disabled_pairs: Vec::new(),
+            self_pairs: Vec::new(),
+            named_states: Vec::new(),
+            fits: Vec::new(),
         };
-        robot.capsules = match capsules_json {
+        let link_frames: HashMap<String, (usize, Pose)> = robot
+            .links
+            .iter()
+            .map(|l| (l.name.clone(), (l.frame, l.pose_frame_link)))
+            .collect();
+        robot.capsules = match desc.capsules_json {
             Some(text) => parse_capsules(text, &link_frames)?,
-            None => robot.default_capsules(DEFAULT_LINK_RADIUS),
+            None => {
+                let mut capsules = Vec::new();
+                for l in &robot.links {
+                    let points = link_points(&model.links[tree.link_index[&l.name]], meshes)?;
+                    if points.points.is_empty() {
+                        continue;
+                    }
+                    let (pieces, fit) = fit_link(&l.name, &points, &desc.fit);
+                    for p in pieces {
+                        capsules.push(LinkCapsule {
+                            link: l.name.clone(),
+                            frame: l.frame,
+                            a_frame: (l.pose_frame_link * Point3::from(p.a)).coords,
+                            b_frame: (l.pose_frame_link * Point3::from(p.b)).coords,
+                            radius: p.radius,
+                        });
+                    }
+                    robot.fits.push(fit);
+                }
+                if capsules.is_empty() {
+                    robot.default_capsules(DEFAULT_LINK_RADIUS)
+                } else {
+                    capsules
+                }
+            }
         };
+        if let Some(srdf) = &srdf {
+            robot.named_states = srdf
+                .states
+                .iter()
+                .filter_map(|s| {
+                    let q: Option<Vec<f64>> = robot
+                        .joints
+                        .iter()
+                        .map(|j| s.joints.iter().find(|(n, _)| *n == j.name).map(|(_, v)| *v))
+                        .collect();
+                    q.map(|q| (s.name.clone(), q))
+                })
+                .collect();
+        }
+        robot.disabled_pairs = match &srdf {
+            Some(srdf) => {
+                for p in &srdf.disabled {
+                    for l in [&p.link1, &p.link2] {
+                        if !tree.link_index.contains_key(l) {
+                            return Err(RobotError::Srdf {
+                                message: format!(
+                                    "disable_collisions names link '{l}', which is not in the URDF"
+                                ),
+                            });
+                        }
+                    }
+                }
+                srdf.disabled.clone()
+            }
+            None => sample_disabled_pairs(&robot, &desc.acm),
+        };
+        robot.self_pairs = robot.checked_pairs();
         Ok(robot)
     }
 
@@ -317,6 +613,38 @@ impl Robot {
             }
         }
         out
+    }
+
+    /// Capsule pairs that enter the self-collision checks (different links,
+    /// not disabled), i < j.
+    pub fn checked_pairs(&self) -> Vec<(usize, usize)> {
+        let disabled: HashSet<(&str, &str)> = self
+            .disabled_pairs
+            .iter()
+            .flat_map(|p| {
+                [
+                    (p.link1.as_str(), p.link2.as_str()),
+                    (p.link2.as_str(), p.link1.as_str()),
+                ]
+            })
+            .collect();
+        let mut out = Vec::new();
+        for (i, a) in self.capsules.iter().enumerate() {
+            for (j, b) in self.capsules.iter().enumerate().skip(i + 1) {
+                if a.link != b.link && !disabled.contains(&(a.link.as_str(), b.link.as_str())) {
+                    out.push((i, j));
+                }
+            }
+        }
+        out
+    }
+
+    /// A named configuration (`ready`), if the robot has one.
+    pub fn named_state(&self, name: &str) -> Option<&[f64]> {
+        self.named_states
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, q)| q.as_slice())
     }
 
     /// Set every capsule's radius [m].

@@ -1,0 +1,333 @@
+//! The built-in robots, each built once on first use and shared (`Arc`):
+//! `xarm7` (bare chain, capsule file, sampled disabled pairs) and `panda`
+//! (URDF + SRDF + collision meshes, capsules fitted to the meshes).
+
+use std::collections::HashMap;
+use std::sync::{Arc, OnceLock};
+
+use super::collision::MeshMap;
+use super::{Robot, RobotDescription};
+
+/// The embedded UFACTORY xArm 7 URDF (bare chain, exact right angles).
+pub const XARM7_URDF: &str = include_str!("../../assets/robots/xarm7.urdf");
+/// The embedded xArm 7 link capsules (data file beside the URDF).
+pub const XARM7_CAPSULES: &str = include_str!("../../assets/robots/xarm7.capsules.json");
+/// The embedded Franka Emika Panda URDF (assets/robots/panda, Apache-2.0).
+pub const PANDA_URDF: &str = include_str!("../../assets/robots/panda/panda.urdf");
+/// The Panda's SRDF (disabled pairs, named states).
+pub const PANDA_SRDF: &str = include_str!("../../assets/robots/panda/panda.srdf");
+
+macro_rules! panda_meshes {
+    ($($name:literal),*) => {
+        &[$((concat!("meshes/collision/", $name), include_bytes!(concat!("../../assets/robots/panda/meshes/collision/", $name)) as &[u8])),*]
+    };
+}
+
+/// The Panda's collision meshes, by their URDF filename.
+const PANDA_MESHES: &[(&str, &[u8])] = panda_meshes!(
+    "link0.obj",
+    "link1.obj",
+    "link2.obj",
+    "link3.obj",
+    "link4.obj",
+    "link5.obj",
+    "link6.obj",
+    "link7.obj",
+    "hand.obj",
+    "finger.obj"
+);
+
+/// Names of the built-in robots, for `robot: "<name>"` in a task spec.
+pub const BUILTIN_ROBOTS: &[&str] = &["xarm7", "panda"];
+
+/// The xArm 7 ready pose of the study [rad]: (0, 0.7, 0, pi/2, 0, pi/2 - 0.7, 0).
+pub fn xarm7_ready_pose() -> [f64; 7] {
+    let h = std::f64::consts::FRAC_PI_2;
+    [0.0, 0.7, 0.0, h, 0.0, h - 0.7, 0.0]
+}
+
+fn build_xarm7() -> Robot {
+    let mut robot = Robot::load(
+        &RobotDescription {
+            capsules_json: Some(XARM7_CAPSULES),
+            ..RobotDescription::new(XARM7_URDF, "link_base", "link7")
+        },
+        &super::NoMeshes,
+    )
+    .expect("the embedded xArm 7 model is valid (tested)");
+    robot.named_states = vec![("ready".into(), xarm7_ready_pose().to_vec())];
+    robot
+}
+
+fn build_panda() -> Robot {
+    let meshes = MeshMap(
+        PANDA_MESHES
+            .iter()
+            .map(|(k, v)| (k.to_string(), v.to_vec()))
+            .collect::<HashMap<_, _>>(),
+    );
+    Robot::load(
+        &RobotDescription {
+            srdf: Some(PANDA_SRDF),
+            ..RobotDescription::new(PANDA_URDF, "panda_link0", "panda_link8")
+        },
+        &meshes,
+    )
+    .expect("the embedded Panda model is valid (tested)")
+}
+
+/// A built-in robot by name, built on first use and shared.
+pub fn builtin(name: &str) -> Option<Arc<Robot>> {
+    static XARM7: OnceLock<Arc<Robot>> = OnceLock::new();
+    static PANDA: OnceLock<Arc<Robot>> = OnceLock::new();
+    match name {
+        "xarm7" => Some(XARM7.get_or_init(|| Arc::new(build_xarm7())).clone()),
+        "panda" => Some(PANDA.get_or_init(|| Arc::new(build_panda())).clone()),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{Obstacle, ObstacleShape, World};
+    use crate::math::{rot_from_rpy, Vec3};
+    use nalgebra::Point3;
+    use serde_json::Value;
+
+    fn json(path: &std::path::Path) -> Value {
+        serde_json::from_str(&std::fs::read_to_string(path).expect("fixture readable"))
+            .expect("fixture json")
+    }
+
+    fn v3(v: &Value) -> Vec3 {
+        Vec3::new(
+            v[0].as_f64().unwrap(),
+            v[1].as_f64().unwrap(),
+            v[2].as_f64().unwrap(),
+        )
+    }
+
+    fn qvec(v: &Value) -> Vec<f64> {
+        v.as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    }
+
+    /// An MBM scene converted by tests/fixtures/mbm/convert.py.
+    pub(crate) fn mbm_obstacles(file: &str) -> Vec<Obstacle> {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/fixtures/mbm")
+            .join(file);
+        json(&path)["obstacles"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|o| {
+                let shape = match o["shape"].as_str().unwrap() {
+                    "box" => {
+                        let rpy = v3(&o["rpy"]);
+                        ObstacleShape::Box {
+                            center: v3(&o["center"]),
+                            half_extents: v3(&o["half_extents"]),
+                            rotation: rot_from_rpy(rpy.x, rpy.y, rpy.z),
+                        }
+                    }
+                    "cylinder" => ObstacleShape::Cylinder {
+                        center: v3(&o["center"]),
+                        axis: v3(&o["axis"]),
+                        radius: o["radius"].as_f64().unwrap(),
+                        height: o["height"].as_f64().unwrap(),
+                    },
+                    other => panic!("shape {other}"),
+                };
+                Obstacle {
+                    name: o["name"].as_str().unwrap().to_string(),
+                    shape,
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn panda_links_and_flange_jacobian_match_pinocchio() {
+        let data = json(&crate::test_support::reference_path(
+            "panda_fk_pinocchio.json",
+        ));
+        let robot = builtin("panda").unwrap();
+        assert_eq!(robot.dof(), 7);
+        let (mut pos, mut rot, mut jac_err) = (0.0_f64, 0.0_f64, 0.0_f64);
+        let mut checked = 0;
+        for s in data["samples"].as_array().unwrap() {
+            let q = qvec(&s["q"]);
+            let frames = robot.forward_kinematics(&q).unwrap();
+            let links = robot.link_poses(&frames);
+            for (name, p) in s["link_positions"].as_object().unwrap() {
+                let i = robot
+                    .links
+                    .iter()
+                    .position(|l| &l.name == name)
+                    .unwrap_or_else(|| panic!("link {name} carried"));
+                pos = pos.max((links[i].translation.vector - v3(p)).amax());
+                let r = &s["link_rotations"][name];
+                for row in 0..3 {
+                    for col in 0..3 {
+                        let want = r[row][col].as_f64().unwrap();
+                        rot = rot.max((links[i].rotation[(row, col)] - want).abs());
+                    }
+                }
+                checked += 1;
+            }
+            let jac = robot.ee_jacobian6(&frames);
+            for row in 0..6 {
+                for col in 0..7 {
+                    let want = s["flange_jacobian"][row][col].as_f64().unwrap();
+                    jac_err = jac_err.max((jac[(row, col)] - want).abs());
+                }
+            }
+            pos = pos.max((robot.ee_position(&frames) - v3(&s["flange_position"])).amax());
+        }
+        println!(
+            "Panda vs Pinocchio over {checked} link frames: position {pos:.1e} m, rotation {rot:.1e}, 6x7 Jacobian {jac_err:.1e}"
+        );
+        assert!(
+            pos < 1e-12 && rot < 1e-12 && jac_err < 1e-12,
+            "{pos} {rot} {jac_err}"
+        );
+    }
+
+    #[test]
+    fn panda_capsules_contain_every_mesh_vertex() {
+        let robot = builtin("panda").unwrap();
+        let urdf = urdf_rs::read_from_string(PANDA_URDF).unwrap();
+        let meshes = MeshMap(
+            PANDA_MESHES
+                .iter()
+                .map(|(k, v)| (k.to_string(), v.to_vec()))
+                .collect(),
+        );
+        let mut worst = f64::NEG_INFINITY;
+        for l in &robot.links {
+            let link = urdf.links.iter().find(|u| u.name == l.name).unwrap();
+            let points = super::super::collision::link_points(link, &meshes)
+                .unwrap()
+                .points;
+            let caps: Vec<_> = robot.capsules.iter().filter(|c| c.link == l.name).collect();
+            assert_eq!(caps.is_empty(), points.is_empty(), "{}", l.name);
+            for p in &points {
+                let p_frame = (l.pose_frame_link * Point3::from(*p)).coords;
+                let excess = caps
+                    .iter()
+                    .map(|c| {
+                        let (_, _, q, _) = crate::geometry::exact::closest_points_segment_segment(
+                            &c.a_frame, &c.b_frame, &p_frame, &p_frame,
+                        );
+                        (q - p_frame).norm() - c.radius
+                    })
+                    .fold(f64::INFINITY, f64::min);
+                worst = worst.max(excess);
+            }
+        }
+        for f in &robot.fits {
+            println!(
+                "{:18} {} capsule(s) volume ratio {:.2} ({} points)",
+                f.link,
+                f.capsules,
+                f.volume_ratio.unwrap_or(f64::NAN),
+                f.points
+            );
+        }
+        println!("largest excess of a vertex over its link's capsules: {worst:.2e} m");
+        assert!(worst <= 0.0, "a vertex is outside by {worst} m");
+    }
+
+    #[test]
+    fn panda_capsule_clearance_is_below_the_mesh_clearance() {
+        let data = json(&crate::test_support::reference_path(
+            "panda_mesh_clearance.json",
+        ));
+        let robot = builtin("panda").unwrap();
+        let worlds: HashMap<&str, World> = [
+            (
+                "table_pick_panda/scene0001.yaml",
+                "table_pick_scene0001.obstacles.json",
+            ),
+            ("box_panda/scene0001.yaml", "box_scene0001.obstacles.json"),
+        ]
+        .into_iter()
+        .map(|(k, f)| (k, World::new(&mbm_obstacles(f)).unwrap()))
+        .collect();
+        let mut gaps = Vec::new();
+        let mut separated = Vec::new();
+        let mut per_link: std::collections::BTreeMap<String, f64> = Default::default();
+        let mut worst_violation = f64::NEG_INFINITY;
+        for case in data["cases"].as_array().unwrap() {
+            let world = &worlds[case["scene"].as_str().unwrap()];
+            let q = qvec(&case["q"]);
+            let frames = robot.forward_kinematics(&q).unwrap();
+            for (link, v) in case["per_link"].as_object().unwrap() {
+                let mesh = v["distance"].as_f64().unwrap();
+                let capsule = robot
+                    .capsules
+                    .iter()
+                    .filter(|c| &c.link == link)
+                    .flat_map(|c| {
+                        let p = &frames[c.frame];
+                        let a = p.rotation * c.a_frame + p.translation.vector;
+                        let b = p.rotation * c.b_frame + p.translation.vector;
+                        (0..world.len()).map(move |o| {
+                            world
+                                .proximity(&a, &b, c.radius, crate::geometry::ObstacleId(o))
+                                .distance
+                        })
+                    })
+                    .fold(f64::INFINITY, f64::min);
+                worst_violation = worst_violation.max(capsule - mesh);
+                gaps.push(mesh - capsule);
+                if mesh > 0.0 {
+                    separated.push(mesh - capsule);
+                    let e = per_link.entry(link.clone()).or_insert(0.0_f64);
+                    *e = e.max(mesh - capsule);
+                }
+            }
+        }
+        gaps.sort_by(f64::total_cmp);
+        separated.sort_by(f64::total_cmp);
+        for (link, g) in &per_link {
+            println!("{link:18} largest gap {:.1} mm", g * 1e3);
+        }
+        let median = gaps[gaps.len() / 2];
+        let largest = *gaps.last().unwrap();
+        println!(
+            "capsule vs mesh clearance over {} link cases: gap median {:.1} mm, largest {:.1} mm; \
+             over the {} separated ones (mesh distance > 0): median {:.1} mm, largest {:.1} mm \
+             (capsule above mesh by at most {:.2e} m)",
+            gaps.len(),
+            median * 1e3,
+            largest * 1e3,
+            separated.len(),
+            separated[separated.len() / 2] * 1e3,
+            separated.last().unwrap() * 1e3,
+            worst_violation
+        );
+        assert!(
+            worst_violation <= 1e-6,
+            "capsule clearance above mesh by {worst_violation} m"
+        );
+    }
+
+    #[test]
+    fn builtins_are_built_once() {
+        let a = builtin("panda").unwrap();
+        let b = builtin("panda").unwrap();
+        assert!(Arc::ptr_eq(&a, &b));
+        assert_eq!(a.named_state("ready").unwrap()[3], -2.356);
+        assert_eq!(a.disabled_pairs.len(), 34);
+        let x = builtin("xarm7").unwrap();
+        assert!(x.named_state("ready").is_some());
+        assert!(!x.disabled_pairs.is_empty());
+        assert!(builtin("nope").is_none());
+    }
+}
