@@ -30,7 +30,8 @@ use serde::{Deserialize, Serialize};
 
 use super::implicit::ImplicitStep;
 use super::qp::{DenseQp, QpStatus};
-use crate::geometry::{ClosestPair, ObstacleId, ProximityCache, World};
+use crate::geometry::query::{closest_self_pair, self_pair, self_pairs_below};
+use crate::geometry::{ClosestPair, Counterpart, ObstacleId, Pair, ProximityCache, World};
 use crate::math::{Jac3, Mat3, Pose, Vec3, VecN};
 use crate::robot::Robot;
 use crate::trajectory::DesiredState;
@@ -185,6 +186,10 @@ pub struct ClearanceEval {
     pub segments_w: Vec<(Vec3, Vec3)>,
     /// Capsule radii [m].
     pub radii: Vec<f64>,
+    /// Self-collision pairs (capsule indices) that enter V.
+    pub self_pairs: Vec<(usize, usize)>,
+    /// Scratch for the world's pairs.
+    world_pairs: Vec<ClosestPair>,
 }
 
 impl ClearanceEval {
@@ -194,6 +199,8 @@ impl ClearanceEval {
             poses_w: vec![Pose::identity(); robot.dof() + 1],
             segments_w: vec![(Vec3::zeros(), Vec3::zeros()); robot.capsules.len()],
             radii: robot.capsules.iter().map(|c| c.radius).collect(),
+            self_pairs: robot.self_pairs.clone(),
+            world_pairs: Vec::with_capacity(64),
         }
     }
 
@@ -207,9 +214,38 @@ impl ClearanceEval {
         }
     }
 
-    /// The closest pair at the last update.
-    pub fn closest(&self, world: &World, hint: Option<(usize, ObstacleId)>) -> Option<ClosestPair> {
-        world.closest_pair(&self.segments_w, &self.radii, hint)
+    /// The closest pair at the last update: link-obstacle or link-link
+    /// (a link-link pair only when strictly closer).
+    pub fn closest(&self, world: &World, hint: Option<(usize, ObstacleId)>) -> Option<Pair> {
+        let w = world.closest_pair(&self.segments_w, &self.radii, hint);
+        self.with_self(w.map(Pair::from))
+    }
+
+    /// `best` or the closest self pair, whichever is closer.
+    fn with_self(&self, best: Option<Pair>) -> Option<Pair> {
+        if self.self_pairs.is_empty() {
+            return best;
+        }
+        let own = closest_self_pair(&self.segments_w, &self.radii, &self.self_pairs);
+        match (best, own) {
+            (Some(b), Some(o)) if o.proximity.distance < b.proximity.distance => Some(o),
+            (None, o) => o,
+            (b, _) => b,
+        }
+    }
+
+    /// The distance of `pair` recomputed at the last update.
+    pub fn pair_distance(&self, world: &World, pair: &Pair) -> f64 {
+        let (a, b) = &self.segments_w[pair.capsule];
+        let r = self.radii[pair.capsule];
+        match pair.other {
+            Counterpart::Obstacle(o) => world.proximity(a, b, r, o).distance,
+            Counterpart::Link(j) => {
+                self_pair(&self.segments_w, &self.radii, pair.capsule, j)
+                    .proximity
+                    .distance
+            }
+        }
     }
 
     /// V(q) [m]: the smallest signed clearance (+inf without obstacles).
@@ -219,21 +255,25 @@ impl ClearanceEval {
             .map_or(f64::INFINITY, |c| c.proximity.distance)
     }
 
-    /// Every pair with distance below `limit` [m] at the last update
-    /// (exact; see [`World::pairs_below`]), appended to `out` (cleared first).
-    pub fn pairs_below(&self, world: &World, limit: f64, out: &mut Vec<ClosestPair>) {
-        world.pairs_below(&self.segments_w, &self.radii, limit, out);
+    /// Every pair (link-obstacle, then link-link) with distance below
+    /// `limit` [m] at the last update (exact; see [`World::pairs_below`]),
+    /// written to `out` (cleared first).
+    pub fn pairs_below(&mut self, world: &World, limit: f64, out: &mut Vec<Pair>) {
+        world.pairs_below(&self.segments_w, &self.radii, limit, &mut self.world_pairs);
+        out.clear();
+        out.extend(self.world_pairs.iter().map(|p| Pair::from(*p)));
+        self_pairs_below(&self.segments_w, &self.radii, &self.self_pairs, limit, out);
     }
 
     /// Soft-min criterion V_s [m] at the last update and the pairs that may
     /// carry weight: those within 20 / beta + `band` [m] of the minimum
     /// (farther ones weigh < 2e-9 and are left out). None without obstacles.
     pub fn soft_min(
-        &self,
+        &mut self,
         world: &World,
         beta: f64,
         band: f64,
-        pairs: &mut Vec<ClosestPair>,
+        pairs: &mut Vec<Pair>,
     ) -> Option<f64> {
         let closest = self.closest(world, None)?;
         let d_min = closest.proximity.distance;
@@ -248,16 +288,28 @@ impl ClearanceEval {
         Some(d_min - sum.ln() / beta)
     }
 
-    /// Per capsule, the smallest distance over obstacles and that obstacle.
-    pub fn per_capsule(&self, world: &World) -> Vec<Option<(f64, ObstacleId)>> {
+    /// Per capsule, the smallest distance over obstacles and the other
+    /// links' capsules (self pairs), and what is on the other side.
+    pub fn per_capsule(&self, world: &World) -> Vec<Option<(f64, Counterpart)>> {
         // One pruned (broad-phase) closest-pair query per capsule.
-        (0..self.segments_w.len())
+        let mut out: Vec<Option<(f64, Counterpart)>> = (0..self.segments_w.len())
             .map(|c| {
                 world
                     .closest_pair(&self.segments_w[c..=c], &self.radii[c..=c], None)
-                    .map(|p| (p.proximity.distance, p.obstacle))
+                    .map(|p| (p.proximity.distance, Counterpart::Obstacle(p.obstacle)))
             })
-            .collect()
+            .collect();
+        for &(i, j) in &self.self_pairs {
+            let d = self_pair(&self.segments_w, &self.radii, i, j)
+                .proximity
+                .distance;
+            for (c, other) in [(i, j), (j, i)] {
+                if out[c].is_none_or(|(best, _)| d < best) {
+                    out[c] = Some((d, Counterpart::Link(other)));
+                }
+            }
+        }
+        out
     }
 }
 
@@ -268,8 +320,8 @@ pub struct StepOutput {
     pub position: Vec3,
     /// Task error e = p_d - p [m].
     pub error: Vec3,
-    /// The closest pair (None without obstacles).
-    pub closest: Option<ClosestPair>,
+    /// The closest pair (None without obstacles and self pairs).
+    pub closest: Option<Pair>,
     /// Manipulability sqrt(det J J^T) [m^3].
     pub manipulability: f64,
     /// Damping lambda used [m].
@@ -292,13 +344,16 @@ pub struct Controller {
     pair_grad: VecN,
     q_probe: Vec<f64>,
     hint: Option<(usize, ObstacleId)>,
+    /// The closest link-obstacle pair of the last `clearance_gradient`.
+    world_closest: Option<(usize, ObstacleId)>,
     /// Broad-phase candidates per capsule between steps (large scenes).
     proximity_cache: ProximityCache,
     /// The same for the soft-min's pairs and for the QP's damper pairs.
     soft_min_cache: ProximityCache,
     damper_cache: ProximityCache,
-    pairs: Vec<ClosestPair>,
-    probe_pairs: Vec<ClosestPair>,
+    pairs: Vec<Pair>,
+    world_pairs: Vec<ClosestPair>,
+    probe_pairs: Vec<Pair>,
     /// Task part J+ (p_d_dot + K e) of q_dot [rad/s].
     task_velocity: VecN,
     /// The soft-min pairs' gradients, row-major pairs x joints [m/rad].
@@ -321,10 +376,12 @@ impl Controller {
             pair_grad: VecN::zeros(n),
             q_probe: vec![0.0; n],
             hint: None,
+            world_closest: None,
             proximity_cache: ProximityCache::new(),
             soft_min_cache: ProximityCache::new(),
             damper_cache: ProximityCache::new(),
             pairs: Vec::with_capacity(64),
+            world_pairs: Vec::with_capacity(64),
             probe_pairs: Vec::with_capacity(64),
             task_velocity: VecN::zeros(n),
             pair_grads: Vec::with_capacity(64 * n),
@@ -343,22 +400,37 @@ impl Controller {
         &self.grad
     }
 
-    /// J_p(q, link, witness)^T n of one pair, at the state of `eval`.
+    /// J_p(q, link, witness)^T n of one pair, at the state of `eval`; for a
+    /// link-link pair (J_a(p_a) - J_b(p_b))^T n, p_a and p_b its witnesses.
     fn pair_gradient_into(
         robot: &Robot,
         eval: &ClearanceEval,
-        pair: &ClosestPair,
+        pair: &Pair,
         jac: &mut Jac3,
         out: &mut VecN,
     ) {
         let frame = robot.capsules[pair.capsule].frame;
         robot.point_jacobian_into(&eval.poses_w, frame, &pair.proximity.point_on_link, jac);
         out.gemv_tr(1.0, jac, &pair.proximity.normal, 0.0);
+        if let Counterpart::Link(other) = pair.other {
+            let frame = robot.capsules[other].frame;
+            robot.point_jacobian_into(&eval.poses_w, frame, &pair.proximity.point_on_obstacle, jac);
+            out.gemv_tr(-1.0, jac, &pair.proximity.normal, 1.0);
+        }
+    }
+
+    /// Velocity [m/s] of the pair's counterpart along its normal (obstacle
+    /// motion; 0 for a link, whose motion is in the pair's gradient).
+    fn counterpart_rate(world: &World, pair: &Pair) -> f64 {
+        match pair.other {
+            Counterpart::Obstacle(o) => world.velocity(o).dot(&pair.proximity.normal),
+            Counterpart::Link(_) => 0.0,
+        }
     }
 
     /// The analytic gradient [m/rad] of one pair's distance at `q` (any pair,
     /// not only the closest): J_p(q, link, witness)^T n.
-    pub fn pair_gradient(&mut self, robot: &Robot, q: &[f64], pair: &ClosestPair) -> VecN {
+    pub fn pair_gradient(&mut self, robot: &Robot, q: &[f64], pair: &Pair) -> VecN {
         self.eval.update(robot, q);
         Self::pair_gradient_into(
             robot,
@@ -408,17 +480,19 @@ impl Controller {
         world: &World,
         q: &[f64],
         method: GradientMode,
-    ) -> Option<ClosestPair> {
+    ) -> Option<Pair> {
         self.eval.update(robot, q);
         self.grad.fill(0.0);
         // No pairs survive from an earlier step (or world) when this one has none.
         self.pairs.clear();
-        let closest = world.closest_pair_cached(
+        let world_closest = world.closest_pair_cached(
             &self.eval.segments_w,
             &self.eval.radii,
             self.hint,
             &mut self.proximity_cache,
-        )?;
+        );
+        self.world_closest = world_closest.map(|c| (c.capsule, c.obstacle));
+        let closest = self.eval.with_self(world_closest.map(Pair::from))?;
         let analytic = method == GradientMode::Analytic;
         if self.options.mode == ControlMode::NullspaceGradient {
             if analytic {
@@ -440,6 +514,15 @@ impl Controller {
                 &self.eval.radii,
                 limit,
                 &mut self.soft_min_cache,
+                &mut self.world_pairs,
+            );
+            self.pairs
+                .extend(self.world_pairs.iter().map(|p| Pair::from(*p)));
+            self_pairs_below(
+                &self.eval.segments_w,
+                &self.eval.radii,
+                &self.eval.self_pairs,
+                limit,
                 &mut self.pairs,
             );
             if self.pairs.is_empty() {
@@ -491,7 +574,7 @@ impl Controller {
         q_dot: &mut VecN,
     ) -> Result<StepOutput, ControllerError> {
         let closest = self.clearance_gradient(robot, world, q, self.options.gradient);
-        self.hint = closest.map(|c| (c.capsule, c.obstacle));
+        self.hint = self.world_closest;
         let position = robot.ee_position(&self.eval.poses_w);
         let error = desired.position - position;
         robot.ee_jacobian_into(&self.eval.poses_w, &mut self.jac_ee);
@@ -564,8 +647,8 @@ impl Controller {
                 .copy_from_slice(&self.pair_grads[i * n..(i + 1) * n]);
             // Distance rate without null-space motion: task motion of the
             // link point minus the obstacle's own motion along the normal.
-            let rate = self.pair_grad.dot(&self.task_velocity)
-                - world.velocity(pair.obstacle).dot(&pair.proximity.normal);
+            let rate =
+                self.pair_grad.dot(&self.task_velocity) - Self::counterpart_rate(world, pair);
             // a = N grad d = grad d - J^T M^-1 J grad d.
             let jg: Vec3 = &self.jac_ee * &self.pair_grad;
             let y = chol.solve(&jg);
@@ -599,9 +682,7 @@ impl Controller {
                 self.q_probe[j] = qj + sign * h;
                 self.probe.update(robot, &self.q_probe);
                 for (i, pair) in self.pairs.iter().enumerate() {
-                    let (a, b) = &self.probe.segments_w[pair.capsule];
-                    let r = self.probe.radii[pair.capsule];
-                    let d = world.proximity(a, b, r, pair.obstacle).distance;
+                    let d = self.probe.pair_distance(world, pair);
                     self.pair_grads[i * n + j] += sign * d / (2.0 * h);
                 }
             }
@@ -657,6 +738,16 @@ impl Controller {
             &self.eval.radii,
             o.influence_distance,
             &mut self.damper_cache,
+            &mut self.world_pairs,
+        );
+        self.pairs.clear();
+        self.pairs
+            .extend(self.world_pairs.iter().map(|p| Pair::from(*p)));
+        self_pairs_below(
+            &self.eval.segments_w,
+            &self.eval.radii,
+            &self.eval.self_pairs,
+            o.influence_distance,
             &mut self.pairs,
         );
         let span = (o.influence_distance - o.safety_margin).max(1e-9);
@@ -669,7 +760,7 @@ impl Controller {
                 &mut self.pair_grad,
             );
             let d = pair.proximity.distance;
-            let v_obs = world.velocity(pair.obstacle).dot(&pair.proximity.normal);
+            let v_obs = Self::counterpart_rate(world, pair);
             let rhs = -o.damper_gain * (d - o.safety_margin) / span + v_obs;
             self.qp.push_row(self.pair_grad.iter().copied(), rhs);
         }
@@ -727,17 +818,13 @@ mod tests {
             eval.pairs_below(&world, 0.3, &mut pairs);
             for pair in pairs.iter().filter(|p| p.proximity.distance > 0.0) {
                 let g = ctrl.pair_gradient(&robot, &q, pair);
-                let b = pair.obstacle;
                 let h = 1e-6;
                 for j in 0..7 {
                     let mut dist = |dq: f64| {
                         let mut qq = q.clone();
                         qq[j] += dq;
                         eval.update(&robot, &qq);
-                        let (s0, s1) = eval.segments_w[pair.capsule];
-                        world
-                            .proximity(&s0, &s1, eval.radii[pair.capsule], b)
-                            .distance
+                        eval.pair_distance(&world, pair)
                     };
                     let fd = (dist(h) - dist(-h)) / (2.0 * h);
                     assert!((g[j] - fd).abs() < 1e-7, "joint {j}: {} vs {fd}", g[j]);
@@ -778,7 +865,9 @@ mod tests {
     /// keeps no stale pairs: the null-space term vanishes, in every mode.
     #[test]
     fn no_pairs_survive_into_an_empty_world() {
-        let robot = embedded("xarm7").unwrap();
+        let mut robot = embedded("xarm7").unwrap();
+        // Link-obstacle pairs only: no self pairs either.
+        robot.self_pairs.clear();
         let (world, empty) = (study_world(), World::new(&[]).unwrap());
         let q = xarm7_ready_pose().to_vec();
         let p = robot.ee_position(&robot.forward_kinematics(&q).unwrap());

@@ -7,12 +7,14 @@ mod convert;
 pub mod exact;
 pub mod hull;
 mod motion;
+pub mod query;
 mod scene;
 mod world;
 
 pub use broad_phase::{BroadPhase, ProximityCache};
 pub use exact::Proximity;
 pub use motion::Motion;
+pub use query::{Counterpart, Pair};
 pub use scene::{
     scale_scene, scale_scene_around, study_start_capsules, study_sweep_capsules, SceneOptions,
 };

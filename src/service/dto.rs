@@ -132,6 +132,9 @@ pub(crate) struct PairDto {
     pub(crate) point_on_obstacle: [f64; 3],
     /// Unit normal from the obstacle towards the link.
     pub(crate) normal: [f64; 3],
+    /// True for a link-link pair (`obstacle` is then the other link).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub(crate) self_collision: bool,
 }
 
 /// grad V both ways [m/rad].

@@ -6,6 +6,7 @@
 mod dto;
 mod error;
 mod openapi;
+mod robots;
 mod routes;
 mod view;
 

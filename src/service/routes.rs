@@ -18,7 +18,7 @@ use super::{ApiError, AppState};
 use crate::control::{ClearanceEval, ControlOptions, Controller, GradientMode};
 use crate::geometry::ObstacleId;
 use crate::robot;
-use crate::sim::{self, PairName};
+use crate::sim;
 use crate::task::{self, Task, TaskSpec};
 
 /// All routes with their fallbacks and middleware.
@@ -446,9 +446,11 @@ pub(super) async fn clearance(
                     point_on_link: p.point_on_link.into(),
                     point_on_obstacle: p.point_on_obstacle.into(),
                     normal: p.normal.into(),
+                    self_collision: false,
                 });
             }
         }
+        pairs.extend(crate::service::robots::self_pair_dtos(&robot, &eval));
         let mut ctrl = Controller::new(&robot, ControlOptions::default());
         let closest = ctrl.clearance_gradient(&robot, &world, &req.q, GradientMode::Analytic);
         let analytic: Vec<f64> = ctrl.gradient().iter().copied().collect();
@@ -460,10 +462,7 @@ pub(super) async fn clearance(
             .fold(0.0_f64, |m, (a, n)| m.max((a - n).abs()));
         Ok(ClearanceResponse {
             min_m: closest.map(|c| c.proximity.distance),
-            closest: closest.map(|c| PairName {
-                link: robot.capsules[c.capsule].link.clone(),
-                obstacle: world.name(c.obstacle).to_string(),
-            }),
+            closest: closest.map(|c| crate::sim::pair_name(&robot, &world, c.capsule, c.other)),
             pairs,
             gradient: GradientDto {
                 analytic,

@@ -4,7 +4,8 @@
 use serde::Serialize;
 
 use crate::control::{ClearanceEval, Controller, GradientMode};
-use crate::geometry::{ClosestPair, ObstacleId, World};
+use crate::geometry::query::self_pair;
+use crate::geometry::{Counterpart, ObstacleId, Pair, World};
 use crate::math::Lcg;
 use crate::robot::Robot;
 
@@ -85,18 +86,21 @@ fn draw(robot: &Robot, rng: &mut Lcg) -> Vec<f64> {
         .collect()
 }
 
-/// All pairs sorted by distance, ascending.
-fn sorted_pairs(eval: &ClearanceEval, world: &World) -> Vec<ClosestPair> {
+/// All pairs (link-obstacle and checked link-link) sorted by distance, ascending.
+fn sorted_pairs(eval: &ClearanceEval, world: &World) -> Vec<Pair> {
     let mut v = Vec::new();
     for (c, ((a, b), r)) in eval.segments_w.iter().zip(&eval.radii).enumerate() {
         for o in 0..world.len() {
             let obstacle = ObstacleId(o);
-            v.push(ClosestPair {
+            v.push(Pair {
                 capsule: c,
-                obstacle,
+                other: Counterpart::Obstacle(obstacle),
                 proximity: world.proximity(a, b, *r, obstacle),
             });
         }
+    }
+    for &(i, j) in &eval.self_pairs {
+        v.push(self_pair(&eval.segments_w, &eval.radii, i, j));
     }
     v.sort_by(|x, y| x.proximity.distance.total_cmp(&y.proximity.distance));
     v
@@ -118,11 +122,13 @@ pub fn gradcheck(robot: &Robot, world: &World, options: &GradcheckOptions) -> Gr
         max_rel_diff: 0.0,
         redrawn_in_collision: 0,
     };
-    if world.is_empty() || robot.capsules.is_empty() {
+    if (world.is_empty() && robot.self_pairs.is_empty()) || robot.capsules.is_empty() {
         return report;
     }
-    let name =
-        |c: usize, o: ObstacleId| (robot.capsules[c].link.clone(), world.name(o).to_string());
+    let name = |c: usize, o: Counterpart| {
+        let p = crate::sim::pair_name(robot, world, c, o);
+        (p.link, p.obstacle)
+    };
     let max_draws = options.samples * 1000 + 1000;
     let mut draws = 0;
     while report.checked.len() < options.samples && draws < max_draws {
@@ -143,8 +149,8 @@ pub fn gradcheck(robot: &Robot, world: &World, options: &GradcheckOptions) -> Gr
                 let g1 = ctrl.pair_gradient(robot, &q, first);
                 let g2 = ctrl.pair_gradient(robot, &q, second);
                 if (&g1 - &g2).norm() > 1e-9 * g1.norm().max(g2.norm()).max(1e-12) {
-                    let (l1, o1) = name(first.capsule, first.obstacle);
-                    let (l2, o2) = name(second.capsule, second.obstacle);
+                    let (l1, o1) = name(first.capsule, first.other);
+                    let (l2, o2) = name(second.capsule, second.other);
                     report.excluded_ties.push(TieExcluded {
                         q,
                         first: (l1, o1, first.proximity.distance),
@@ -156,7 +162,7 @@ pub fn gradcheck(robot: &Robot, world: &World, options: &GradcheckOptions) -> Gr
         }
         let pair = ctrl
             .clearance_gradient(robot, world, &q, GradientMode::Analytic)
-            .expect("obstacles present");
+            .expect("pairs present");
         let analytic = ctrl.gradient().clone();
         ctrl.clearance_gradient(robot, world, &q, GradientMode::Numeric);
         let numeric = ctrl.gradient().clone();
@@ -168,7 +174,7 @@ pub fn gradcheck(robot: &Robot, world: &World, options: &GradcheckOptions) -> Gr
             0.0
         };
         report.max_rel_diff = report.max_rel_diff.max(rel);
-        let (link, obstacle) = name(pair.capsule, pair.obstacle);
+        let (link, obstacle) = name(pair.capsule, pair.other);
         report.checked.push(GradcheckOutcome {
             q,
             clearance_m: pair.proximity.distance,

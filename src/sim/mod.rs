@@ -5,6 +5,8 @@ mod csv;
 mod gradcheck;
 mod report;
 
+pub(crate) use report::pair_name;
+
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
@@ -168,7 +170,7 @@ pub fn run_with(
         if pair.proximity.distance < 0.0 {
             return Err(SimError::StartInCollision {
                 link: robot.capsules[pair.capsule].link.clone(),
-                obstacle: task.world.name(pair.obstacle).to_string(),
+                obstacle: report::pair_name(robot, &task.world, pair.capsule, pair.other).obstacle,
                 distance_m: pair.proximity.distance,
             });
         }

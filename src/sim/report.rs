@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use crate::control::{ClearanceEval, IkResult, StepOutput};
-use crate::geometry::{ObstacleId, World};
+use crate::geometry::{Counterpart, World};
 use crate::math::VecN;
 use crate::task::Task;
 use crate::trajectory::DesiredState;
@@ -14,8 +14,30 @@ use crate::trajectory::DesiredState;
 pub struct PairName {
     /// Link name.
     pub link: String,
-    /// Obstacle name.
+    /// Name of what is on the other side: an obstacle, or another link for
+    /// a self-collision pair (then `self_collision` is true).
     pub obstacle: String,
+    /// True for a link-link pair.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub self_collision: bool,
+}
+
+/// Names of a pair: its link and its counterpart (obstacle or link).
+pub(crate) fn pair_name(
+    robot: &crate::robot::Robot,
+    world: &World,
+    capsule: usize,
+    other: Counterpart,
+) -> PairName {
+    let (obstacle, self_collision) = match other {
+        Counterpart::Obstacle(o) => (world.name(o).to_string(), false),
+        Counterpart::Link(c) => (robot.capsules[c].link.clone(), true),
+    };
+    PairName {
+        link: robot.capsules[capsule].link.clone(),
+        obstacle,
+        self_collision,
+    }
 }
 
 /// One output sample.
@@ -273,8 +295,8 @@ pub(crate) struct Accumulator<'a> {
     err_sq_sum: f64,
     err_max: (f64, f64),
     failure: Option<TrackingFailure>,
-    min: Option<(f64, f64, usize, ObstacleId)>,
-    last_pair: Option<(usize, ObstacleId)>,
+    min: Option<(f64, f64, usize, Counterpart)>,
+    last_pair: Option<(usize, Counterpart)>,
     switches: u64,
     below: Vec<BelowMargin>,
     open_below: Option<BelowMargin>,
@@ -282,7 +304,7 @@ pub(crate) struct Accumulator<'a> {
     q_min: Vec<f64>,
     q_max: Vec<f64>,
     qd_max: Vec<f64>,
-    link_min: Vec<(Option<f64>, f64, Option<ObstacleId>)>,
+    link_min: Vec<(Option<f64>, f64, Option<Counterpart>)>,
     dt: f64,
     prev_q_dot: Vec<f64>,
     have_prev: bool,
@@ -383,13 +405,13 @@ impl<'a> Accumulator<'a> {
         }
         if let Some(pair) = &out.closest {
             let d = pair.proximity.distance;
-            let key = (pair.capsule, pair.obstacle);
+            let key = (pair.capsule, pair.other);
             if self.last_pair.is_some_and(|p| p != key) {
                 self.switches += 1;
             }
             self.last_pair = Some(key);
             if self.min.is_none_or(|m| d < m.0) {
-                self.min = Some((d, t, pair.capsule, pair.obstacle));
+                self.min = Some((d, t, pair.capsule, pair.other));
             }
             if d < 0.0 {
                 self.collision = true;
@@ -414,11 +436,8 @@ impl<'a> Accumulator<'a> {
         }
     }
 
-    pub(crate) fn pair_name(&self, capsule: usize, obstacle: ObstacleId) -> PairName {
-        PairName {
-            link: self.task.robot.capsules[capsule].link.clone(),
-            obstacle: self.task.world.name(obstacle).to_string(),
-        }
+    pub(crate) fn pair_name(&self, capsule: usize, other: Counterpart) -> PairName {
+        pair_name(&self.task.robot, &self.task.world, capsule, other)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -457,7 +476,7 @@ impl<'a> Accumulator<'a> {
             error_m: out.error.norm(),
             manipulability: out.manipulability,
             clearance: out.closest.map(|c| c.proximity.distance),
-            closest: out.closest.map(|c| self.pair_name(c.capsule, c.obstacle)),
+            closest: out.closest.map(|c| self.pair_name(c.capsule, c.other)),
             link_clearance: per.iter().map(|m| m.map(|(d, _)| d)).collect(),
         }
     }
@@ -481,7 +500,7 @@ impl<'a> Accumulator<'a> {
                 link: c.link.clone(),
                 min_m: *m,
                 t_s: m.map(|_| *t),
-                obstacle: o.map(|o| task.world.name(o).to_string()),
+                obstacle: o.map(|o| pair_name(robot, &task.world, 0, o).obstacle),
             })
             .collect();
         let joints = robot

@@ -19,6 +19,10 @@ pub const SCENARIOS: &[(&str, &str)] = &[
         "moving_obstacles",
         include_str!("../../assets/scenarios/moving_obstacles.json"),
     ),
+    (
+        "panda_table_pick",
+        include_str!("../../assets/scenarios/panda_table_pick.json"),
+    ),
 ];
 
 /// The JSON text of an embedded scenario.

@@ -43,9 +43,16 @@ pub struct TaskSpec {
     /// Clearance below which the report flags an interval [m].
     #[serde(default = "default_margin")]
     pub safety_margin: f64,
+    /// Whether link-link pairs (not disabled) enter the clearance V.
+    #[serde(default = "default_true")]
+    pub self_collision: bool,
     /// Output sampling.
     #[serde(default)]
     pub output: OutputSpec,
+}
+
+fn default_true() -> bool {
+    true
 }
 
 fn default_margin() -> f64 {

@@ -168,6 +168,9 @@ impl Task {
                 .map_err(|e| SpecError::invalid("robot", e.to_string()))?
             }
         };
+        if !spec.self_collision {
+            robot.self_pairs.clear();
+        }
         if let Some(r) = spec.link_radius {
             robot.set_link_radius(nonneg(r, "link_radius")?);
         }
@@ -203,6 +206,9 @@ impl Task {
                     Some(s) => {
                         check_q(s, &robot, "start.seed")?;
                         s.clone()
+                    }
+                    None if robot.named_state("ready").is_some() => {
+                        robot.named_state("ready").unwrap_or_default().to_vec()
                     }
                     None if robot.name == "xarm7" && robot.dof() == 7 => {
                         robot::xarm7_ready_pose().to_vec()

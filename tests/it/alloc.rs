@@ -145,3 +145,11 @@ fn control_step_does_not_allocate_with_200_obstacles() {
     task.world = World::new(&scale_scene(1, 200)).unwrap();
     assert_no_allocation(&task, 1000);
 }
+
+#[test]
+fn control_step_does_not_allocate_on_the_panda_with_self_collision() {
+    let spec = TaskSpec::from_json(task::scenario("panda_table_pick").unwrap()).unwrap();
+    let task = Task::from_spec(&spec, &Limits::default()).unwrap();
+    assert!(!task.robot.self_pairs.is_empty());
+    assert_no_allocation(&task, 300);
+}

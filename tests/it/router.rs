@@ -215,7 +215,14 @@ async fn kinematics_and_clearance() {
     let body = json!({"robot": "xarm7", "q": off_ready, "obstacles": study()["obstacles"], "link_radius": 0.063});
     let (s, _, v) = post_json(state(), "/v1/clearance", &body).await;
     assert_eq!(s, StatusCode::OK, "{v}");
-    assert_eq!(v["pairs"].as_array().unwrap().len(), 10);
+    let pairs = v["pairs"].as_array().unwrap();
+    let self_pairs = pairs.iter().filter(|p| p["self_collision"] == true).count();
+    // 5 capsules x 2 obstacles, and the xArm's checked link-link pairs.
+    assert_eq!(pairs.len() - self_pairs, 10);
+    assert_eq!(
+        self_pairs,
+        nullpath::robot::builtin("xarm7").unwrap().self_pairs.len()
+    );
     assert!(v["gradient"]["max_abs_diff"].as_f64().unwrap() < 1e-6);
     assert_eq!(v["gradient"]["analytic"].as_array().unwrap().len(), 7);
 }
