@@ -23,7 +23,8 @@ pub(crate) fn limits() -> Limits {
 pub(crate) enum Outcome {
     /// 400: not UTF-8 or not JSON.
     Malformed,
-    /// 422: JSON of the wrong shape, or a value that fails validation.
+    /// 422: JSON of the wrong shape, or a value that fails validation (404
+    /// for an unknown robot name).
     Invalid,
     /// 422 (or 503 when cancelled): the run itself failed (IK, collision, ...).
     RunFailed,
@@ -46,7 +47,12 @@ pub(crate) fn plan(data: &[u8]) -> Outcome {
         Err(e) => {
             assert!(!e.is_syntax(), "validation error classed as syntax: {e}");
             assert!(!e.field.is_empty(), "validation error names no field: {e}");
-            check_api_error(&ApiError::from(e), 422);
+            let status = if e.kind == nullpath::task::SpecErrorKind::NotFound {
+                404
+            } else {
+                422
+            };
+            check_api_error(&ApiError::from(e), status);
             return Outcome::Invalid;
         }
     };

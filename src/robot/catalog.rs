@@ -1,9 +1,11 @@
 //! The built-in robots, each built once on first use and shared (`Arc`):
 //! `xarm7` (bare chain, capsule file, sampled disabled pairs) and `panda`
-//! (URDF + SRDF + collision meshes, capsules fitted to the meshes).
+//! (URDF + SRDF + collision meshes, capsules fitted to the meshes); the
+//! registry of robots registered at run time under a content-derived id;
+//! and [`RobotResolver`], how a `robot` name or id is looked up.
 
-use std::collections::HashMap;
-use std::sync::{Arc, OnceLock};
+use std::collections::{BTreeMap, HashMap};
+use std::sync::{Arc, OnceLock, RwLock};
 
 use super::collision::MeshMap;
 use super::{Robot, RobotDescription};
@@ -84,6 +86,151 @@ pub fn builtin(name: &str) -> Option<Arc<Robot>> {
         "xarm7" => Some(XARM7.get_or_init(|| Arc::new(build_xarm7())).clone()),
         "panda" => Some(PANDA.get_or_init(|| Arc::new(build_panda())).clone()),
         _ => None,
+    }
+}
+
+/// Looks up a robot by built-in name or registered id.
+pub trait RobotResolver {
+    /// The robot called `name`, if there is one.
+    fn named(&self, name: &str) -> Option<Arc<Robot>>;
+    /// Names and ids that would resolve (for error messages).
+    fn known(&self) -> Vec<String>;
+}
+
+/// The built-in robots only.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct BuiltIns;
+
+impl RobotResolver for BuiltIns {
+    fn named(&self, name: &str) -> Option<Arc<Robot>> {
+        builtin(name)
+    }
+    fn known(&self) -> Vec<String> {
+        BUILTIN_ROBOTS.iter().map(|s| s.to_string()).collect()
+    }
+}
+
+/// What a robot is registered from; its id is derived from this content.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RobotSource {
+    /// URDF XML.
+    pub urdf: String,
+    /// SRDF XML.
+    pub srdf: Option<String>,
+    /// Base link.
+    pub base_link: Option<String>,
+    /// Tip link.
+    pub tip_link: Option<String>,
+    /// Mesh files by name.
+    pub meshes: BTreeMap<String, Vec<u8>>,
+    /// Capsule file JSON.
+    pub capsules: Option<String>,
+}
+
+/// FNV-1a, 64 bits (Fowler, Noll, Vo), over length-prefixed fields.
+fn fnv1a(fields: &[&[u8]]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |bytes: &[u8]| {
+        for b in bytes {
+            h ^= u64::from(*b);
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    };
+    for f in fields {
+        eat(&(f.len() as u64).to_le_bytes());
+        eat(f);
+    }
+    h
+}
+
+impl RobotSource {
+    /// The content-derived id: `r` + 16 hex digits of a 64-bit FNV-1a hash
+    /// of every field (the same content gives the same id).
+    pub fn id(&self) -> String {
+        let opt = |o: &Option<String>| o.as_deref().unwrap_or("\u{0}").as_bytes().to_vec();
+        let mut fields: Vec<Vec<u8>> = vec![
+            self.urdf.as_bytes().to_vec(),
+            opt(&self.srdf),
+            opt(&self.base_link),
+            opt(&self.tip_link),
+            opt(&self.capsules),
+        ];
+        for (k, v) in &self.meshes {
+            fields.push(k.as_bytes().to_vec());
+            fields.push(v.clone());
+        }
+        let refs: Vec<&[u8]> = fields.iter().map(|f| f.as_slice()).collect();
+        // Two passes with different seeds make the id 128 bits wide.
+        let a = fnv1a(&refs);
+        let mut salted = vec![&b"nullpath"[..]];
+        salted.extend(refs);
+        format!("r{a:016x}{:016x}", fnv1a(&salted))
+    }
+
+    /// Build the robot (meshes from the map).
+    pub fn build(&self) -> Result<Robot, super::RobotError> {
+        let meshes = MeshMap(self.meshes.clone().into_iter().collect());
+        Robot::load(
+            &RobotDescription {
+                urdf: &self.urdf,
+                base_link: self.base_link.as_deref(),
+                tip_link: self.tip_link.as_deref(),
+                srdf: self.srdf.as_deref(),
+                capsules_json: self.capsules.as_deref(),
+                fit: Default::default(),
+                acm: Default::default(),
+            },
+            &meshes,
+        )
+    }
+}
+
+/// Robots registered at run time (in memory), by id, plus the built-ins.
+#[derive(Debug, Default)]
+pub struct Registry {
+    robots: RwLock<BTreeMap<String, Arc<Robot>>>,
+}
+
+impl Registry {
+    /// An empty registry.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Register a built robot under `id`; returns the shared robot (the
+    /// one already there when the id is known).
+    pub fn insert(&self, id: String, robot: Robot) -> Arc<Robot> {
+        let mut map = self.robots.write().unwrap_or_else(|e| e.into_inner());
+        map.entry(id).or_insert_with(|| Arc::new(robot)).clone()
+    }
+
+    /// A registered robot by id.
+    pub fn get(&self, id: &str) -> Option<Arc<Robot>> {
+        let map = self.robots.read().unwrap_or_else(|e| e.into_inner());
+        map.get(id).cloned()
+    }
+
+    /// Forget a registered robot; false when the id is unknown.
+    pub fn remove(&self, id: &str) -> bool {
+        let mut map = self.robots.write().unwrap_or_else(|e| e.into_inner());
+        map.remove(id).is_some()
+    }
+
+    /// Every registered robot, by id.
+    pub fn list(&self) -> Vec<(String, Arc<Robot>)> {
+        let map = self.robots.read().unwrap_or_else(|e| e.into_inner());
+        map.iter().map(|(k, v)| (k.clone(), v.clone())).collect()
+    }
+}
+
+impl RobotResolver for Registry {
+    fn named(&self, name: &str) -> Option<Arc<Robot>> {
+        builtin(name).or_else(|| self.get(name))
+    }
+    fn known(&self) -> Vec<String> {
+        let mut k = BuiltIns.known();
+        k.extend(self.list().into_iter().map(|(id, _)| id));
+        k
     }
 }
 
@@ -316,6 +463,27 @@ mod tests {
             worst_violation <= 1e-6,
             "capsule clearance above mesh by {worst_violation} m"
         );
+    }
+
+    #[test]
+    fn same_content_same_id() {
+        let src = RobotSource {
+            urdf: XARM7_URDF.into(),
+            capsules: Some(XARM7_CAPSULES.into()),
+            base_link: Some("link_base".into()),
+            tip_link: Some("link7".into()),
+            ..Default::default()
+        };
+        let mut other = src.clone();
+        assert_eq!(src.id(), other.id());
+        other.tip_link = Some("link6".into());
+        assert_ne!(src.id(), other.id());
+        let reg = Registry::new();
+        let a = reg.insert(src.id(), src.build().unwrap());
+        let b = reg.insert(src.id(), src.build().unwrap());
+        assert!(Arc::ptr_eq(&a, &b));
+        assert!(reg.named(&src.id()).is_some() && reg.named("panda").is_some());
+        assert!(reg.remove(&src.id()) && reg.named(&src.id()).is_none());
     }
 
     #[test]

@@ -2,13 +2,18 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::robot::Robot;
-use crate::task::spec::ObstacleSpec;
+use std::collections::BTreeMap;
+
+use crate::robot::{DisabledPair, JointKind, LinkFit, Robot};
+use crate::task::spec::{ObstacleSpec, RobotSpec};
 
 /// A joint of a robot description.
 #[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct JointDto {
     pub(crate) name: String,
+    /// `revolute` (values in rad) or `prismatic` (values in m; the `_rad`
+    /// fields then hold metres).
+    pub(crate) kind: JointKind,
     /// [rad]; null when unlimited.
     pub(crate) lower_rad: Option<f64>,
     /// [rad]; null when unlimited.
@@ -26,24 +31,70 @@ pub(crate) struct CapsuleDto {
     pub(crate) radius_m: f64,
 }
 
+/// A capsule in its link's frame [m].
+#[derive(Serialize, utoipa::ToSchema)]
+pub(crate) struct LinkCapsuleDto {
+    pub(crate) from: [f64; 3],
+    pub(crate) to: [f64; 3],
+    /// [m]
+    pub(crate) radius: f64,
+}
+
+/// A link the chain carries and its capsules.
+#[derive(Serialize, utoipa::ToSchema)]
+pub(crate) struct LinkDto {
+    pub(crate) name: String,
+    /// Chain frame it moves with (0 = base, i = after joint i).
+    pub(crate) frame: usize,
+    /// Its parent link (null for the base).
+    pub(crate) parent: Option<String>,
+    pub(crate) capsules: Vec<LinkCapsuleDto>,
+}
+
 /// A robot description.
 #[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct RobotDto {
+    /// What `robot` takes to use it: the built-in name or the registered id.
+    pub(crate) id: String,
+    /// Built-in (true) or registered.
+    pub(crate) builtin: bool,
     pub(crate) name: String,
     pub(crate) dof: usize,
     pub(crate) base_link: String,
     pub(crate) tip_link: String,
     pub(crate) joints: Vec<JointDto>,
     pub(crate) capsules: Vec<CapsuleDto>,
+    pub(crate) links: Vec<LinkDto>,
+    /// Link pairs left out of self-collision.
+    pub(crate) disabled_pairs: Vec<DisabledPair>,
+    /// Capsule pairs checked for self-collision.
+    pub(crate) self_pairs: usize,
+    /// Fit of the capsules to the collision geometry, per link.
+    pub(crate) fits: Vec<LinkFit>,
+    /// Named configurations (SRDF group states) [rad or m].
+    pub(crate) named_states: BTreeMap<String, Vec<f64>>,
 }
 
 fn lim(x: f64) -> Option<f64> {
     x.is_finite().then_some(x)
 }
 
-impl From<&Robot> for RobotDto {
-    fn from(r: &Robot) -> Self {
+impl RobotDto {
+    /// The description of `r`, known as `id`.
+    pub(crate) fn new(id: &str, builtin: bool, r: &Robot) -> Self {
+        let in_link = |link: &str, p: &crate::math::Vec3| -> [f64; 3] {
+            let pose = r
+                .links
+                .iter()
+                .find(|l| l.name == link)
+                .map_or(crate::math::Pose::identity(), |l| l.pose_frame_link);
+            pose.inverse_transform_point(&nalgebra::Point3::from(*p))
+                .coords
+                .into()
+        };
         Self {
+            id: id.to_string(),
+            builtin,
             name: r.name.clone(),
             dof: r.dof(),
             base_link: r.base_link.clone(),
@@ -53,6 +104,7 @@ impl From<&Robot> for RobotDto {
                 .iter()
                 .map(|j| JointDto {
                     name: j.name.clone(),
+                    kind: j.kind,
                     lower_rad: lim(j.lower),
                     upper_rad: lim(j.upper),
                     velocity_limit_rad_s: lim(j.velocity_limit),
@@ -63,11 +115,34 @@ impl From<&Robot> for RobotDto {
                 .iter()
                 .map(|c| CapsuleDto {
                     link: c.link.clone(),
-                    from: c.a_frame.into(),
-                    to: c.b_frame.into(),
+                    from: in_link(&c.link, &c.a_frame),
+                    to: in_link(&c.link, &c.b_frame),
                     radius_m: c.radius,
                 })
                 .collect(),
+            links: r
+                .links
+                .iter()
+                .map(|l| LinkDto {
+                    name: l.name.clone(),
+                    frame: l.frame,
+                    parent: l.parent.map(|p| r.links[p].name.clone()),
+                    capsules: r
+                        .capsules
+                        .iter()
+                        .filter(|c| c.link == l.name)
+                        .map(|c| LinkCapsuleDto {
+                            from: in_link(&c.link, &c.a_frame),
+                            to: in_link(&c.link, &c.b_frame),
+                            radius: c.radius,
+                        })
+                        .collect(),
+                })
+                .collect(),
+            disabled_pairs: r.disabled_pairs.clone(),
+            self_pairs: r.self_pairs.len(),
+            fits: r.fits.clone(),
+            named_states: r.named_states.iter().cloned().collect(),
         }
     }
 }
@@ -76,14 +151,11 @@ impl From<&Robot> for RobotDto {
 #[derive(Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct KinematicsRequest {
-    #[serde(default = "default_robot")]
-    pub(crate) robot: String,
+    /// A built-in name, a registered id or an inline robot.
+    #[serde(default)]
+    pub(crate) robot: RobotSpec,
     /// Joint angles [rad].
     pub(crate) q: Vec<f64>,
-}
-
-fn default_robot() -> String {
-    "xarm7".into()
 }
 
 /// One frame's pose in the world.
@@ -99,20 +171,28 @@ pub(crate) struct FrameDto {
 /// `POST /v1/kinematics` response.
 #[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct KinematicsResponse {
+    /// The robot's name or id (`inline` for an inline robot).
     pub(crate) robot: String,
+    /// The chain frames 0..=n (base, then after each joint).
     pub(crate) frames: Vec<FrameDto>,
+    /// Every link the chain carries (`links` order of the robot).
+    pub(crate) links: Vec<FrameDto>,
     /// End-effector point [m].
     pub(crate) ee_position: [f64; 3],
     /// 3 x n position Jacobian of the end-effector, row-major [m/rad].
     pub(crate) jacobian: Vec<Vec<f64>>,
+    /// 6 x n Jacobian of the end-effector (flange), rows vx vy vz wx wy wz
+    /// in world axes [m/rad; 1].
+    pub(crate) jacobian6: Vec<Vec<f64>>,
 }
 
 /// `POST /v1/clearance` body.
 #[derive(Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct ClearanceRequest {
-    #[serde(default = "default_robot")]
-    pub(crate) robot: String,
+    /// A built-in name, a registered id or an inline robot.
+    #[serde(default)]
+    pub(crate) robot: RobotSpec,
     /// Joint angles [rad].
     pub(crate) q: Vec<f64>,
     pub(crate) obstacles: Vec<ObstacleSpec>,

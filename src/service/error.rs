@@ -90,6 +90,8 @@ impl From<SpecError> for ApiError {
     fn from(e: SpecError) -> Self {
         if e.is_syntax() {
             ApiError::malformed(e.message).field(e.field)
+        } else if e.kind == crate::task::SpecErrorKind::NotFound {
+            ApiError::new(StatusCode::NOT_FOUND, "unknown_robot", e.message).field(e.field)
         } else {
             ApiError::invalid(e.field, e.message)
         }

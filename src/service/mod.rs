@@ -88,11 +88,13 @@ impl Default for ServiceConfig {
     }
 }
 
-/// Shared state: configuration and the computation permits.
+/// Shared state: configuration, the computation permits and the robot registry.
 #[derive(Clone, Debug)]
 pub struct AppState {
     config: Arc<ServiceConfig>,
     permits: Arc<Semaphore>,
+    /// Registered robots (in memory) and the built-ins.
+    registry: Arc<crate::robot::Registry>,
 }
 
 impl AppState {
@@ -102,6 +104,7 @@ impl AppState {
         Self {
             config: Arc::new(config),
             permits,
+            registry: Arc::new(crate::robot::Registry::new()),
         }
     }
 }

@@ -2,7 +2,7 @@
 //! task-spec types and the route annotations.
 
 use super::dto::*;
-use super::routes;
+use super::{robots, routes};
 use crate::task::spec;
 
 /// The API description served at `/openapi.json`.
@@ -14,13 +14,15 @@ use crate::task::spec;
     ),
     paths(
         routes::healthz,
-        routes::robots,
-        routes::robot_by_name,
+        robots::list,
+        robots::by_id,
+        robots::register,
+        robots::remove,
         routes::scenarios,
         routes::scenario_by_name,
         routes::plan,
         routes::plot,
-        routes::kinematics,
+        robots::kinematics,
         routes::clearance
     ),
     components(schemas(

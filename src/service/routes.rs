@@ -28,15 +28,13 @@ pub(super) fn router(state: AppState) -> Router {
         .route("/", get(super::view::index))
         .route("/assets/app.js", get(super::view::app_js))
         .route("/healthz", get(healthz))
-        .route("/v1/robots", get(robots))
-        .route("/v1/robots/{name}", get(robot_by_name))
         .route("/v1/scenarios", get(scenarios))
         .route("/v1/scenarios/{name}", get(scenario_by_name))
         .route("/v1/plan", post(plan))
         .route("/v1/plot/{figure}", post(plot))
-        .route("/v1/kinematics", post(kinematics))
         .route("/v1/clearance", post(clearance))
         .route("/openapi.json", get(openapi))
+        .merge(super::robots::router())
         .fallback(not_found)
         .method_not_allowed_fallback(method_not_allowed)
         .layer(axum::extract::DefaultBodyLimit::max(body_limit))
@@ -179,7 +177,7 @@ impl Drop for CancelOnDrop {
 
 /// Run `work` on the blocking pool behind the concurrency permits, within
 /// the request time limit.
-async fn compute<T: Send + 'static>(
+pub(super) async fn compute<T: Send + 'static>(
     state: &AppState,
     work: impl FnOnce(&AtomicBool) -> Result<T, ApiError> + Send + 'static,
 ) -> Result<T, ApiError> {
@@ -236,34 +234,6 @@ pub(super) async fn healthz() -> Json<Health> {
     })
 }
 
-/// The embedded robots.
-#[utoipa::path(get, path = "/v1/robots", responses((status = 200, body = RobotList)))]
-pub(super) async fn robots() -> Json<RobotList> {
-    let robots = robot::EMBEDDED_ROBOTS
-        .iter()
-        .filter_map(|n| robot::embedded(n))
-        .map(|r| RobotDto::from(&r))
-        .collect();
-    Json(RobotList { robots })
-}
-
-fn embedded_robot(name: &str) -> Result<robot::Robot, ApiError> {
-    robot::embedded(name).ok_or_else(|| {
-        ApiError::not_found(format!(
-            "unknown robot '{name}' (embedded: {})",
-            robot::EMBEDDED_ROBOTS.join(", ")
-        ))
-        .field("robot")
-    })
-}
-
-/// One embedded robot: joints, limits, link capsules.
-#[utoipa::path(get, path = "/v1/robots/{name}", params(("name" = String, Path, description = "robot name, e.g. xarm7")),
-    responses((status = 200, body = RobotDto), (status = 404, body = ErrorBody)))]
-pub(super) async fn robot_by_name(Path(name): Path<String>) -> Result<Json<RobotDto>, ApiError> {
-    Ok(Json(RobotDto::from(&embedded_robot(&name)?)))
-}
-
 /// The embedded scenarios.
 #[utoipa::path(get, path = "/v1/scenarios", responses((status = 200, body = ScenarioList)))]
 pub(super) async fn scenarios() -> Json<ScenarioList> {
@@ -307,10 +277,11 @@ pub(super) async fn plan(
     JsonBody(spec): JsonBody<TaskSpec>,
 ) -> Result<Response, ApiError> {
     let limits = state.config.limits;
+    let registry = state.registry.clone();
     let csv = wants_csv(&headers);
     let geometry = super::view::wants_geometry(uri.query())?;
     let (body, content_type) = compute(&state, move |cancel| {
-        let task = Task::from_spec(&spec, &limits)?;
+        let task = Task::from_spec_in(&spec, &limits, &*registry)?;
         let out = sim::run_with(&task, Some(cancel), &mut |_, _| {})?;
         if csv {
             Ok((
@@ -352,8 +323,9 @@ pub(super) async fn plot(
         .parse()
         .map_err(|e: crate::plot::PlotError| ApiError::not_found(e.to_string()))?;
     let limits = state.config.limits;
+    let registry = state.registry.clone();
     let svg = compute(&state, move |cancel| {
-        let task = Task::from_spec(&spec, &limits)?;
+        let task = Task::from_spec_in(&spec, &limits, &*registry)?;
         let out = sim::run_with(&task, Some(cancel), &mut |_, _| {})?;
         crate::plot::render_svg(figure, &task, &out).map_err(|e| {
             tracing::error!(error = %e, "drawing a plot failed");
@@ -364,7 +336,7 @@ pub(super) async fn plot(
     Ok(([(header::CONTENT_TYPE, "image/svg+xml")], svg).into_response())
 }
 
-fn check_q(robot: &robot::Robot, q: &[f64]) -> Result<(), ApiError> {
+pub(super) fn check_q(robot: &robot::Robot, q: &[f64]) -> Result<(), ApiError> {
     robot
         .check_q(q)
         .map_err(|e| ApiError::invalid("q", e.to_string()))?;
@@ -372,42 +344,6 @@ fn check_q(robot: &robot::Robot, q: &[f64]) -> Result<(), ApiError> {
         return Err(ApiError::invalid(format!("q[{i}]"), "must be finite"));
     }
     Ok(())
-}
-
-/// Forward kinematics and the end-effector position Jacobian.
-#[utoipa::path(post, path = "/v1/kinematics", request_body = KinematicsRequest, responses(
-    (status = 200, body = KinematicsResponse), (status = 400, body = ErrorBody), (status = 415, body = ErrorBody), (status = 422, body = ErrorBody)))]
-pub(super) async fn kinematics(
-    JsonBody(req): JsonBody<KinematicsRequest>,
-) -> Result<Json<KinematicsResponse>, ApiError> {
-    let robot = robot::embedded(&req.robot)
-        .ok_or_else(|| ApiError::invalid("robot", format!("unknown robot '{}'", req.robot)))?;
-    check_q(&robot, &req.q)?;
-    let poses = robot
-        .forward_kinematics(&req.q)
-        .map_err(|e| ApiError::invalid("q", e.to_string()))?;
-    let mut jac = crate::math::Jac3::zeros(robot.dof());
-    robot.ee_jacobian_into(&poses, &mut jac);
-    let frames = poses
-        .iter()
-        .zip(&robot.frame_links)
-        .map(|(p, link)| {
-            let m = p.rotation.matrix();
-            FrameDto {
-                link: link.clone(),
-                position: p.translation.vector.into(),
-                rotation: [0, 1, 2].map(|r| [m[(r, 0)], m[(r, 1)], m[(r, 2)]]),
-            }
-        })
-        .collect();
-    Ok(Json(KinematicsResponse {
-        robot: req.robot,
-        frames,
-        ee_position: robot.ee_position(&poses).into(),
-        jacobian: (0..3)
-            .map(|r| jac.row(r).iter().copied().collect())
-            .collect(),
-    }))
 }
 
 /// Every link-obstacle distance with witnesses and normals, and grad V both ways.
@@ -419,8 +355,7 @@ pub(super) async fn clearance(
     JsonBody(req): JsonBody<ClearanceRequest>,
 ) -> Result<Json<ClearanceResponse>, ApiError> {
     let limits = state.config.limits;
-    let mut robot = robot::embedded(&req.robot)
-        .ok_or_else(|| ApiError::invalid("robot", format!("unknown robot '{}'", req.robot)))?;
+    let mut robot = (*super::robots::resolve(&state, &req.robot)?).clone();
     check_q(&robot, &req.q)?;
     if let Some(r) = req.link_radius {
         if !(r.is_finite() && r >= 0.0) {

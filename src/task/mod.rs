@@ -1,10 +1,12 @@
 //! The task spec: the one JSON contract of the CLI and the HTTP API
 //! ([`spec`]), and its validation into a [`Task`] the engine can run.
 
+mod robot;
 pub mod spec;
 mod tagged;
 mod validate;
 
+pub use robot::{build_inline, resolve_robot, robot_error, robot_source};
 pub use spec::{parse_json, TaskSpec};
 pub use validate::{world_from_specs, Limits, SpecError, SpecErrorKind, Start, Task};
 

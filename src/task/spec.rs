@@ -86,10 +86,17 @@ pub struct InlineRobotSpec {
     /// Tip link; its origin is the end-effector point.
     pub tip_link: String,
     /// Capsule file JSON (same format as assets/robots/xarm7.capsules.json);
-    /// default: one capsule per segment between joint origins, 0.063 m.
+    /// default: capsules fitted to the links' `<collision>` geometry, else
+    /// one capsule per segment between joint origins, 0.063 m.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(value_type = Option<Object>)]
     pub capsules: Option<serde_json::Value>,
+    /// SRDF XML (disabled collision pairs, named states).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub srdf: Option<String>,
+    /// Collision meshes (OBJ, STL) by filename as the URDF names them, base64.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub meshes: BTreeMap<String, String>,
 }
 
 /// Start configuration: exactly one of `q` or `seed`.

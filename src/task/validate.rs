@@ -7,7 +7,7 @@ use crate::math::{rot_from_rpy, Vec3};
 use crate::robot::{self, Robot};
 use crate::trajectory::{Path, PathError, QuinticPeriodic, Trajectory};
 
-use super::spec::{GainSpec, MotionSpec, ObstacleSpec, PathSpec, RobotSpec, TaskSpec};
+use super::spec::{GainSpec, MotionSpec, ObstacleSpec, PathSpec, TaskSpec};
 
 /// Whether a spec error is malformed JSON or a valid document that fails
 /// validation.
@@ -18,6 +18,8 @@ pub enum SpecErrorKind {
     Syntax,
     /// JSON of the wrong shape (type, unknown field) or a bad value.
     Invalid,
+    /// A name (the robot) that resolves to nothing.
+    NotFound,
 }
 
 /// A rejected task spec: the field path (`control.dt`, `obstacles[1].radius`)
@@ -145,29 +147,18 @@ fn nonneg(x: f64, field: &str) -> Result<f64, SpecError> {
 }
 
 impl Task {
-    /// Validate a spec against `limits`.
+    /// Validate a spec against `limits` (built-in robots only).
     pub fn from_spec(spec: &TaskSpec, limits: &Limits) -> Result<Self, SpecError> {
-        let mut robot = match &spec.robot {
-            RobotSpec::Named(name) => robot::embedded(name).ok_or_else(|| {
-                SpecError::invalid(
-                    "robot",
-                    format!(
-                        "unknown robot '{name}' (embedded: {})",
-                        robot::EMBEDDED_ROBOTS.join(", ")
-                    ),
-                )
-            })?,
-            RobotSpec::Inline(inline) => {
-                let capsules = inline.capsules.as_ref().map(|v| v.to_string());
-                Robot::from_urdf_with_capsules(
-                    &inline.urdf,
-                    &inline.base_link,
-                    &inline.tip_link,
-                    capsules.as_deref(),
-                )
-                .map_err(|e| SpecError::invalid("robot", e.to_string()))?
-            }
-        };
+        Self::from_spec_in(spec, limits, &robot::BuiltIns)
+    }
+
+    /// Validate a spec against `limits`, resolving `robot` through `robots`.
+    pub fn from_spec_in(
+        spec: &TaskSpec,
+        limits: &Limits,
+        robots: &dyn robot::RobotResolver,
+    ) -> Result<Self, SpecError> {
+        let mut robot = (*super::resolve_robot(&spec.robot, robots)?).clone();
         if !spec.self_collision {
             robot.self_pairs.clear();
         }

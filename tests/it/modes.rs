@@ -145,6 +145,8 @@ fn joint_limits_hold_in_qp_mode_and_are_reported_in_the_others() {
                 base_link: "link_base".into(),
                 tip_link: "link7".into(),
                 capsules: Some(serde_json::from_str(nullpath::robot::XARM7_CAPSULES).unwrap()),
+                srdf: None,
+                meshes: Default::default(),
             });
     };
     let gradient = run("study", ControlMode::NullspaceGradient, narrow);

@@ -110,3 +110,218 @@ fn study_keeps_link_obstacle_pairs_only() {
     let task = Task::from_spec(&narrow, &Limits::default()).unwrap();
     assert!(!task.robot.self_pairs.is_empty());
 }
+
+fn panda_registration() -> Value {
+    use base64::Engine;
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/robots/panda");
+    let mut meshes = serde_json::Map::new();
+    for entry in std::fs::read_dir(format!("{dir}/meshes/collision")).unwrap() {
+        let path = entry.unwrap().path();
+        let name = format!(
+            "meshes/collision/{}",
+            path.file_name().unwrap().to_str().unwrap()
+        );
+        let b64 = base64::engine::general_purpose::STANDARD.encode(std::fs::read(&path).unwrap());
+        meshes.insert(name, json!(b64));
+    }
+    json!({
+        "urdf": std::fs::read_to_string(format!("{dir}/panda.urdf")).unwrap(),
+        "srdf": std::fs::read_to_string(format!("{dir}/panda.srdf")).unwrap(),
+        "base_link": "panda_link0",
+        "tip_link": "panda_link8",
+        "meshes": meshes,
+    })
+}
+
+async fn call_with(
+    state: &AppState,
+    method: Method,
+    uri: &str,
+    body: Option<&Value>,
+) -> (StatusCode, Value) {
+    let mut req = Request::builder().method(method).uri(uri);
+    if body.is_some() {
+        req = req.header(header::CONTENT_TYPE, "application/json");
+    }
+    let body = body.map_or_else(Body::empty, |b| Body::from(b.to_string()));
+    let resp = app(state.clone())
+        .oneshot(req.body(body).unwrap())
+        .await
+        .unwrap();
+    let status = resp.status();
+    let bytes = resp.into_body().collect().await.unwrap().to_bytes();
+    (
+        status,
+        serde_json::from_slice(&bytes).unwrap_or(Value::Null),
+    )
+}
+
+#[tokio::test]
+async fn a_registered_robot_is_usable_everywhere_by_its_id() {
+    let state = AppState::new(ServiceConfig {
+        body_limit: 8 << 20,
+        ..Default::default()
+    });
+    let body = panda_registration();
+    let (s, v) = call_with(&state, Method::POST, "/v1/robots", Some(&body)).await;
+    assert_eq!(s, StatusCode::CREATED, "{v}");
+    let id = v["id"].as_str().unwrap().to_string();
+    assert_eq!(v["dof"], 7);
+    assert_eq!(v["disabled_pairs"].as_array().unwrap().len(), 34);
+    assert_eq!(v["fits"].as_array().unwrap().len(), 11);
+    assert!(v["links"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|l| l["name"] == "panda_hand" && !l["capsules"].as_array().unwrap().is_empty()));
+    // Same content, same id.
+    let (s, again) = call_with(&state, Method::POST, "/v1/robots", Some(&body)).await;
+    assert_eq!(s, StatusCode::CREATED);
+    assert_eq!(again["id"], id.as_str());
+    let (_, list) = call_with(&state, Method::GET, "/v1/robots", None).await;
+    let ids: Vec<&str> = list["robots"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["id"].as_str().unwrap())
+        .collect();
+    assert_eq!(ids, vec!["xarm7", "panda", id.as_str()]);
+    let (s, _) = call_with(&state, Method::GET, &format!("/v1/robots/{id}"), None).await;
+    assert_eq!(s, StatusCode::OK);
+    // Kinematics by id equals the built-in's; every link frame and 6 x 7.
+    let q = json!([0.1, -0.5, 0.2, -2.0, 0.3, 1.4, 0.6]);
+    let (s, by_id) = call_with(
+        &state,
+        Method::POST,
+        "/v1/kinematics",
+        Some(&json!({"robot": id, "q": q})),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{by_id}");
+    let (_, builtin) = call_with(
+        &state,
+        Method::POST,
+        "/v1/kinematics",
+        Some(&json!({"robot": "panda", "q": q})),
+    )
+    .await;
+    assert_eq!(by_id["jacobian6"], builtin["jacobian6"]);
+    assert_eq!(by_id["jacobian6"].as_array().unwrap().len(), 6);
+    assert_eq!(by_id["links"].as_array().unwrap().len(), 13);
+    // Plan and clearance by id.
+    let mut plan = panda_scene();
+    plan["robot"] = json!(id);
+    plan["timing"]["duration"] = json!(0.2);
+    let (s, v) = call_with(&state, Method::POST, "/v1/plan", Some(&plan)).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let (s, v) = call_with(
+        &state,
+        Method::POST,
+        "/v1/clearance",
+        Some(&json!({"robot": id, "q": q, "obstacles": []})),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    // Delete: gone everywhere; built-ins stay.
+    let (s, _) = call_with(&state, Method::DELETE, &format!("/v1/robots/{id}"), None).await;
+    assert_eq!(s, StatusCode::NO_CONTENT);
+    let (s, v) = call_with(
+        &state,
+        Method::POST,
+        "/v1/kinematics",
+        Some(&json!({"robot": id, "q": q})),
+    )
+    .await;
+    assert_eq!(s, StatusCode::NOT_FOUND);
+    assert_eq!(v["error"]["code"], "unknown_robot");
+    let (s, _) = call_with(&state, Method::DELETE, &format!("/v1/robots/{id}"), None).await;
+    assert_eq!(s, StatusCode::NOT_FOUND);
+    let (s, _) = call_with(&state, Method::DELETE, "/v1/robots/panda", None).await;
+    assert_eq!(s, StatusCode::CONFLICT);
+}
+
+const TWO_LINKS: &str = r#"<robot name="r"><link name="a"/><link name="b">
+  <collision><geometry><mesh filename="m.stl"/></geometry></collision></link>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0 0 0.3"/>
+  <axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint></robot>"#;
+
+#[tokio::test]
+async fn bad_robots_are_4xx_naming_the_field_or_file() {
+    use base64::Engine;
+    let stl = base64::engine::general_purpose::STANDARD.encode(b"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0.1 0 0\nvertex 0 0.1 0.1\nendloop\nendfacet\nendsolid x\n");
+    let junk = base64::engine::general_purpose::STANDARD.encode(b"this is not a mesh");
+    let good =
+        json!({"urdf": TWO_LINKS, "base_link": "a", "tip_link": "b", "meshes": {"m.stl": stl}});
+    let (s, v) = call(Method::POST, "/v1/robots", Some(&good)).await;
+    assert_eq!(s, StatusCode::CREATED, "{v}");
+    let with = |f: &dyn Fn(&mut Value)| {
+        let mut v = good.clone();
+        f(&mut v);
+        v
+    };
+    let cases: Vec<(Value, &str, &str)> = vec![
+        (
+            with(&|v| {
+                v["urdf"] = json!(TWO_LINKS.replace("</robot>", r#"<joint name="k" type="fixed"><parent link="b"/><child link="a"/></joint></robot>"#))
+            }),
+            "urdf",
+            "loop",
+        ),
+        (
+            with(&|v| {
+                v["urdf"] = json!(TWO_LINKS.replace("</robot>", r#"<link name="c"/></robot>"#))
+            }),
+            "urdf",
+            "more than one root",
+        ),
+        (with(&|v| v["tip_link"] = json!("zz")), "tip_link", "'zz'"),
+        (
+            with(&|v| {
+                v["urdf"] =
+                    json!(TWO_LINKS.replace(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 0"/>"#))
+            }),
+            "urdf",
+            "axis",
+        ),
+        (
+            with(&|v| v["meshes"]["m.stl"] = json!(junk)),
+            "meshes.m.stl",
+            "m.stl",
+        ),
+        (
+            with(&|v| v["meshes"] = json!({})),
+            "meshes.m.stl",
+            "link 'b'",
+        ),
+        (
+            with(&|v| v["meshes"]["m.stl"] = json!("%%%")),
+            "meshes.m.stl",
+            "base64",
+        ),
+        (
+            with(&|v| {
+                v["urdf"] = json!(TWO_LINKS.replace(
+                    r#"<axis xyz="0 0 1"/>"#,
+                    r#"<axis xyz="0 0 1"/><mimic joint="j"/>"#
+                ))
+            }),
+            "urdf",
+            "mimic",
+        ),
+        (
+            with(&|v| {
+                v["srdf"] = json!("<robot><disable_collisions link1='a' link2='nope'/></robot>")
+            }),
+            "srdf",
+            "'nope'",
+        ),
+        (with(&|v| v["urdf"] = json!("<robot")), "urdf", "URDF"),
+    ];
+    for (body, field, needle) in cases {
+        let (s, v) = call(Method::POST, "/v1/robots", Some(&body)).await;
+        assert!(s.is_client_error(), "{field}: {s} {v}");
+        assert_eq!(v["error"]["field"], field, "{v}");
+        let message = v["error"]["message"].as_str().unwrap();
+        assert!(message.contains(needle), "{field}: {message}");
+    }
+}

@@ -101,7 +101,7 @@ async fn health_robots_scenarios() {
     assert_eq!(v["dof"], 7);
     let (s, v) = get("/v1/robots/ur5").await;
     assert_eq!(s, StatusCode::NOT_FOUND);
-    assert_error(&v, "not_found", None);
+    assert_error(&v, "unknown_robot", Some("robot"));
     let (s, v) = get("/v1/scenarios").await;
     assert_eq!(s, StatusCode::OK);
     assert_eq!(v["scenarios"][0]["name"], "study");
@@ -292,7 +292,6 @@ async fn every_error_class_is_json() {
             "obstacles[1].radius",
         ),
         ("/control/k0", json!(-1.0), "invalid_spec", "control.k0"),
-        ("/robot", json!("ur5"), "invalid_spec", "robot"),
         ("/start/q", json!([0.0, 1.0]), "invalid_spec", "start.q"),
         (
             "/obstacles/0/center",
@@ -315,6 +314,24 @@ async fn every_error_class_is_json() {
         let (s, _, body) = post_json(state(), "/v1/plan", &v).await;
         assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{pointer}: {body}");
         assert_error(&body, code, Some(field));
+    }
+    // An unknown robot is the same 404 on every endpoint that takes one.
+    let mut v = short_study(1.0);
+    v["robot"] = json!("ur5");
+    let (s, _, body) = post_json(state(), "/v1/plan", &v).await;
+    assert_eq!(s, StatusCode::NOT_FOUND, "{body}");
+    assert_error(&body, "unknown_robot", Some("robot"));
+    let q = json!([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    for (uri, req) in [
+        ("/v1/kinematics", json!({"robot": "ur5", "q": q})),
+        (
+            "/v1/clearance",
+            json!({"robot": "ur5", "q": q, "obstacles": []}),
+        ),
+    ] {
+        let (s, _, body) = post_json(state(), uri, &req).await;
+        assert_eq!(s, StatusCode::NOT_FOUND, "{uri}: {body}");
+        assert_error(&body, "unknown_robot", Some("robot"));
     }
     // Unknown fields, at the top and nested.
     let mut v = short_study(1.0);
@@ -388,7 +405,7 @@ async fn openapi_lists_every_endpoint() {
     for path in [
         "/healthz",
         "/v1/robots",
-        "/v1/robots/{name}",
+        "/v1/robots/{id}",
         "/v1/scenarios",
         "/v1/scenarios/{name}",
         "/v1/plan",
