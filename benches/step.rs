@@ -1,7 +1,7 @@
 //! Criterion benchmarks of the hot path: FK + Jacobian, one clearance query
 //! per shape pair, one control step per control mode on the study, the
-//! control step on the 2..2000-obstacle scale scenes, and the whole study
-//! run.
+//! control step on the 2..2000-obstacle scale scenes, the Panda with
+//! self-collision among 20 obstacles, and the whole study run.
 //!
 //! `cargo bench --bench step` runs them all (`-- step/` filters by name).
 //! With `NULLPATH_PROFILE_STEPS=N` (and optionally
@@ -190,6 +190,60 @@ fn scale(c: &mut Criterion) {
     group.finish();
 }
 
+/// The Panda scenario (MBM table_pick scene 0001, 12 obstacles) plus 8
+/// spheres around the arm: 20 obstacles, self-collision on.
+fn panda_task() -> Task {
+    let spec = TaskSpec::from_json(task::scenario("panda_table_pick").unwrap()).unwrap();
+    let mut task = Task::from_spec(&spec, &Limits::default()).unwrap();
+    let mut obstacles = task.world.obstacles().to_vec();
+    for i in 0..8 {
+        let a = std::f64::consts::TAU * i as f64 / 8.0;
+        obstacles.push(Obstacle {
+            name: format!("sphere{i}"),
+            shape: ObstacleShape::Sphere {
+                center: Vec3::new(0.6 * a.cos(), 0.6 * a.sin(), 0.3 + 0.4 * (i % 2) as f64),
+                radius: 0.05,
+            },
+        });
+    }
+    task.world = World::new(&obstacles).unwrap();
+    task
+}
+
+fn panda(c: &mut Criterion) {
+    let task = panda_task();
+    assert_eq!(task.world.len(), 20);
+    assert!(!task.robot.self_pairs.is_empty());
+    let mut group = c.benchmark_group("panda");
+    // One clearance + analytic gradient evaluation (FK, link-obstacle and
+    // link-link closest pair, n^T J) at configurations along the run.
+    let mut lp = Loop::new(&task, task.control.mode, GradientMode::Analytic);
+    let qs: Vec<Vec<f64>> = (0..64)
+        .map(|_| {
+            for _ in 0..50 {
+                lp.advance();
+            }
+            lp.q.clone()
+        })
+        .collect();
+    let mut ctrl = Controller::new(&task.robot, task.control);
+    let mut i = 0;
+    group.bench_function("clearance_gradient_20_obstacles", |b| {
+        b.iter(|| {
+            i = (i + 1) % qs.len();
+            ctrl.clearance_gradient(
+                &task.robot,
+                &task.world,
+                black_box(&qs[i]),
+                GradientMode::Analytic,
+            )
+        })
+    });
+    let mut lp = Loop::new(&task, task.control.mode, GradientMode::Analytic);
+    group.bench_function("step_20_obstacles", |b| b.iter(|| lp.advance()));
+    group.finish();
+}
+
 fn whole_run(c: &mut Criterion) {
     let task = study();
     let mut group = c.benchmark_group("run");
@@ -236,6 +290,7 @@ fn main() {
     clearance(&mut c);
     control_step(&mut c);
     scale(&mut c);
+    panda(&mut c);
     whole_run(&mut c);
     c.final_summary();
 }

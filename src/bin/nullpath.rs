@@ -90,6 +90,11 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Robot models: inspect a URDF (or a built-in robot).
+    Robot {
+        #[command(subcommand)]
+        command: RobotCommand,
+    },
     /// Time the control step on a scenario: us per step and steps/s.
     Bench {
         /// Scenario file or embedded name; default: study.
@@ -105,6 +110,170 @@ enum Command {
         #[arg(long, default_value_t = 1)]
         seed: u64,
     },
+}
+
+#[derive(Subcommand)]
+enum RobotCommand {
+    /// Print the chain, the links and their capsules with fit figures, the
+    /// disabled and checked self-collision pairs and the named states.
+    Inspect {
+        /// URDF file, or a built-in robot name (xarm7, panda).
+        urdf: String,
+        /// SRDF file (disabled pairs, named states); default: computed pairs.
+        #[arg(long)]
+        srdf: Option<PathBuf>,
+        /// Directory holding packages for `package://NAME/...` mesh paths (repeatable).
+        #[arg(long = "package-path", value_name = "DIR")]
+        package_path: Vec<PathBuf>,
+        /// Base link (default: the SRDF's chain, else the URDF's root).
+        #[arg(long)]
+        base: Option<String>,
+        /// Tip link (default: the SRDF's chain, else the end of the longest chain).
+        #[arg(long)]
+        tip: Option<String>,
+        /// Capsule file (JSON) overriding the fitted capsules.
+        #[arg(long)]
+        capsules: Option<PathBuf>,
+        /// Print the robot description as JSON.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+fn robot_inspect(command: RobotCommand) -> Result<()> {
+    use nullpath::robot::{self, JointKind, MeshFiles, Robot, RobotDescription};
+    let RobotCommand::Inspect {
+        urdf,
+        srdf,
+        package_path,
+        base,
+        tip,
+        capsules,
+        json,
+    } = command;
+    let model: std::sync::Arc<Robot> = match robot::builtin(&urdf) {
+        Some(r) if !std::path::Path::new(&urdf).exists() => r,
+        _ => {
+            let path = PathBuf::from(&urdf);
+            let text = std::fs::read_to_string(&path)
+                .with_context(|| format!("cannot read URDF {}", path.display()))?;
+            let srdf_text = srdf
+                .as_ref()
+                .map(|p| {
+                    std::fs::read_to_string(p)
+                        .with_context(|| format!("cannot read SRDF {}", p.display()))
+                })
+                .transpose()?;
+            let capsules_text = capsules
+                .as_ref()
+                .map(|p| {
+                    std::fs::read_to_string(p)
+                        .with_context(|| format!("cannot read capsules {}", p.display()))
+                })
+                .transpose()?;
+            let meshes = MeshFiles {
+                base_dir: path.parent().map(PathBuf::from).unwrap_or_default(),
+                package_paths: package_path,
+            };
+            let desc = RobotDescription {
+                urdf: &text,
+                base_link: base.as_deref(),
+                tip_link: tip.as_deref(),
+                srdf: srdf_text.as_deref(),
+                capsules_json: capsules_text.as_deref(),
+                fit: Default::default(),
+                acm: Default::default(),
+            };
+            std::sync::Arc::new(
+                Robot::load(&desc, &meshes).with_context(|| format!("robot {}", path.display()))?,
+            )
+        }
+    };
+    let r = &*model;
+    if json {
+        let v = serde_json::json!({
+            "name": r.name,
+            "base_link": r.base_link,
+            "tip_link": r.tip_link,
+            "joints": r.joints.iter().map(|j| serde_json::json!({
+                "name": j.name, "kind": j.kind, "lower": j.lower, "upper": j.upper,
+                "velocity_limit": j.velocity_limit})).collect::<Vec<_>>(),
+            "links": r.links.iter().map(|l| serde_json::json!({"name": l.name, "frame": l.frame})).collect::<Vec<_>>(),
+            "capsules": r.capsules.iter().map(|c| serde_json::json!({
+                "link": c.link, "frame": c.frame, "from_frame": [c.a_frame.x, c.a_frame.y, c.a_frame.z],
+                "to_frame": [c.b_frame.x, c.b_frame.y, c.b_frame.z], "radius": c.radius})).collect::<Vec<_>>(),
+            "fits": r.fits,
+            "disabled_pairs": r.disabled_pairs,
+            "self_pairs": r.self_pairs.len(),
+            "named_states": r.named_states,
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+        return Ok(());
+    }
+    println!(
+        "robot '{}': {} joints, chain {} -> {}",
+        r.name,
+        r.dof(),
+        r.base_link,
+        r.tip_link
+    );
+    for (i, j) in r.joints.iter().enumerate() {
+        let (unit, kind) = match j.kind {
+            JointKind::Revolute => ("rad", "revolute"),
+            JointKind::Prismatic => ("m", "prismatic"),
+        };
+        println!(
+            "  joint {} {:20} {:9} [{:+.4}, {:+.4}] {unit}, |v| <= {:.4} {unit}/s, child {}",
+            i + 1,
+            j.name,
+            kind,
+            j.lower,
+            j.upper,
+            j.velocity_limit,
+            r.frame_links[i + 1]
+        );
+    }
+    println!(
+        "links ({}), capsules in the link's chain frame [m]:",
+        r.links.len()
+    );
+    for l in &r.links {
+        let caps: Vec<_> = r.capsules.iter().filter(|c| c.link == l.name).collect();
+        let fit = r.fits.iter().find(|f| f.link == l.name);
+        let fit_text = fit.map_or(String::new(), |f| {
+            format!(
+                ", fit: {} capsule(s), volume {:.3e} m^3 = {:.2} x hull",
+                f.capsules,
+                f.capsule_volume_m3,
+                f.volume_ratio.unwrap_or(f64::NAN)
+            )
+        });
+        println!("  {:20} frame {}{}", l.name, l.frame, fit_text);
+        for c in caps {
+            println!(
+                "      capsule ({:+.4}, {:+.4}, {:+.4}) - ({:+.4}, {:+.4}, {:+.4}), r = {:.4}",
+                c.a_frame.x,
+                c.a_frame.y,
+                c.a_frame.z,
+                c.b_frame.x,
+                c.b_frame.y,
+                c.b_frame.z,
+                c.radius
+            );
+        }
+    }
+    println!(
+        "self-collision: {} capsule pairs checked, {} link pairs disabled:",
+        r.self_pairs.len(),
+        r.disabled_pairs.len()
+    );
+    for p in &r.disabled_pairs {
+        println!("  {:20} {:20} {}", p.link1, p.link2, p.reason);
+    }
+    for (name, q) in &r.named_states {
+        println!("named state '{name}': {q:?}");
+    }
+    Ok(())
 }
 
 fn load(scenario: Option<&str>) -> Result<Task> {
@@ -541,6 +710,7 @@ fn run_cli() -> Result<()> {
             runtime.block_on(nullpath::service::serve(addr, config))?;
         }
         Command::Compare { scenario, json } => compare(scenario.as_deref(), json)?,
+        Command::Robot { command } => robot_inspect(command)?,
         Command::Bench {
             scenario,
             steps,

@@ -226,12 +226,8 @@ impl ClearanceEval {
         if self.self_pairs.is_empty() {
             return best;
         }
-        let own = closest_self_pair(&self.segments_w, &self.radii, &self.self_pairs);
-        match (best, own) {
-            (Some(b), Some(o)) if o.proximity.distance < b.proximity.distance => Some(o),
-            (None, o) => o,
-            (b, _) => b,
-        }
+        let below = best.map_or(f64::INFINITY, |b| b.proximity.distance);
+        closest_self_pair(&self.segments_w, &self.radii, &self.self_pairs, below).or(best)
     }
 
     /// The distance of `pair` recomputed at the last update.

@@ -93,17 +93,34 @@ pub fn proximity_capsule_capsule(
     }
 }
 
+/// A lower bound [m] of the distance of self pair (i, j): the distance
+/// between the spheres around the two capsules.
+#[inline]
+fn lower_bound_self_pair(segments_w: &[(Vec3, Vec3)], radii: &[f64], i: usize, j: usize) -> f64 {
+    let ((a1, b1), (a2, b2)) = (&segments_w[i], &segments_w[j]);
+    let (c1, c2) = ((a1 + b1) * 0.5, (a2 + b2) * 0.5);
+    (c1 - c2).norm() - 0.5 * ((b1 - a1).norm() + (b2 - a2).norm()) - radii[i] - radii[j]
+}
+
 /// The closest of the self pairs `pairs` (capsule index pairs) at the
-/// segments `segments_w` and radii `radii`, if any.
+/// segments `segments_w` and radii `radii` whose distance is below `below`
+/// [m], if any. Exact: a pair is skipped only when a lower bound of its
+/// distance is not below the best so far.
 pub fn closest_self_pair(
     segments_w: &[(Vec3, Vec3)],
     radii: &[f64],
     pairs: &[(usize, usize)],
+    below: f64,
 ) -> Option<Pair> {
     let mut best: Option<Pair> = None;
+    let mut limit = below;
     for &(i, j) in pairs {
+        if lower_bound_self_pair(segments_w, radii, i, j) >= limit {
+            continue;
+        }
         let p = self_pair(segments_w, radii, i, j);
-        if best.is_none_or(|b| p.proximity.distance < b.proximity.distance) {
+        if p.proximity.distance < limit {
+            limit = p.proximity.distance;
             best = Some(p);
         }
     }
@@ -129,6 +146,9 @@ pub fn self_pairs_below(
     out: &mut Vec<Pair>,
 ) {
     for &(i, j) in pairs {
+        if lower_bound_self_pair(segments_w, radii, i, j) >= limit {
+            continue;
+        }
         let p = self_pair(segments_w, radii, i, j);
         if p.proximity.distance < limit {
             out.push(p);
@@ -139,6 +159,31 @@ pub fn self_pairs_below(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn pruned_self_pairs_equal_brute_force() {
+        let mut rng = crate::math::Lcg::new(3);
+        for _ in 0..200 {
+            let segs = crate::test_support::random_segments(&mut rng, 8, [-0.5; 3], [0.5; 3], 0.3);
+            let radii: Vec<f64> = (0..8).map(|_| rng.uniform(0.01, 0.08)).collect();
+            let pairs: Vec<(usize, usize)> = (0..8)
+                .flat_map(|i| (i + 1..8).map(move |j| (i, j)))
+                .collect();
+            let brute = pairs
+                .iter()
+                .map(|&(i, j)| self_pair(&segs, &radii, i, j).proximity.distance)
+                .fold(f64::INFINITY, f64::min);
+            let got = closest_self_pair(&segs, &radii, &pairs, f64::INFINITY).unwrap();
+            assert_eq!(got.proximity.distance, brute);
+            let mut below = Vec::new();
+            self_pairs_below(&segs, &radii, &pairs, 0.1, &mut below);
+            let want = pairs
+                .iter()
+                .filter(|&&(i, j)| self_pair(&segs, &radii, i, j).proximity.distance < 0.1)
+                .count();
+            assert_eq!(below.len(), want);
+        }
+    }
 
     #[test]
     fn crossing_and_separated_capsules() {

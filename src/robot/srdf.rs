@@ -9,10 +9,11 @@ use crate::geometry::exact::closest_points_segment_segment;
 use crate::math::Lcg;
 
 /// How disabled pairs are computed when no SRDF is given (as MoveIt's
-/// setup assistant does): adjacent links, links in contact at the default
-/// configuration, and pairs in contact in all or in none of `samples`
-/// random configurations (uniform within the limits, continuous joints in
-/// [-pi, pi], drawn from `seed`).
+/// setup assistant does): adjacent links and pairs in contact in all or in
+/// none of `samples` random configurations (uniform within the limits,
+/// continuous joints in [-pi, pi], drawn from `seed`). Unlike the setup
+/// assistant, pairs in contact at q = 0 are not disabled for that alone
+/// (q = 0 is a folded pose for some arms, the xArm 7 among them).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AcmOptions {
     /// Random configurations (MoveIt's default: 10000).
@@ -32,8 +33,7 @@ impl Default for AcmOptions {
 
 /// The disabled pairs of `robot` (its capsules and links as built), sorted:
 /// `Adjacent` (joined by a joint, also through links without capsules),
-/// `Default` (in contact at q = 0 clamped into the limits), `Always` and
-/// `Never` (in contact in every / no sample).
+/// `Always` and `Never` (in contact in every / no sample).
 pub(crate) fn sample_disabled_pairs(robot: &Robot, options: &AcmOptions) -> Vec<DisabledPair> {
     let links = &robot.links;
     let n = links.len();
@@ -106,19 +106,6 @@ pub(crate) fn sample_disabled_pairs(robot: &Robot, options: &AcmOptions) -> Vec<
     };
     let mut poses = Vec::new();
     let mut hit = vec![false; n * n];
-    let q0: Vec<f64> = robot
-        .joints
-        .iter()
-        .map(|j| 0.0_f64.clamp(j.lower, j.upper))
-        .collect();
-    contacts(&q0, &mut poses, &mut hit);
-    for a in 0..n {
-        for b in 0..n {
-            if hit[a * n + b] {
-                set(&mut reason, a, b, "Default");
-            }
-        }
-    }
     let mut count = vec![0usize; n * n];
     let mut rng = Lcg::new(options.seed);
     let mut q = vec![0.0; robot.dof()];
