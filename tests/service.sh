@@ -171,13 +171,40 @@ clr_req clr2.json '[0.1,0.7,0,1.5707963267948966,0,0.8707963267948966,0]'
 post_json clr2.out /v1/clearance clr2.json
 check_json "clearance: gradient analytic = numeric (< 1e-6) at q1 = 0.1" clr2.out "$GRAD_OK"
 
+# --- robots: the Panda, the registry -------------------------------------------------
+http panda GET /v1/robots/panda
+check_json "GET /v1/robots/panda: 7 joints, fitted capsules, 34 disabled pairs, ready" panda 'd["dof"] == 7
+    and len(d["fits"]) == 11 and len(d["disabled_pairs"]) == 34 and "ready" in d["named_states"]'
+python3 -c 'import json; print(json.dumps({"robot": "panda", "q": [0, 0.3, 0, -3.0, 0, 0.2, 0], "obstacles": []}))' >"$TMP/fold.json"
+post_json fold.out /v1/clearance fold.json
+check_json "folded Panda: a link-link pair with negative clearance" fold.out 'd["min_m"] < 0
+    and d["closest"]["self_collision"] is True'
+python3 - "$TMP/reg.json" <<'PY'
+import json, sys
+urdf = """<robot name="two"><link name="a"/><link name="b"><collision><origin xyz="0 0 0.1"/>
+<geometry><box size="0.1 0.1 0.2"/></geometry></collision></link>
+<joint name="j" type="prismatic"><parent link="a"/><child link="b"/><axis xyz="1 0 0"/>
+<limit lower="-0.5" upper="0.5" velocity="1" effort="1"/></joint></robot>"""
+json.dump({"urdf": urdf, "base_link": "a", "tip_link": "b"}, open(sys.argv[1], "w"))
+PY
+post_json reg.out /v1/robots reg.json
+check_status "POST /v1/robots (a prismatic joint, a box)" 201 "$STATUS" reg.out
+RID=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["id"])' "$TMP/reg.out" 2>/dev/null)
+python3 -c 'import json, sys; print(json.dumps({"robot": sys.argv[1], "q": [0.2]}))' "$RID" >"$TMP/rk.json"
+post_json rk.out /v1/kinematics rk.json
+check_json "kinematics by registered id: 6 x 1 Jacobian of a prismatic joint" rk.out 'd["jacobian6"] == [[1.0], [0.0], [0.0], [0.0], [0.0], [0.0]]'
+http rdel DELETE "/v1/robots/$RID"
+check_status "DELETE /v1/robots/{id}" 204 "$STATUS" rdel
+post_json rk2.out /v1/kinematics rk.json
+check_error "kinematics after DELETE" rk2.out "$STATUS" 404 unknown_robot robot
+
 # --- error classes -----------------------------------------------------------------
 printf '{"robot": "xarm7", "path": ' >"$TMP/bad.json"
 post_json e1 /v1/plan bad.json;                    check_error "malformed JSON" e1 "$STATUS" 400 malformed_json
 mkspec s.json 's["control"]["dt"] = 0';            post_json e2 /v1/plan s.json; check_error "control.dt = 0" e2 "$STATUS" 422 "" control.dt
 mkspec s.json 's["timing"]["duration"] = -1';      post_json e3 /v1/plan s.json; check_error "timing.duration = -1" e3 "$STATUS" 422 "" timing.duration
 mkspec s.json 's["obstacles"][1]["radius"] = 0';   post_json e4 /v1/plan s.json; check_error "obstacles[1].radius = 0" e4 "$STATUS" 422 "" "obstacles[1].radius"
-mkspec s.json 's["robot"] = "ur5"';                post_json e5 /v1/plan s.json; check_error "unknown robot ur5" e5 "$STATUS" 422 "" robot
+mkspec s.json 's["robot"] = "ur5"';                post_json e5 /v1/plan s.json; check_error "unknown robot ur5" e5 "$STATUS" 404 unknown_robot robot
 mkspec s.json 's["bogus_field"] = 1';              post_json e6 /v1/plan s.json; check_error "unknown top-level field" e6 "$STATUS" 422
 mkspec s.json 's["timing"]["duration"] = 1e5'      # dt 0.001 -> 1e8 steps
 post_json e7 /v1/plan s.json;                      check_error "1e8 steps" e7 "$STATUS" 422 "" timing.duration
