@@ -152,7 +152,8 @@ pub struct LinkFit {
     /// Volume of the convex hull of the link's geometry [m^3].
     pub hull_volume_m3: f64,
     /// capsule_volume_m3 / hull_volume_m3 (1 = as tight as a convex body;
-    /// null for flat geometry).
+    /// below 1 is possible for separate parts, whose hull fills the space
+    /// between them; null for flat geometry).
     pub volume_ratio: Option<f64>,
     /// Points the geometry was reduced to (mesh and polytope vertices).
     pub points: usize,
@@ -735,4 +736,145 @@ pub(crate) fn fit_link(
         points: points.len(),
     };
     (pieces, fit)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::{rot_from_rpy, Lcg};
+    use crate::robot::{Robot, RobotDescription};
+
+    const PRIMITIVES: &str = r#"<robot name="prims">
+      <link name="base"><collision><origin xyz="0 0 0.05" rpy="0.3 -0.2 0.9"/>
+        <geometry><box size="0.3 0.1 0.05"/></geometry></collision></link>
+      <link name="arm">
+        <collision><origin xyz="0.1 0 0.2" rpy="0 1.2 0"/><geometry><cylinder radius="0.04" length="0.3"/></geometry></collision>
+        <collision><origin xyz="0.3 0.05 0.25"/><geometry><sphere radius="0.06"/></geometry></collision>
+      </link>
+      <link name="tool"><collision><origin xyz="0 0 0.05" rpy="1.5 0 0"/>
+        <geometry><capsule radius="0.02" length="0.1"/></geometry></collision></link>
+      <joint name="j1" type="revolute"><parent link="base"/><child link="arm"/><origin xyz="0 0 0.1"/>
+        <axis xyz="0 0 1"/><limit lower="-2" upper="2" velocity="1" effort="1"/></joint>
+      <joint name="j2" type="prismatic"><parent link="arm"/><child link="tool"/><origin xyz="0.4 0 0.3"/>
+        <axis xyz="1 0 0"/><limit lower="-0.1" upper="0.1" velocity="1" effort="1"/></joint>
+    </robot>"#;
+
+    /// Random points of every primitive (link frame).
+    fn primitive_samples(link: &str, rng: &mut Lcg) -> Vec<Vec3> {
+        let pose = |xyz: [f64; 3], rpy: [f64; 3]| {
+            Pose::from_parts(Vec3::from(xyz).into(), rot_from_rpy(rpy[0], rpy[1], rpy[2]))
+        };
+        let mut out = Vec::new();
+        for _ in 0..2000 {
+            let u = |rng: &mut Lcg| rng.uniform(-1.0, 1.0);
+            match link {
+                "base" => {
+                    let p = Vec3::new(0.15 * u(rng), 0.05 * u(rng), 0.025 * u(rng));
+                    out.push(pose([0.0, 0.0, 0.05], [0.3, -0.2, 0.9]) * Point3::from(p));
+                }
+                "arm" => {
+                    // On the cylinder's rim and caps, and on the sphere.
+                    let a = rng.uniform(0.0, std::f64::consts::TAU);
+                    let z = 0.15 * u(rng);
+                    let p = Vec3::new(0.04 * a.cos(), 0.04 * a.sin(), z);
+                    out.push(pose([0.1, 0.0, 0.2], [0.0, 1.2, 0.0]) * Point3::from(p));
+                    let d = Vec3::new(u(rng), u(rng), u(rng)).normalize() * 0.06;
+                    out.push(Point3::from(Vec3::new(0.3, 0.05, 0.25) + d));
+                }
+                _ => {
+                    let d = Vec3::new(u(rng), u(rng), u(rng)).normalize() * 0.02;
+                    let p = Vec3::new(0.0, 0.0, 0.05 * u(rng)) + d;
+                    out.push(pose([0.0, 0.0, 0.05], [1.5, 0.0, 0.0]) * Point3::from(p));
+                }
+            }
+        }
+        out.into_iter().map(|p| p.coords).collect()
+    }
+
+    #[test]
+    fn capsules_contain_every_primitive() {
+        let robot = Robot::load(
+            &RobotDescription::new(PRIMITIVES, "base", "tool"),
+            &NoMeshes,
+        )
+        .unwrap();
+        assert_eq!(robot.fits.len(), 3);
+        let mut rng = Lcg::new(5);
+        for l in &robot.links {
+            let caps: Vec<_> = robot.capsules.iter().filter(|c| c.link == l.name).collect();
+            assert!(!caps.is_empty(), "{}", l.name);
+            for p in primitive_samples(&l.name, &mut rng) {
+                let p_frame = (l.pose_frame_link * Point3::from(p)).coords;
+                let inside = caps.iter().any(|c| {
+                    let piece = Piece {
+                        a: c.a_frame,
+                        b: c.b_frame,
+                        radius: c.radius,
+                    };
+                    piece.axis_distance(&p_frame) <= c.radius
+                });
+                assert!(inside, "{}: {p:?} outside", l.name);
+            }
+        }
+        for f in &robot.fits {
+            let ratio = f.volume_ratio.unwrap();
+            // Below 1 for the arm: two separate parts, whose hull fills the gap.
+            assert!(ratio > 0.5 && ratio < 4.0, "{f:?}");
+        }
+    }
+
+    #[test]
+    fn stl_meshes_package_paths_and_errors_name_link_and_file() {
+        let stl = b"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0.1 0 0\nvertex 0 0.1 0\nendloop\nendfacet\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0.1 0 0\nvertex 0 0 0.1\nendloop\nendfacet\nendsolid x\n";
+        let urdf = |file: &str| {
+            format!(
+                r#"<robot name="m"><link name="a"/><link name="b"><collision><geometry>
+                <mesh filename="{file}" scale="2 2 2"/></geometry></collision></link>
+                <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/></joint></robot>"#
+            )
+        };
+        let dir = std::env::temp_dir().join(format!("nullpath-mesh-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("my_pkg/meshes")).unwrap();
+        std::fs::write(dir.join("my_pkg/meshes/b.stl"), stl).unwrap();
+        let files = MeshFiles {
+            base_dir: dir.clone(),
+            package_paths: vec![dir.clone()],
+        };
+        for name in ["package://my_pkg/meshes/b.stl", "my_pkg/meshes/b.stl"] {
+            let text = urdf(name);
+            let robot = Robot::load(&RobotDescription::new(&text, "a", "b"), &files).unwrap();
+            assert_eq!(robot.fits[0].points, 4, "{name}");
+            // Scaled by 2: the capsules reach (0.2, 0, 0).
+            let far = robot
+                .capsules
+                .iter()
+                .map(|c| {
+                    let piece = Piece {
+                        a: c.a_frame,
+                        b: c.b_frame,
+                        radius: c.radius,
+                    };
+                    piece.axis_distance(&Vec3::new(0.2, 0.0, 0.0)) - c.radius
+                })
+                .fold(f64::INFINITY, f64::min);
+            assert!(far <= 0.0, "{far}");
+        }
+        let text = urdf("package://my_pkg/meshes/missing.stl");
+        let e = Robot::load(&RobotDescription::new(&text, "a", "b"), &files)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("link 'b'") && e.contains("missing.stl"), "{e}");
+        std::fs::write(dir.join("junk.obj"), "hello\nworld\n").unwrap();
+        let text = urdf("junk.obj");
+        let e = Robot::load(&RobotDescription::new(&text, "a", "b"), &files)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("junk.obj") && e.contains("OBJ"), "{e}");
+        let text = urdf("thing.dae");
+        let e = Robot::load(&RobotDescription::new(&text, "a", "b"), &files)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("thing.dae"), "{e}");
+        std::fs::remove_dir_all(&dir).ok();
+    }
 }

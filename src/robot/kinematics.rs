@@ -412,3 +412,79 @@ mod tests {
         assert_eq!(robot.capsules, rule);
     }
 }
+
+#[cfg(test)]
+mod prismatic_tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    /// Revolute, prismatic (tilted axis), revolute; a flange through a fixed
+    /// joint, a camera hanging off link a, a gripper finger on an off-chain
+    /// prismatic joint (held at 0 clamped into its limits).
+    const URDF: &str = r#"<robot name="rpr">
+      <link name="base"/><link name="a"/><link name="b"/><link name="c"/><link name="flange"/>
+      <link name="camera"/><link name="finger"/>
+      <joint name="j1" type="revolute"><parent link="base"/><child link="a"/><origin xyz="0 0 0.3"/>
+        <axis xyz="0 0 1"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
+      <joint name="j2" type="prismatic"><parent link="a"/><child link="b"/><origin xyz="0.1 0 0" rpy="0.2 0.1 0"/>
+        <axis xyz="1 0 1"/><limit lower="-0.2" upper="0.5" velocity="0.3" effort="1"/></joint>
+      <joint name="j3" type="revolute"><parent link="b"/><child link="c"/><origin xyz="0 0.2 0"/>
+        <axis xyz="0 1 0"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
+      <joint name="fl" type="fixed"><parent link="c"/><child link="flange"/><origin xyz="0.15 0 0"/></joint>
+      <joint name="cam" type="fixed"><parent link="a"/><child link="camera"/><origin xyz="0 0.05 0.1"/></joint>
+      <joint name="fing" type="prismatic"><parent link="flange"/><child link="finger"/><origin xyz="0.02 0 0"/>
+        <axis xyz="0 1 0"/><limit lower="0.01" upper="0.04" velocity="1" effort="1"/></joint>
+    </robot>"#;
+
+    #[test]
+    fn prismatic_columns_and_6xn_jacobian_match_finite_differences() {
+        let robot = Robot::from_urdf(URDF, "base", "flange").unwrap();
+        assert_eq!(robot.dof(), 3);
+        assert_eq!(robot.joints[1].kind, JointKind::Prismatic);
+        let names: Vec<&str> = robot.links.iter().map(|l| l.name.as_str()).collect();
+        for l in ["base", "a", "b", "c", "flange", "camera", "finger"] {
+            assert!(names.contains(&l), "{l} carried");
+        }
+        let q = [0.4, 0.25, -0.7];
+        let frames = robot.forward_kinematics(&q).unwrap();
+        let jac = robot.ee_jacobian6(&frames);
+        let h = 1e-6;
+        let rot = |q: &[f64]| *robot.forward_kinematics(q).unwrap()[3].rotation.matrix();
+        for j in 0..3 {
+            let (mut qp, mut qm) = (q, q);
+            qp[j] += h;
+            qm[j] -= h;
+            let fp = robot.forward_kinematics(&qp).unwrap();
+            let fm = robot.forward_kinematics(&qm).unwrap();
+            let v = (robot.ee_position(&fp) - robot.ee_position(&fm)) / (2.0 * h);
+            assert_relative_eq!(jac.fixed_view::<3, 1>(0, j).into_owned(), v, epsilon = 1e-8);
+            // Angular velocity: the axial vector of dR/dq R^T.
+            let dr = (rot(&qp) - rot(&qm)) / (2.0 * h);
+            let w = dr * rot(&q).transpose();
+            let omega = Vec3::new(w[(2, 1)], w[(0, 2)], w[(1, 0)]);
+            assert_relative_eq!(
+                jac.fixed_view::<3, 1>(3, j).into_owned(),
+                omega,
+                epsilon = 1e-8
+            );
+        }
+        // The prismatic column: the joint axis in world axes, no angular part.
+        let axis_w = frames[2].rotation * robot.joints[1].axis.into_inner();
+        assert_relative_eq!(
+            jac.fixed_view::<3, 1>(0, 1).into_owned(),
+            axis_w,
+            epsilon = 1e-15
+        );
+        assert_eq!(jac.fixed_view::<3, 1>(3, 1).amax(), 0.0);
+        // The finger is held at 0.01 (0 clamped into [0.01, 0.04]).
+        let poses = robot.link_poses(&frames);
+        let i = names.iter().position(|n| *n == "finger").unwrap();
+        let f = names.iter().position(|n| *n == "flange").unwrap();
+        let rel = poses[f].inverse() * poses[i];
+        assert_relative_eq!(
+            rel.translation.vector,
+            Vec3::new(0.02, 0.01, 0.0),
+            epsilon = 1e-15
+        );
+    }
+}
