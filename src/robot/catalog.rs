@@ -463,6 +463,10 @@ mod tests {
             worst_violation <= 1e-6,
             "capsule clearance above mesh by {worst_violation} m"
         );
+        // Tightness goals, over the separated cases (a penetration depth of
+        // a mesh and of a capsule measure different things).
+        assert!(separated[separated.len() / 2] <= 0.015);
+        assert!(*separated.last().unwrap() <= 0.040);
     }
 
     #[test]
