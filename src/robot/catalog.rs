@@ -470,6 +470,33 @@ mod tests {
     }
 
     #[test]
+    fn a_capsule_file_overrides_the_fitted_capsules() {
+        let capsules = r#"{"default_radius": 0.05, "capsules": [
+            {"link": "panda_link3", "from": [0, 0, 0], "to": [0.08, 0, 0]},
+            {"link": "panda_hand", "from": [0, -0.1, 0.05], "to": [0, 0.1, 0.05], "radius": 0.04}]}"#;
+        let src = RobotSource {
+            urdf: PANDA_URDF.into(),
+            srdf: Some(PANDA_SRDF.into()),
+            base_link: Some("panda_link0".into()),
+            tip_link: Some("panda_link8".into()),
+            capsules: Some(capsules.into()),
+            ..Default::default()
+        };
+        // No meshes needed: the file replaces the geometry.
+        let robot = src.build().unwrap();
+        assert_eq!(robot.capsules.len(), 2);
+        assert!(robot.fits.is_empty());
+        // The hand hangs off link8 (frame 7) rotated by -pi/4: its capsule is
+        // stored in frame 7 coordinates.
+        let hand = &robot.capsules[1];
+        assert_eq!(hand.frame, 7);
+        assert!(((hand.b_frame - hand.a_frame).norm() - 0.2).abs() < 1e-12);
+        assert!((hand.a_frame.z - (0.107 + 0.05)).abs() < 1e-12);
+        // panda_hand - panda_link3 is disabled in the SRDF.
+        assert!(robot.self_pairs.is_empty());
+    }
+
+    #[test]
     fn same_content_same_id() {
         let src = RobotSource {
             urdf: XARM7_URDF.into(),
