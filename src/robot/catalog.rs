@@ -186,22 +186,58 @@ impl RobotSource {
 }
 
 /// Robots registered at run time (in memory), by id, plus the built-ins.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct Registry {
     robots: RwLock<BTreeMap<String, Arc<Robot>>>,
+    capacity: usize,
+}
+
+/// The registry holds [`Registry::capacity`] robots already.
+#[derive(Debug, thiserror::Error, PartialEq, Eq)]
+#[error("the registry is full ({capacity} robots); delete one first")]
+pub struct RegistryFull {
+    /// Most robots it holds.
+    pub capacity: usize,
+}
+
+impl Default for Registry {
+    fn default() -> Self {
+        Self::new()
+    }
 }
 
 impl Registry {
-    /// An empty registry.
+    /// Default capacity of [`Registry::new`].
+    pub const DEFAULT_CAPACITY: usize = 64;
+
+    /// An empty registry of [`Registry::DEFAULT_CAPACITY`] robots.
     pub fn new() -> Self {
-        Self::default()
+        Self::with_capacity(Self::DEFAULT_CAPACITY)
+    }
+
+    /// An empty registry holding at most `capacity` robots.
+    pub fn with_capacity(capacity: usize) -> Self {
+        Self {
+            robots: RwLock::new(BTreeMap::new()),
+            capacity,
+        }
+    }
+
+    /// Most robots it holds.
+    pub fn capacity(&self) -> usize {
+        self.capacity
     }
 
     /// Register a built robot under `id`; returns the shared robot (the
     /// one already there when the id is known).
-    pub fn insert(&self, id: String, robot: Robot) -> Arc<Robot> {
+    pub fn insert(&self, id: String, robot: Robot) -> Result<Arc<Robot>, RegistryFull> {
         let mut map = self.robots.write().unwrap_or_else(|e| e.into_inner());
-        map.entry(id).or_insert_with(|| Arc::new(robot)).clone()
+        if !map.contains_key(&id) && map.len() >= self.capacity {
+            return Err(RegistryFull {
+                capacity: self.capacity,
+            });
+        }
+        Ok(map.entry(id).or_insert_with(|| Arc::new(robot)).clone())
     }
 
     /// A registered robot by id.
@@ -509,10 +545,14 @@ mod tests {
         assert_eq!(src.id(), other.id());
         other.tip_link = Some("link6".into());
         assert_ne!(src.id(), other.id());
-        let reg = Registry::new();
-        let a = reg.insert(src.id(), src.build().unwrap());
-        let b = reg.insert(src.id(), src.build().unwrap());
+        let reg = Registry::with_capacity(1);
+        let a = reg.insert(src.id(), src.build().unwrap()).unwrap();
+        let b = reg.insert(src.id(), src.build().unwrap()).unwrap();
         assert!(Arc::ptr_eq(&a, &b));
+        assert_eq!(
+            reg.insert(other.id(), other.build().unwrap()).unwrap_err(),
+            RegistryFull { capacity: 1 }
+        );
         assert!(reg.named(&src.id()).is_some() && reg.named("panda").is_some());
         assert!(reg.remove(&src.id()) && reg.named(&src.id()).is_none());
     }

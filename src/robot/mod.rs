@@ -12,8 +12,8 @@ pub mod srdf;
 mod urdf;
 
 pub use catalog::{
-    builtin, xarm7_ready_pose, BuiltIns, Registry, RobotResolver, RobotSource, BUILTIN_ROBOTS,
-    XARM7_CAPSULES, XARM7_URDF,
+    builtin, xarm7_ready_pose, BuiltIns, Registry, RegistryFull, RobotResolver, RobotSource,
+    BUILTIN_ROBOTS, XARM7_CAPSULES, XARM7_URDF,
 };
 pub use collision::{FitOptions, LinkFit, MeshFiles, MeshMap, MeshSource, NoMeshes};
 pub use kinematics::{Jac6, KinematicsError};

@@ -80,10 +80,12 @@ pub(super) async fn by_id(
 
 /// Register a robot (URDF, optional SRDF, base and tip links, meshes as
 /// filename -> base64, optional capsule file): 201 with its content-derived
-/// id (the same content gives the same id) and its description.
+/// id (the same content gives the same id) and its description; 507 when
+/// the registry holds its capacity (64) already.
 #[utoipa::path(post, path = "/v1/robots", request_body = InlineRobotSpec, responses(
     (status = 201, body = RobotDto), (status = 400, body = ErrorBody), (status = 413, body = ErrorBody),
-    (status = 415, body = ErrorBody), (status = 422, body = ErrorBody), (status = 503, body = ErrorBody)))]
+    (status = 415, body = ErrorBody), (status = 422, body = ErrorBody), (status = 503, body = ErrorBody),
+    (status = 507, body = ErrorBody)))]
 pub(super) async fn register(
     State(state): State<AppState>,
     JsonBody(spec): JsonBody<InlineRobotSpec>,
@@ -91,7 +93,13 @@ pub(super) async fn register(
     let registry = state.registry.clone();
     let dto = compute(&state, move |_| {
         let (id, robot) = crate::task::build_inline(&spec, "")?;
-        let robot = registry.insert(id.clone(), robot);
+        let robot = registry.insert(id.clone(), robot).map_err(|e| {
+            ApiError::new(
+                StatusCode::INSUFFICIENT_STORAGE,
+                "registry_full",
+                e.to_string(),
+            )
+        })?;
         Ok(RobotDto::new(&id, false, &robot))
     })
     .await?;
