@@ -149,8 +149,11 @@ pub struct LinkMin {
     pub min_m: Option<f64>,
     /// When [s].
     pub t_s: Option<f64>,
-    /// Against which obstacle.
+    /// Against which obstacle (or other link, then `self_collision`).
     pub obstacle: Option<String>,
+    /// True when that minimum is against another link.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub self_collision: bool,
 }
 
 /// An interval with clearance below the safety margin.
@@ -501,6 +504,7 @@ impl<'a> Accumulator<'a> {
                 min_m: *m,
                 t_s: m.map(|_| *t),
                 obstacle: o.map(|o| pair_name(robot, &task.world, 0, o).obstacle),
+                self_collision: matches!(o, Some(Counterpart::Link(_))),
             })
             .collect();
         let joints = robot
