@@ -49,12 +49,15 @@ pub enum SimError {
         max: f64,
     },
     /// The start configuration is in collision.
-    #[error("the start configuration is in collision: link {link} and obstacle {obstacle} at {distance_m:.4} m")]
+    #[error("the start configuration is in collision: link {link} and {} {obstacle} at {distance_m:.4} m",
+        if *self_collision { "link" } else { "obstacle" })]
     StartInCollision {
         /// Link name.
         link: String,
-        /// Obstacle name.
+        /// Obstacle name, or the other link's for a self-collision.
         obstacle: String,
+        /// True when `obstacle` is another link.
+        self_collision: bool,
         /// Signed distance [m] (negative = penetration depth).
         distance_m: f64,
     },
@@ -171,6 +174,7 @@ pub fn run_with(
             return Err(SimError::StartInCollision {
                 link: robot.capsules[pair.capsule].link.clone(),
                 obstacle: report::pair_name(robot, &task.world, pair.capsule, pair.other).obstacle,
+                self_collision: matches!(pair.other, crate::geometry::Counterpart::Link(_)),
                 distance_m: pair.proximity.distance,
             });
         }

@@ -325,3 +325,17 @@ async fn bad_robots_are_4xx_naming_the_field_or_file() {
         assert!(message.contains(needle), "{field}: {message}");
     }
 }
+
+#[tokio::test]
+async fn a_self_colliding_start_is_422_naming_both_links() {
+    let mut spec = panda_scene();
+    spec["start"] = json!({"q": [0.0, 0.3, 0.0, -3.0, 0.0, 0.2, 0.0]});
+    let (s, v) = call(Method::POST, "/v1/plan", Some(&spec)).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert_eq!(v["error"]["code"], "start_in_collision");
+    let message = v["error"]["message"].as_str().unwrap();
+    assert!(
+        message.contains("panda_link1 and link panda_hand"),
+        "{message}"
+    );
+}
