@@ -234,3 +234,6 @@ mod modes;
 
 #[path = "it/robust.rs"]
 mod robust;
+
+#[path = "it/hostile.rs"]
+mod hostile;

@@ -96,6 +96,7 @@ pub(crate) fn names_a_field(message: &str) -> bool {
         || message.contains("missing field `")
         || message.contains("duplicate field `")
         || message.contains("expected struct TaskSpec")
+        || message.contains("expected a JSON object (TaskSpec)")
 }
 
 fn check_api_error(e: &ApiError, status: u16) {

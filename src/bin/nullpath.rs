@@ -76,6 +76,18 @@ enum Command {
         /// requests on a kept-alive connection) before closing it [s].
         #[arg(long, default_value_t = 10.0)]
         header_timeout_s: f64,
+        /// Longest time a client may take no bytes of a response before its
+        /// connection is closed [s].
+        #[arg(long, default_value_t = 10.0)]
+        write_timeout_s: f64,
+        /// Largest response body [bytes] (an upper bound computed at
+        /// validation; a plan over it is a 422 on output.sample_dt).
+        #[arg(long, default_value_t = 128 << 20)]
+        max_response_bytes: u64,
+        /// Memory budget of all requests in flight together [bytes]: their
+        /// samples and responses, held until each body is sent.
+        #[arg(long, default_value_t = 512 << 20)]
+        memory_budget_bytes: u64,
         /// Bearer token every /v1 route requires (default: the NULLPATH_TOKEN
         /// environment variable; none: no authentication). Prefer the
         /// variable: arguments are visible to other local users.
@@ -266,7 +278,7 @@ fn print_summary(task: &Task, out: &RunOutput) {
     println!(
         "  safety margin {}: {} interval(s) below, {:.3} s in total; closest pair switched {} times",
         mm(c.safety_margin_m),
-        c.below_margin.len(),
+        c.below_margin_count,
         c.time_below_margin_s,
         c.closest_pair_switches
     );
@@ -494,6 +506,9 @@ fn run_cli() -> Result<()> {
             max_steps,
             body_timeout_s,
             header_timeout_s,
+            write_timeout_s,
+            max_response_bytes,
+            memory_budget_bytes,
             token,
         } => {
             tracing_subscriber::fmt()
@@ -513,6 +528,7 @@ fn run_cli() -> Result<()> {
             for (name, value) in [
                 ("--body-timeout-s", body_timeout_s),
                 ("--header-timeout-s", header_timeout_s),
+                ("--write-timeout-s", write_timeout_s),
             ] {
                 if !(value.is_finite() && value > 0.0 && value < 1e6) {
                     bail!("{name} must be in (0, 1e6) s");
@@ -535,6 +551,12 @@ fn run_cli() -> Result<()> {
             config.body_timeout = std::time::Duration::from_secs_f64(body_timeout_s);
             config.header_timeout = std::time::Duration::from_secs_f64(header_timeout_s);
             config.token = token.map(nullpath::service::Token::new);
+            config.write_timeout = std::time::Duration::from_secs_f64(write_timeout_s);
+            if max_response_bytes > memory_budget_bytes {
+                bail!("--max-response-bytes must not exceed --memory-budget-bytes");
+            }
+            config.max_response_bytes = max_response_bytes;
+            config.memory_budget_bytes = memory_budget_bytes;
             let runtime = tokio::runtime::Builder::new_multi_thread()
                 .enable_all()
                 .build()?;

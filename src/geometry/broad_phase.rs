@@ -122,13 +122,30 @@ impl CapsuleCache {
 }
 
 /// An exact candidate found at a leaf, ranked by its signed distance.
-struct Candidate(Proximity);
+/// A leaf's exact answer and the cost it competes with: its distance, or,
+/// when it ties the best pair so far and wins the tie by the canonical order
+/// ([`beats`]), the next double below the best cost (parry keeps the first
+/// of equal costs). Lowering a cost by ulps is safe for the pruning: every
+/// lower bound carries a 1e-12 m margin.
+struct Candidate(Proximity, f64);
 
 impl BvhLeafCost for Candidate {
     #[inline]
     fn cost(&self) -> f64 {
-        self.0.distance
+        self.1
     }
+}
+
+/// True when pair (distance `d`, capsule `c`, obstacle `o`) comes before the
+/// pair `best` in the canonical order: smaller distance, or, at an exactly
+/// equal distance, smaller capsule index, then smaller obstacle rank
+/// (`ranks[o]`, an order of the obstacles by their content, not by their
+/// place in the list). So the closest pair of a scene does not depend on the
+/// order its obstacles were given in.
+#[inline]
+pub(crate) fn beats(d: f64, c: usize, o: ObstacleId, best: &ClosestPair, ranks: &[u32]) -> bool {
+    let bd = best.proximity.distance;
+    d < bd || (d == bd && (c, ranks[o.0]) < (best.capsule, ranks[best.obstacle.0]))
 }
 
 /// World axis-aligned box [m] of a core inflated by its radius, padded.
@@ -297,17 +314,19 @@ impl BroadPhase {
     /// the obstacles, better than `best` (the warm start, e.g. the previous
     /// closest pair, already evaluated: `skip` names it so it is not queried
     /// twice). `exact` is the exact query of one pair.
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn closest_pair(
         &self,
         segments_w: &[(Vec3, Vec3)],
         radii: &[f64],
         cores: &[(Core, f64)],
+        ranks: &[u32],
         mut best: Option<ClosestPair>,
         skip: Option<(usize, ObstacleId)>,
         exact: impl Fn(&Vec3, &Vec3, f64, ObstacleId) -> Proximity,
     ) -> Option<ClosestPair> {
         for (c, ((a, b), &r)) in segments_w.iter().zip(radii).enumerate() {
-            best = self.closest_to_capsule(c, a, b, r, cores, best, skip, &exact);
+            best = self.closest_to_capsule(c, a, b, r, cores, ranks, best, skip, &exact);
         }
         best
     }
@@ -321,12 +340,16 @@ impl BroadPhase {
         b: &Vec3,
         r: f64,
         cores: &[(Core, f64)],
+        ranks: &[u32],
         best: Option<ClosestPair>,
         skip: Option<(usize, ObstacleId)>,
         exact: &impl Fn(&Vec3, &Vec3, f64, ObstacleId) -> Proximity,
     ) -> Option<ClosestPair> {
         let bound = CapsuleBound::new(a, b, r);
         let max = best.map_or(f64::INFINITY, |p| p.proximity.distance);
+        // The best pair so far, as find_best sees it (it accepts a leaf iff
+        // its cost is below the best cost, which we know).
+        let current = std::cell::Cell::new(best);
         let found = self.bvh.find_best(
             max,
             |node, _| bound.lower_bound(node),
@@ -336,14 +359,30 @@ impl BroadPhase {
                     return None;
                 }
                 let (core, core_radius) = &cores[id.0];
-                if lower_bound_capsule_core(a, b, r, core, *core_radius) >= best_so_far {
+                if lower_bound_capsule_core(a, b, r, core, *core_radius) > best_so_far {
                     return None;
                 }
-                Some(Candidate(exact(a, b, r, id)))
+                let proximity = exact(a, b, r, id);
+                let d = proximity.distance;
+                let wins = current.get().is_none_or(|cur| beats(d, c, id, &cur, ranks));
+                if !wins {
+                    return None;
+                }
+                let cost = if d < best_so_far {
+                    d
+                } else {
+                    best_so_far.next_down()
+                };
+                current.set(Some(ClosestPair {
+                    capsule: c,
+                    obstacle: id,
+                    proximity,
+                }));
+                Some(Candidate(proximity, cost))
             },
         );
         match found {
-            Some((leaf, Candidate(proximity))) => Some(ClosestPair {
+            Some((leaf, Candidate(proximity, _))) => Some(ClosestPair {
                 capsule: c,
                 obstacle: ObstacleId(leaf as usize),
                 proximity,
@@ -476,6 +515,7 @@ impl BroadPhase {
         segments_w: &[(Vec3, Vec3)],
         radii: &[f64],
         cores: &[(Core, f64)],
+        ranks: &[u32],
         mut best: Option<ClosestPair>,
         skip: Option<(usize, ObstacleId)>,
         cache: &mut ProximityCache,
@@ -493,11 +533,11 @@ impl BroadPhase {
                     }
                     let best_d = best.map_or(f64::INFINITY, |p| p.proximity.distance);
                     let (core, core_radius) = &cores[id.0];
-                    if lower_bound_capsule_core(a, b, r, core, *core_radius) >= best_d {
+                    if lower_bound_capsule_core(a, b, r, core, *core_radius) > best_d {
                         continue;
                     }
                     let proximity = exact(a, b, r, id);
-                    if proximity.distance < best_d {
+                    if best.is_none_or(|cur| beats(proximity.distance, c, id, &cur, ranks)) {
                         best = Some(ClosestPair {
                             capsule: c,
                             obstacle: id,
@@ -507,7 +547,7 @@ impl BroadPhase {
                 }
                 continue;
             }
-            best = self.closest_to_capsule(c, a, b, r, cores, best, skip, &exact);
+            best = self.closest_to_capsule(c, a, b, r, cores, ranks, best, skip, &exact);
             let reach = best.map_or(f64::INFINITY, |p| p.proximity.distance) + CACHE_MARGIN;
             self.fill(entry, a, b, r, reach, cores);
         }
@@ -738,6 +778,7 @@ mod tests {
             bp.refit(&cores);
             let rebuilt = BroadPhase::new(&cores);
             let exact = exact_of(&cores);
+            let ranks: Vec<u32> = (0..cores.len() as u32).collect();
             for _ in 0..20 {
                 let segs = random_segments(&mut rng, 4);
                 let mut brute = f64::INFINITY;
@@ -748,7 +789,7 @@ mod tests {
                 }
                 for tree in [&bp, &rebuilt] {
                     let got = tree
-                        .closest_pair(&segs, &radii, &cores, None, None, &exact)
+                        .closest_pair(&segs, &radii, &cores, &ranks, None, None, &exact)
                         .unwrap();
                     assert_eq!(got.proximity.distance, brute, "step {step}");
                 }

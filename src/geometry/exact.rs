@@ -366,7 +366,7 @@ mod tests {
 
     fn reference() -> Value {
         let path = crate::test_support::reference_path("clearance_cases.json");
-        let path = path.display();
+        let path = path.display().to_string();
         let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
         serde_json::from_str(&text).expect("valid JSON")
     }

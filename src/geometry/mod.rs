@@ -15,4 +15,7 @@ pub use motion::Motion;
 pub use scene::{
     scale_scene, scale_scene_around, study_start_capsules, study_sweep_capsules, SceneOptions,
 };
-pub use world::{ClosestPair, GeometryError, Obstacle, ObstacleId, ObstacleShape, World};
+pub use world::{
+    ClosestPair, GeometryError, Obstacle, ObstacleId, ObstacleShape, World, MAX_COORD_M,
+    MAX_SIZE_M, MIN_SIZE_M,
+};

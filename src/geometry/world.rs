@@ -3,7 +3,7 @@
 use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, SharedShape};
 use rapier3d_f64::geometry::{ColliderBuilder, ColliderHandle, ColliderSet};
 
-use super::broad_phase::{BroadPhase, ProximityCache, LINEAR_SCAN_MAX};
+use super::broad_phase::{beats, BroadPhase, ProximityCache, LINEAR_SCAN_MAX};
 use super::convert::{from_glam, pose_to_glam, to_glam};
 use super::exact::{distance_capsule_core, lower_bound_capsule_core, Core, Proximity};
 use super::motion::{translated, Motion};
@@ -13,16 +13,19 @@ use crate::math::{Rot3, Vec3};
 #[derive(Debug, thiserror::Error, PartialEq)]
 #[non_exhaustive]
 pub enum GeometryError {
-    /// A size is zero, negative or not finite.
-    #[error("obstacle {index}: {what} must be finite and > 0")]
+    /// A size is not finite or outside [`MIN_SIZE_M`, `MAX_SIZE_M`].
+    #[error("obstacle {index}: {what} must be in [1e-9, 1e6] [m]")]
     BadSize {
         /// Obstacle index.
         index: usize,
         /// The offending quantity.
         what: &'static str,
     },
-    /// A position or direction is not finite, or an axis is zero.
-    #[error("obstacle {index}: {what} must be finite (and non-zero for an axis)")]
+    /// A position is not finite or beyond +-[`MAX_COORD_M`], or a direction
+    /// is not finite or zero.
+    #[error(
+        "obstacle {index}: {what} must be finite, within +-1e6 [m] (and non-zero for an axis)"
+    )]
     BadVector {
         /// Obstacle index.
         index: usize,
@@ -30,6 +33,14 @@ pub enum GeometryError {
         what: &'static str,
     },
 }
+
+/// Largest absolute coordinate of an obstacle position [m]: the exact
+/// routines are tested over this whole range (`task::domain` documents it).
+pub const MAX_COORD_M: f64 = 1e6;
+/// Smallest obstacle size (radius, height, half extent) [m].
+pub const MIN_SIZE_M: f64 = 1e-9;
+/// Largest obstacle size [m].
+pub const MAX_SIZE_M: f64 = 1e6;
 
 /// Typed index of an obstacle in a [`World`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -117,6 +128,10 @@ pub struct World {
     time: f64,
     /// Collider poses at the spec positions.
     base_poses: Vec<parry3d_f64::math::Pose>,
+    /// Canonical rank of each obstacle: its place when the obstacles are
+    /// sorted by content (name, shape, motion). Exact distance ties are
+    /// broken by it, so no answer depends on the list order.
+    ranks: Vec<u32>,
 }
 
 impl std::fmt::Debug for World {
@@ -147,8 +162,68 @@ fn finite(v: &Vec3) -> bool {
     v.iter().all(|x| x.is_finite())
 }
 
+/// A position inside the domain: finite, each coordinate within +-[`MAX_COORD_M`].
+fn in_domain(v: &Vec3) -> bool {
+    v.iter().all(|x| x.is_finite() && x.abs() <= MAX_COORD_M)
+}
+
+/// A size inside the domain [`MIN_SIZE_M`, `MAX_SIZE_M`].
 fn positive(x: f64) -> bool {
-    x.is_finite() && x > 0.0
+    x.is_finite() && (MIN_SIZE_M..=MAX_SIZE_M).contains(&x)
+}
+
+/// The bits of a shape's parameters, kind first (for the canonical order).
+fn shape_bits(shape: &ObstacleShape, out: &mut Vec<u64>) {
+    let mut put = |tag: u64, values: &[f64]| {
+        out.push(tag);
+        out.extend(values.iter().map(|v| v.to_bits()));
+    };
+    match shape {
+        ObstacleShape::Cylinder {
+            center,
+            axis,
+            radius,
+            height,
+        } => put(
+            0,
+            &[
+                center.x, center.y, center.z, axis.x, axis.y, axis.z, *radius, *height,
+            ],
+        ),
+        ObstacleShape::Sphere { center, radius } => {
+            put(1, &[center.x, center.y, center.z, *radius])
+        }
+        ObstacleShape::Capsule { from, to, radius } => {
+            put(2, &[from.x, from.y, from.z, to.x, to.y, to.z, *radius])
+        }
+        ObstacleShape::Box {
+            center,
+            half_extents,
+            rotation,
+        } => {
+            put(3, &[center.x, center.y, center.z]);
+            put(3, half_extents.as_slice());
+            put(3, rotation.matrix().as_slice());
+        }
+    }
+}
+
+/// The bits of a motion's parameters (for the canonical order).
+fn motion_bits(motion: &Motion, out: &mut Vec<u64>) {
+    let mut put = |tag: u64, values: &[f64]| {
+        out.push(tag);
+        out.extend(values.iter().map(|v| v.to_bits()));
+    };
+    match motion {
+        Motion::Static => put(0, &[]),
+        Motion::Linear { velocity } => put(1, velocity.as_slice()),
+        Motion::Sine {
+            axis,
+            amplitude,
+            period,
+            phase,
+        } => put(2, &[axis.x, axis.y, axis.z, *amplitude, *period, *phase]),
+    }
 }
 
 impl Obstacle {
@@ -163,7 +238,7 @@ impl Obstacle {
                 radius,
                 height,
             } => {
-                if !finite(center) {
+                if !in_domain(center) {
                     return bad_vec("center");
                 }
                 let Some(unit) = unit_vector(axis) else {
@@ -183,7 +258,7 @@ impl Obstacle {
                 }
             }
             ObstacleShape::Sphere { center, radius } => {
-                if !finite(center) {
+                if !in_domain(center) {
                     return bad_vec("center");
                 }
                 if !positive(*radius) {
@@ -192,10 +267,10 @@ impl Obstacle {
                 self.shape.clone()
             }
             ObstacleShape::Capsule { from, to, radius } => {
-                if !finite(from) {
+                if !in_domain(from) {
                     return bad_vec("from");
                 }
-                if !finite(to) {
+                if !in_domain(to) {
                     return bad_vec("to");
                 }
                 if !positive(*radius) {
@@ -208,7 +283,7 @@ impl Obstacle {
                 half_extents,
                 rotation,
             } => {
-                if !finite(center) {
+                if !in_domain(center) {
                     return bad_vec("center");
                 }
                 if !half_extents.iter().all(|h| positive(*h)) {
@@ -328,7 +403,7 @@ impl World {
             .iter()
             .map(|h: &ColliderHandle| *colliders[*h].position())
             .collect();
-        Ok(Self {
+        let mut world = Self {
             base_poses,
             obstacles,
             colliders,
@@ -339,7 +414,43 @@ impl World {
             motions: vec![Motion::Static; n],
             velocities: vec![Vec3::zeros(); n],
             time: 0.0,
-        })
+            ranks: Vec::new(),
+        };
+        world.rank();
+        Ok(world)
+    }
+
+    /// Recompute the canonical ranks (after a change of content).
+    fn rank(&mut self) {
+        let keys: Vec<(&str, Vec<u64>)> = (0..self.len())
+            .map(|i| {
+                let mut bits = Vec::with_capacity(16);
+                shape_bits(&self.obstacles[i].shape, &mut bits);
+                motion_bits(&self.motions[i], &mut bits);
+                (self.obstacles[i].name.as_str(), bits)
+            })
+            .collect();
+        let mut order: Vec<usize> = (0..keys.len()).collect();
+        // Stable: obstacles equal in every respect keep their list order,
+        // and swapping those changes nothing a caller can see.
+        order.sort_by(|&a, &b| keys[a].cmp(&keys[b]));
+        self.ranks = vec![0; keys.len()];
+        for (rank, &i) in order.iter().enumerate() {
+            self.ranks[i] = rank as u32;
+        }
+    }
+
+    /// Canonical rank of an obstacle (see [`World::beats`]).
+    pub fn rank_of(&self, id: ObstacleId) -> u32 {
+        self.ranks[id.0]
+    }
+
+    /// True when `a` comes before `b` in the canonical order of pairs: a
+    /// smaller distance, or at an exactly equal distance the smaller capsule
+    /// index, then the obstacle of smaller canonical rank (name, shape,
+    /// motion). Every closest-pair query picks the first pair in this order.
+    pub fn beats(&self, a: &ClosestPair, b: &ClosestPair) -> bool {
+        beats(a.proximity.distance, a.capsule, a.obstacle, b, &self.ranks)
     }
 
     /// Give obstacle `id` a motion (validated: finite, unit axis, period > 0).
@@ -380,12 +491,14 @@ impl World {
                     period: *period,
                     phase: *phase,
                 };
+                self.rank();
                 let t = self.time;
                 self.set_time(t);
                 return Ok(());
             }
         }
         self.motions[index] = motion;
+        self.rank();
         let t = self.time;
         self.set_time(t);
         Ok(())
@@ -536,8 +649,16 @@ impl World {
             proximity: self.proximity(&segments_w[c].0, &segments_w[c].1, radii[c], o),
         });
         let exact = |a: &Vec3, b: &Vec3, r, id| self.proximity(a, b, r, id);
-        self.broad
-            .closest_pair_cached(segments_w, radii, &self.cores, best, hint, cache, exact)
+        self.broad.closest_pair_cached(
+            segments_w,
+            radii,
+            &self.cores,
+            &self.ranks,
+            best,
+            hint,
+            cache,
+            exact,
+        )
     }
 
     /// Every pair (capsule i: segment `segments_w[i]`, radius `radii[i]`;
@@ -633,9 +754,15 @@ impl World {
         }
         if self.len() > LINEAR_SCAN_MAX {
             let exact = |a: &Vec3, b: &Vec3, r, id| self.proximity(a, b, r, id);
-            return self
-                .broad
-                .closest_pair(segments_w, radii, &self.cores, best, hint, exact);
+            return self.broad.closest_pair(
+                segments_w,
+                radii,
+                &self.cores,
+                &self.ranks,
+                best,
+                hint,
+                exact,
+            );
         }
         for (c, (a, b)) in segments_w.iter().enumerate() {
             for (o, (core, core_radius)) in self.cores.iter().enumerate() {
@@ -644,15 +771,15 @@ impl World {
                     if hint == Some((c, id)) {
                         continue;
                     }
-                    if self.broad.box_lower_bound(o, a, b, radii[c]) >= best.proximity.distance
+                    if self.broad.box_lower_bound(o, a, b, radii[c]) > best.proximity.distance
                         || lower_bound_capsule_core(a, b, radii[c], core, *core_radius)
-                            >= best.proximity.distance
+                            > best.proximity.distance
                     {
                         continue;
                     }
                 }
                 let proximity = self.proximity(a, b, radii[c], id);
-                if best.is_none_or(|b| proximity.distance < b.proximity.distance) {
+                if best.is_none_or(|b| beats(proximity.distance, c, id, &b, &self.ranks)) {
                     best = Some(ClosestPair {
                         capsule: c,
                         obstacle: id,

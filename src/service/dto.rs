@@ -142,14 +142,39 @@ pub(crate) struct GradientDto {
     pub(crate) max_abs_diff: f64,
 }
 
+/// A pair within `tie_tolerance_m` of the minimum whose gradient differs
+/// from the closest pair's: V = min is not differentiable there.
+#[derive(Serialize, utoipa::ToSchema)]
+pub(crate) struct TiedPairDto {
+    pub(crate) link: String,
+    pub(crate) obstacle: String,
+    /// Signed distance [m].
+    pub(crate) distance_m: f64,
+    /// The gradient of this pair's distance [m/rad].
+    pub(crate) gradient: Vec<f64>,
+}
+
 /// `POST /v1/clearance` response.
 #[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct ClearanceResponse {
-    /// V(q) [m]; null without obstacles.
+    /// V(q) [m], the smallest `distance_m` of `pairs` (ties between pairs
+    /// broken by link order, then by the obstacles' content, never by list
+    /// order); null without obstacles.
     pub(crate) min_m: Option<f64>,
     pub(crate) closest: Option<crate::sim::PairName>,
     pub(crate) pairs: Vec<PairDto>,
     pub(crate) gradient: GradientDto,
+    /// Distance [m] within which a pair counts as tied with the closest one.
+    pub(crate) tie_tolerance_m: f64,
+    /// The pairs tied with the closest one whose gradients differ from its
+    /// gradient (`gradient.analytic`); empty when V is differentiable. At a
+    /// tie the numeric gradient (a central difference of V = min) mixes the
+    /// tied pairs' gradients, so it differs from the analytic one: that is
+    /// the non-smoothness of V, not an error.
+    pub(crate) ties: Vec<TiedPairDto>,
+    /// A sentence on `ties` when there are any.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) note: Option<String>,
 }
 
 /// `GET /healthz` response.

@@ -41,7 +41,7 @@ impl ApiError {
         Self {
             status,
             code,
-            message: message.into(),
+            message: shorten_numbers(&message.into()),
             field: None,
             retry_after_s: None,
         }
@@ -84,6 +84,40 @@ impl ApiError {
             "internal error; the request was logged",
         )
     }
+}
+
+/// Longest run of digits a message keeps: a 300-digit number from a
+/// request is not echoed back whole.
+const MAX_DIGITS: usize = 20;
+
+/// `message` with every run of more than [`MAX_DIGITS`] digits cut to its
+/// first digits and a count (`1234567890123456789012345` ->
+/// `1234567890...(25 digits)`), and at most 1000 characters in all.
+fn shorten_numbers(message: &str) -> String {
+    let mut out = String::with_capacity(message.len().min(1024));
+    let mut digits = String::new();
+    let flush = |digits: &mut String, out: &mut String| {
+        if digits.len() > MAX_DIGITS {
+            out.push_str(&digits[..10]);
+            out.push_str(&format!("...({} digits)", digits.len()));
+        } else {
+            out.push_str(digits);
+        }
+        digits.clear();
+    };
+    for ch in message.chars() {
+        if ch.is_ascii_digit() {
+            digits.push(ch);
+        } else {
+            flush(&mut digits, &mut out);
+            out.push(ch);
+        }
+    }
+    flush(&mut digits, &mut out);
+    if out.chars().count() > 1000 {
+        out = out.chars().take(1000).collect::<String>() + "...";
+    }
+    out
 }
 
 impl From<SpecError> for ApiError {
@@ -133,5 +167,20 @@ impl IntoResponse for ApiError {
                 .insert(header::RETRY_AFTER, HeaderValue::from(s));
         }
         resp
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn long_numbers_are_not_echoed_in_messages() {
+        let long = "9".repeat(300);
+        let e = ApiError::invalid("x", format!("bad value {long} here"));
+        assert_eq!(e.message, "bad value 9999999999...(300 digits) here");
+        assert_eq!(ApiError::invalid("x", "step 12345").message, "step 12345");
+        let e = ApiError::invalid("x", "a".repeat(5000));
+        assert!(e.message.len() <= 1003);
     }
 }

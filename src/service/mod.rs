@@ -3,6 +3,7 @@
 //! `app(state)` builds the router, so tests call it without a socket;
 //! [`serve`] binds, logs requests and shuts down gracefully.
 
+mod budget;
 mod dto;
 mod error;
 mod openapi;
@@ -40,6 +41,17 @@ pub struct ServiceConfig {
     pub header_timeout: Duration,
     /// Bearer token every `/v1` route requires (`None`: no authentication).
     pub token: Option<Token>,
+    /// Longest time a client may take no bytes of a response before its
+    /// connection is closed (a reader that stalled).
+    pub write_timeout: Duration,
+    /// Largest response body [bytes], as bounded at validation: a plan whose
+    /// answer could be larger is refused (422 on `output.sample_dt`).
+    pub max_response_bytes: u64,
+    /// Memory budget [bytes] of all requests in flight together (their
+    /// samples and responses, upper bounds reserved before a request waits
+    /// for a worker, held until its body is sent or dropped); a request that
+    /// finds it spent waits up to the queue timeout, then gets 503 busy.
+    pub memory_budget_bytes: u64,
 }
 
 /// A bearer token; its `Debug` does not show it.
@@ -83,6 +95,9 @@ impl Default for ServiceConfig {
             body_timeout: Duration::from_secs(10),
             header_timeout: Duration::from_secs(10),
             token: None,
+            write_timeout: Duration::from_secs(10),
+            max_response_bytes: 128 << 20,
+            memory_budget_bytes: 512 << 20,
         }
     }
 }
@@ -92,15 +107,18 @@ impl Default for ServiceConfig {
 pub struct AppState {
     config: Arc<ServiceConfig>,
     permits: Arc<Semaphore>,
+    budget: budget::ResponseBudget,
 }
 
 impl AppState {
     /// State for a configuration.
     pub fn new(config: ServiceConfig) -> Self {
         let permits = Arc::new(Semaphore::new(config.max_concurrency.max(1)));
+        let budget = budget::ResponseBudget::new(config.memory_budget_bytes);
         Self {
             config: Arc::new(config),
             permits,
+            budget,
         }
     }
 }
@@ -120,7 +138,13 @@ pub async fn serve(addr: SocketAddr, config: ServiceConfig) -> std::io::Result<(
     tracing::info!(addr = %listener.local_addr()?, max_concurrency = config.max_concurrency,
         auth = config.token.is_some(), "nullpath serving");
     let header_timeout = config.header_timeout;
-    let router = app(AppState::new(config));
+    let write_timeout = config.write_timeout;
+    let state = AppState::new(config);
+    tracing::info!(
+        memory_budget_mb = state.budget.total_bytes() / 1_000_000,
+        "memory budget of the requests in flight"
+    );
+    let router = app(state);
     let graceful = hyper_util::server::graceful::GracefulShutdown::new();
     let mut shutdown = std::pin::pin!(shutdown_signal());
     loop {
@@ -140,7 +164,10 @@ pub async fn serve(addr: SocketAddr, config: ServiceConfig) -> std::io::Result<(
         let conn = hyper::server::conn::http1::Builder::new()
             .timer(hyper_util::rt::TokioTimer::new())
             .header_read_timeout(header_timeout)
-            .serve_connection(hyper_util::rt::TokioIo::new(stream), service);
+            .serve_connection(
+                hyper_util::rt::TokioIo::new(budget::WriteTimeoutIo::new(stream, write_timeout)),
+                service,
+            );
         let conn = graceful.watch(conn);
         tokio::spawn(async move {
             if let Err(e) = conn.await {

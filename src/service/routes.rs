@@ -5,7 +5,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use axum::body::Bytes;
-use axum::extract::{FromRequest, Path, Request, State};
+use axum::extract::{FromRequest, FromRequestParts, Path, Request, State};
 use axum::http::{header, HeaderMap, StatusCode};
 use axum::middleware::{self, Next};
 use axum::response::{IntoResponse, Response};
@@ -13,12 +13,13 @@ use axum::routing::{get, post};
 use axum::{Json, Router};
 use serde::de::DeserializeOwned;
 
+use super::budget::{BudgetedBody, CappedWriter, Reservation, WriteStop};
 use super::dto::*;
 use super::{ApiError, AppState};
 use crate::control::{ClearanceEval, ControlOptions, Controller, GradientMode};
 use crate::geometry::ObstacleId;
 use crate::robot;
-use crate::sim::{self, PairName};
+use crate::sim::{self, OutputFormat, PairName, SizeBound};
 use crate::task::{self, Task, TaskSpec};
 
 /// All routes with their fallbacks and middleware.
@@ -129,6 +130,18 @@ impl<T: DeserializeOwned> FromRequest<AppState> for JsonBody<T> {
                 "expected Content-Type: application/json",
             ));
         }
+        let limit = state.config.body_limit;
+        // A declared length over the limit is refused before the body is
+        // read (so before hyper sends "100 Continue").
+        let declared = req
+            .headers()
+            .get(header::CONTENT_LENGTH)
+            .and_then(|v| v.to_str().ok())
+            .and_then(|v| v.trim().parse::<u64>().ok());
+        if declared.is_some_and(|n| n > limit as u64) {
+            return Err(too_large(limit));
+        }
+        let encoding = Encoding::of(req.headers())?;
         let body_timeout = state.config.body_timeout;
         let read = tokio::time::timeout(body_timeout, Bytes::from_request(req, state));
         let bytes = read.await.map_err(|_| {
@@ -143,18 +156,105 @@ impl<T: DeserializeOwned> FromRequest<AppState> for JsonBody<T> {
         })?;
         let bytes = bytes.map_err(|rejection| {
             if rejection.status() == StatusCode::PAYLOAD_TOO_LARGE {
-                ApiError::new(
-                    StatusCode::PAYLOAD_TOO_LARGE,
-                    "payload_too_large",
-                    "request body over the size limit",
-                )
+                too_large(limit)
             } else {
                 ApiError::malformed(format!("could not read the body: {rejection}"))
             }
         })?;
+        let bytes = encoding.decode(bytes, limit)?;
         let text = std::str::from_utf8(&bytes)
             .map_err(|_| ApiError::malformed("the body is not UTF-8"))?;
         Ok(JsonBody(task::parse_json(text)?))
+    }
+}
+
+fn too_large(limit: usize) -> ApiError {
+    ApiError::new(
+        StatusCode::PAYLOAD_TOO_LARGE,
+        "payload_too_large",
+        format!("request body over the size limit of {limit} bytes"),
+    )
+}
+
+/// A request body's `Content-Encoding`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Encoding {
+    Identity,
+    Gzip,
+    Zstd,
+}
+
+impl Encoding {
+    /// From the headers; an encoding we cannot decode is a 415.
+    fn of(headers: &HeaderMap) -> Result<Self, ApiError> {
+        let Some(value) = headers.get(header::CONTENT_ENCODING) else {
+            return Ok(Self::Identity);
+        };
+        let value = value.to_str().unwrap_or("").trim().to_ascii_lowercase();
+        match value.as_str() {
+            "" | "identity" => Ok(Self::Identity),
+            "gzip" | "x-gzip" => Ok(Self::Gzip),
+            "zstd" => Ok(Self::Zstd),
+            _ => Err(ApiError::new(
+                StatusCode::UNSUPPORTED_MEDIA_TYPE,
+                "unsupported_media_type",
+                "unsupported Content-Encoding (supported: gzip, zstd, identity; one at a time)",
+            )
+            .field("Content-Encoding")),
+        }
+    }
+
+    /// The decoded body, at most `limit` bytes once decoded (a small body
+    /// that inflates past the limit is a 413, like a large one).
+    fn decode(self, bytes: Bytes, limit: usize) -> Result<Bytes, ApiError> {
+        use std::io::Read;
+        let mut out = Vec::new();
+        let read = match self {
+            Self::Identity => return Ok(bytes),
+            Self::Gzip => flate2::read::MultiGzDecoder::new(&bytes[..])
+                .take(limit as u64 + 1)
+                .read_to_end(&mut out),
+            Self::Zstd => zstd::stream::read::Decoder::new(&bytes[..])
+                .and_then(|d| d.take(limit as u64 + 1).read_to_end(&mut out)),
+        };
+        let name = if self == Self::Gzip { "gzip" } else { "zstd" };
+        read.map_err(|_| {
+            ApiError::malformed(format!(
+                "the body is not valid {name} (Content-Encoding: {name})"
+            ))
+            .field("Content-Encoding")
+        })?;
+        if out.len() > limit {
+            return Err(too_large(limit));
+        }
+        Ok(Bytes::from(out))
+    }
+}
+
+/// A path parameter whose rejection (not UTF-8, say) is a JSON 400.
+pub(super) struct ApiPath<T>(pub(super) T);
+
+impl<T, S> FromRequestParts<S> for ApiPath<T>
+where
+    T: DeserializeOwned + Send,
+    S: Send + Sync,
+{
+    type Rejection = ApiError;
+
+    async fn from_request_parts(
+        parts: &mut axum::http::request::Parts,
+        state: &S,
+    ) -> Result<Self, Self::Rejection> {
+        Path::<T>::from_request_parts(parts, state)
+            .await
+            .map(|Path(v)| ApiPath(v))
+            .map_err(|e| {
+                ApiError::new(
+                    StatusCode::BAD_REQUEST,
+                    "invalid_path",
+                    format!("invalid path parameter: {}", e.body_text()),
+                )
+            })
     }
 }
 
@@ -260,7 +360,9 @@ fn embedded_robot(name: &str) -> Result<robot::Robot, ApiError> {
 /// One embedded robot: joints, limits, link capsules.
 #[utoipa::path(get, path = "/v1/robots/{name}", params(("name" = String, Path, description = "robot name, e.g. xarm7")),
     responses((status = 200, body = RobotDto), (status = 404, body = ErrorBody)))]
-pub(super) async fn robot_by_name(Path(name): Path<String>) -> Result<Json<RobotDto>, ApiError> {
+pub(super) async fn robot_by_name(
+    ApiPath(name): ApiPath<String>,
+) -> Result<Json<RobotDto>, ApiError> {
     Ok(Json(RobotDto::from(&embedded_robot(&name)?)))
 }
 
@@ -280,7 +382,7 @@ pub(super) async fn scenarios() -> Json<ScenarioList> {
 /// One embedded scenario as a task spec, ready to edit and POST to /v1/plan.
 #[utoipa::path(get, path = "/v1/scenarios/{name}", params(("name" = String, Path, description = "scenario name, e.g. study")),
     responses((status = 200, body = TaskSpec), (status = 404, body = ErrorBody)))]
-pub(super) async fn scenario_by_name(Path(name): Path<String>) -> Result<Response, ApiError> {
+pub(super) async fn scenario_by_name(ApiPath(name): ApiPath<String>) -> Result<Response, ApiError> {
     let text = task::scenario(&name)
         .ok_or_else(|| ApiError::not_found(format!("unknown scenario '{name}'")))?;
     Ok(([(header::CONTENT_TYPE, "application/json")], text).into_response())
@@ -306,33 +408,90 @@ pub(super) async fn plan(
     uri: axum::http::Uri,
     JsonBody(spec): JsonBody<TaskSpec>,
 ) -> Result<Response, ApiError> {
-    let limits = state.config.limits;
     let csv = wants_csv(&headers);
     let geometry = super::view::wants_geometry(uri.query())?;
-    let (body, content_type) = compute(&state, move |cancel| {
-        let task = Task::from_spec(&spec, &limits)?;
+    let format = if csv {
+        OutputFormat::Csv
+    } else if geometry {
+        OutputFormat::JsonGeometry
+    } else {
+        OutputFormat::Json
+    };
+    // Validation before a worker is awaited: a bad spec is answered at once.
+    let task = Task::from_spec(&spec, &state.config.limits)?;
+    let (bound, mut reservation) = reserve(&state, &task, format).await?;
+    let cap = state.config.max_response_bytes as usize;
+    let body = compute(&state, move |cancel| {
         let out = sim::run_with(&task, Some(cancel), &mut |_, _| {})?;
-        if csv {
-            Ok((
-                sim::samples_to_csv(&out.report, &out.samples).into_bytes(),
-                "text/csv",
-            ))
-        } else if geometry {
-            let doc = super::view::with_geometry(&task, &out).map_err(|e| {
+        let mut w = CappedWriter::new(cap, bound.response_bytes as usize, cancel);
+        let written = match format {
+            OutputFormat::Csv => sim::write_csv(&out.report, &out.samples, &mut w),
+            OutputFormat::JsonGeometry => {
+                super::view::write_with_geometry(&task, &out, &mut w).map_err(std::io::Error::from)
+            }
+            _ => serde_json::to_writer(&mut w, &out).map_err(std::io::Error::from),
+        };
+        drop(out);
+        match (written, w.stopped()) {
+            (Ok(()), _) => Ok(w.into_inner()),
+            (Err(_), Some(WriteStop::Cancelled)) => Err(ApiError::unavailable(
+                "timeout",
+                "the computation exceeded the time limit",
+                5,
+            )),
+            (Err(_), Some(WriteStop::Cap)) => Err(over_response_cap(cap as u64)),
+            (Err(e), None) => {
                 tracing::error!(error = %e, "serialising a plan failed");
-                ApiError::internal()
-            })?;
-            Ok((doc.to_string().into_bytes(), "application/json"))
-        } else {
-            let bytes = serde_json::to_vec(&out).map_err(|e| {
-                tracing::error!(error = %e, "serialising a plan failed");
-                ApiError::internal()
-            })?;
-            Ok((bytes, "application/json"))
+                Err(ApiError::internal())
+            }
         }
     })
     .await?;
-    Ok(([(header::CONTENT_TYPE, content_type)], body).into_response())
+    reservation.shrink_to(body.len() as u64);
+    let content_type = if csv { "text/csv" } else { "application/json" };
+    Ok((
+        [(header::CONTENT_TYPE, content_type)],
+        axum::body::Body::new(BudgetedBody::new(body, Some(reservation))),
+    )
+        .into_response())
+}
+
+fn over_response_cap(cap: u64) -> ApiError {
+    ApiError::invalid(
+        "output.sample_dt",
+        format!(
+            "the response could be larger than the limit of {} MB: raise output.sample_dt or shorten timing.duration",
+            cap / 1_000_000
+        ),
+    )
+}
+
+/// Check a run's size bounds against the response cap (422) and reserve its
+/// peak memory from the budget, waiting up to the queue timeout (503 busy).
+async fn reserve(
+    state: &AppState,
+    task: &Task,
+    format: OutputFormat,
+) -> Result<(SizeBound, Reservation), ApiError> {
+    let bound = SizeBound::of(task, format);
+    if bound.response_bytes > state.config.max_response_bytes
+        || !state.budget.fits(bound.peak_bytes())
+    {
+        return Err(over_response_cap(state.config.max_response_bytes));
+    }
+    let deadline = tokio::time::Instant::now() + state.config.queue_timeout;
+    let reservation = state
+        .budget
+        .reserve(bound.peak_bytes(), deadline)
+        .await
+        .ok_or_else(|| {
+            ApiError::unavailable(
+                "busy",
+                "the memory budget for requests in flight is spent; retry later",
+                1,
+            )
+        })?;
+    Ok((bound, reservation))
 }
 
 /// Compute a trajectory and draw one figure of it as SVG.
@@ -345,33 +504,31 @@ pub(super) async fn plan(
     (status = 422, body = ErrorBody), (status = 503, body = ErrorBody, description = "busy or over the time limit; Retry-After")))]
 pub(super) async fn plot(
     State(state): State<AppState>,
-    Path(figure): Path<String>,
+    ApiPath(figure): ApiPath<String>,
     JsonBody(spec): JsonBody<TaskSpec>,
 ) -> Result<Response, ApiError> {
     let figure: crate::plot::Figure = figure
         .parse()
         .map_err(|e: crate::plot::PlotError| ApiError::not_found(e.to_string()))?;
-    let limits = state.config.limits;
+    let task = Task::from_spec(&spec, &state.config.limits)?;
+    let (_, mut reservation) = reserve(&state, &task, OutputFormat::Plot).await?;
     let svg = compute(&state, move |cancel| {
-        let task = Task::from_spec(&spec, &limits)?;
         let out = sim::run_with(&task, Some(cancel), &mut |_, _| {})?;
+        if cancel.load(Ordering::Relaxed) {
+            return Err(sim::SimError::Cancelled { t_s: task.duration }.into());
+        }
         crate::plot::render_svg(figure, &task, &out).map_err(|e| {
             tracing::error!(error = %e, "drawing a plot failed");
             ApiError::internal()
         })
     })
     .await?;
-    Ok(([(header::CONTENT_TYPE, "image/svg+xml")], svg).into_response())
-}
-
-fn check_q(robot: &robot::Robot, q: &[f64]) -> Result<(), ApiError> {
-    robot
-        .check_q(q)
-        .map_err(|e| ApiError::invalid("q", e.to_string()))?;
-    if let Some(i) = q.iter().position(|v| !v.is_finite()) {
-        return Err(ApiError::invalid(format!("q[{i}]"), "must be finite"));
-    }
-    Ok(())
+    reservation.shrink_to(svg.len() as u64);
+    Ok((
+        [(header::CONTENT_TYPE, "image/svg+xml")],
+        axum::body::Body::new(BudgetedBody::new(svg.into_bytes(), Some(reservation))),
+    )
+        .into_response())
 }
 
 /// Forward kinematics and the end-effector position Jacobian.
@@ -382,7 +539,7 @@ pub(super) async fn kinematics(
 ) -> Result<Json<KinematicsResponse>, ApiError> {
     let robot = robot::embedded(&req.robot)
         .ok_or_else(|| ApiError::invalid("robot", format!("unknown robot '{}'", req.robot)))?;
-    check_q(&robot, &req.q)?;
+    task::check_joint_values(&req.q, &robot, "q", false)?;
     let poses = robot
         .forward_kinematics(&req.q)
         .map_err(|e| ApiError::invalid("q", e.to_string()))?;
@@ -421,24 +578,24 @@ pub(super) async fn clearance(
     let limits = state.config.limits;
     let mut robot = robot::embedded(&req.robot)
         .ok_or_else(|| ApiError::invalid("robot", format!("unknown robot '{}'", req.robot)))?;
-    check_q(&robot, &req.q)?;
+    task::check_joint_values(&req.q, &robot, "q", false)?;
     if let Some(r) = req.link_radius {
-        if !(r.is_finite() && r >= 0.0) {
-            return Err(ApiError::invalid(
-                "link_radius",
-                "must be finite and >= 0 [m]",
-            ));
-        }
-        robot.set_link_radius(r);
+        robot.set_link_radius(task::link_radius(r, "link_radius")?);
     }
     let world = task::world_from_specs(&req.obstacles, &limits)?;
     let resp = compute(&state, move |_| {
         let mut eval = ClearanceEval::new(&robot);
         eval.update(&robot, &req.q);
         let mut pairs = Vec::new();
+        let mut all = Vec::new();
         for (c, ((a, b), r)) in eval.segments_w.iter().zip(&eval.radii).enumerate() {
             for o in 0..world.len() {
                 let p = world.proximity(a, b, *r, ObstacleId(o));
+                all.push(crate::geometry::ClosestPair {
+                    capsule: c,
+                    obstacle: ObstacleId(o),
+                    proximity: p,
+                });
                 pairs.push(PairDto {
                     link: robot.capsules[c].link.clone(),
                     obstacle: world.name(ObstacleId(o)).to_string(),
@@ -454,10 +611,43 @@ pub(super) async fn clearance(
         let analytic: Vec<f64> = ctrl.gradient().iter().copied().collect();
         ctrl.clearance_gradient(&robot, &world, &req.q, GradientMode::Numeric);
         let numeric: Vec<f64> = ctrl.gradient().iter().copied().collect();
-        let max_abs_diff = analytic
-            .iter()
-            .zip(&numeric)
-            .fold(0.0_f64, |m, (a, n)| m.max((a - n).abs()));
+        let max_abs_diff = max_abs_diff(&analytic, &numeric);
+        // The minimum is the minimum of the pairs returned: the broad phase
+        // and its bounds are exact, and this says so on every answer.
+        if let Some(c) = &closest {
+            let brute = all
+                .iter()
+                .copied()
+                .reduce(|a, b| if world.beats(&b, &a) { b } else { a });
+            if brute.map(|b| (b.capsule, b.obstacle)) != Some((c.capsule, c.obstacle)) {
+                tracing::error!("closest pair disagrees with the pairs' minimum");
+                return Err(ApiError::internal());
+            }
+        }
+        let mut ties = Vec::new();
+        if let Some(c) = &closest {
+            for p in &all {
+                let same = (p.capsule, p.obstacle) == (c.capsule, c.obstacle);
+                if same || p.proximity.distance > c.proximity.distance + TIE_TOLERANCE_M {
+                    continue;
+                }
+                let g: Vec<f64> = ctrl.pair_gradient(&robot, &req.q, p).iter().copied().collect();
+                if self::max_abs_diff(&g, &analytic) > 1e-9 {
+                    ties.push(TiedPairDto {
+                        link: robot.capsules[p.capsule].link.clone(),
+                        obstacle: world.name(p.obstacle).to_string(),
+                        distance_m: p.proximity.distance,
+                        gradient: g,
+                    });
+                }
+            }
+        }
+        let note = (!ties.is_empty()).then(|| {
+            format!(
+                "{} pair(s) within {TIE_TOLERANCE_M} m of the minimum have other gradients: V = min is not differentiable here, the analytic gradient is the closest pair's and the numeric one mixes the tied pairs'",
+                ties.len()
+            )
+        });
         Ok(ClearanceResponse {
             min_m: closest.map(|c| c.proximity.distance),
             closest: closest.map(|c| PairName {
@@ -470,10 +660,22 @@ pub(super) async fn clearance(
                 numeric,
                 max_abs_diff,
             },
+            tie_tolerance_m: TIE_TOLERANCE_M,
+            ties,
+            note,
         })
     })
     .await?;
     Ok(Json(resp))
+}
+
+/// Distance [m] within which `/v1/clearance` reports a pair as tied.
+const TIE_TOLERANCE_M: f64 = 1e-6;
+
+fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
 }
 
 /// The OpenAPI 3.1 document, generated from the types.

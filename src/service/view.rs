@@ -4,11 +4,11 @@
 
 use axum::http::{header, StatusCode};
 use axum::response::{IntoResponse, Response};
-use serde_json::{json, Value};
+use serde::Serialize;
 
 use super::ApiError;
 use crate::control::ClearanceEval;
-use crate::sim::RunOutput;
+use crate::sim::{RunOutput, Sample};
 use crate::task::Task;
 
 const INDEX_HTML: &str = include_str!("../../web/dist/index.html");
@@ -76,52 +76,95 @@ fn v3(v: &crate::math::Vec3) -> [f64; 3] {
     [um(v.x), um(v.y), um(v.z)]
 }
 
-/// The run as JSON with, in each sample: `segments`, the world endpoints
-/// `[ax, ay, az, bx, by, bz]` [m] of each link capsule's axis in
+/// The closest pair's witnesses and normal, rounded to 1 um.
+#[derive(Serialize)]
+struct ClosestPoints {
+    point_on_link: [f64; 3],
+    point_on_obstacle: [f64; 3],
+    normal: [f64; 3],
+}
+
+/// One sample with its geometry.
+#[derive(Serialize)]
+struct GeometrySample<'a> {
+    #[serde(flatten)]
+    sample: &'a Sample,
+    segments: Vec<[f64; 6]>,
+    closest_points: Option<ClosestPoints>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    obstacle_offsets: Option<Vec<[f64; 3]>>,
+}
+
+/// The samples with their geometry, computed one sample at a time while
+/// they are written (nothing but the output buffer grows with the run).
+struct GeometrySamples<'a> {
+    task: &'a Task,
+    out: &'a RunOutput,
+}
+
+impl Serialize for GeometrySamples<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let task = self.task;
+        let robot = &task.robot;
+        let mut moving_world = task.world.is_moving().then(|| task.world.clone());
+        let mut eval = ClearanceEval::new(robot);
+        serializer.collect_seq(self.out.samples.iter().map(|s| {
+            eval.update(robot, &s.q);
+            if let Some(w) = moving_world.as_mut() {
+                w.set_time(s.t);
+            }
+            let world = moving_world.as_ref().unwrap_or(&task.world);
+            let segments = eval
+                .segments_w
+                .iter()
+                .map(|(a, b)| {
+                    let (a, b) = (v3(a), v3(b));
+                    [a[0], a[1], a[2], b[0], b[1], b[2]]
+                })
+                .collect();
+            let closest_points = eval.closest(world, None).map(|c| ClosestPoints {
+                point_on_link: v3(&c.proximity.point_on_link),
+                point_on_obstacle: v3(&c.proximity.point_on_obstacle),
+                normal: v3(&c.proximity.normal),
+            });
+            let obstacle_offsets = moving_world.is_some().then(|| {
+                (0..world.len())
+                    .map(|i| v3(&world.motion(crate::geometry::ObstacleId(i)).offset(s.t)))
+                    .collect()
+            });
+            GeometrySample {
+                sample: s,
+                segments,
+                closest_points,
+                obstacle_offsets,
+            }
+        }))
+    }
+}
+
+#[derive(Serialize)]
+struct GeometryDoc<'a> {
+    samples: GeometrySamples<'a>,
+    report: &'a crate::sim::Report,
+}
+
+/// Write the run as JSON with, in each sample: `segments`, the world
+/// endpoints `[ax, ay, az, bx, by, bz]` [m] of each link capsule's axis in
 /// `report.links` order; `closest_points`, the closest pair's
 /// `point_on_link`, `point_on_obstacle` and `normal` (null without
 /// obstacles); and with moving obstacles `obstacle_offsets`, each
-/// obstacle's displacement from its spec position [m].
-pub(super) fn with_geometry(task: &Task, out: &RunOutput) -> serde_json::Result<Value> {
-    let mut doc = serde_json::to_value(out)?;
-    let robot = &task.robot;
-    let mut moving_world = task.world.is_moving().then(|| task.world.clone());
-    let mut eval = ClearanceEval::new(robot);
-    let Some(samples) = doc.get_mut("samples").and_then(Value::as_array_mut) else {
-        return Ok(doc);
-    };
-    for (v, s) in samples.iter_mut().zip(&out.samples) {
-        eval.update(robot, &s.q);
-        if let Some(w) = moving_world.as_mut() {
-            w.set_time(s.t);
-        }
-        let world = moving_world.as_ref().unwrap_or(&task.world);
-        let segments: Vec<[f64; 6]> = eval
-            .segments_w
-            .iter()
-            .map(|(a, b)| {
-                let (a, b) = (v3(a), v3(b));
-                [a[0], a[1], a[2], b[0], b[1], b[2]]
-            })
-            .collect();
-        let closest = eval.closest(world, None).map(|c| {
-            json!({
-                "point_on_link": v3(&c.proximity.point_on_link),
-                "point_on_obstacle": v3(&c.proximity.point_on_obstacle),
-                "normal": v3(&c.proximity.normal),
-            })
-        });
-        let Some(obj) = v.as_object_mut() else {
-            continue;
-        };
-        obj.insert("segments".into(), json!(segments));
-        obj.insert("closest_points".into(), json!(closest));
-        if moving_world.is_some() {
-            let offsets: Vec<[f64; 3]> = (0..world.len())
-                .map(|i| v3(&world.motion(crate::geometry::ObstacleId(i)).offset(s.t)))
-                .collect();
-            obj.insert("obstacle_offsets".into(), json!(offsets));
-        }
-    }
-    Ok(doc)
+/// obstacle's displacement from its spec position [m]. Streamed into `w`:
+/// a writer that stops (cap, cancellation) stops the computation too.
+pub(super) fn write_with_geometry(
+    task: &Task,
+    out: &RunOutput,
+    w: &mut impl std::io::Write,
+) -> serde_json::Result<()> {
+    serde_json::to_writer(
+        w,
+        &GeometryDoc {
+            samples: GeometrySamples { task, out },
+            report: &out.report,
+        },
+    )
 }

@@ -7,8 +7,23 @@ use super::{Report, Sample};
 /// The CSV text of `samples` (columns named with units; joint columns per
 /// joint, per-link clearance columns in `report.links` order).
 pub fn samples_to_csv(report: &Report, samples: &[Sample]) -> String {
+    let mut out = Vec::with_capacity(samples.len() * (40 + 40 * report.joint_names.len()));
+    write_csv(report, samples, &mut out).expect("writing to memory does not fail");
+    String::from_utf8(out).expect("the CSV is UTF-8")
+}
+
+/// [`samples_to_csv`] into any writer, a row at a time (a writer that
+/// refuses, at a cap or on cancellation, stops it).
+///
+/// # Errors
+/// The writer's error.
+pub fn write_csv(
+    report: &Report,
+    samples: &[Sample],
+    w: &mut impl std::io::Write,
+) -> std::io::Result<()> {
     let n = report.joint_names.len();
-    let mut out = String::with_capacity(samples.len() * (40 + 40 * n));
+    let mut out = String::with_capacity(256 + 40 * n);
     let mut header = vec!["t_s".to_string()];
     header.extend((1..=n).map(|i| format!("q{i}_rad")));
     header.extend((1..=n).map(|i| format!("qd{i}_rad_s")));
@@ -44,8 +59,10 @@ pub fn samples_to_csv(report: &Report, samples: &[Sample]) -> String {
     );
     out.push_str(&header.join(","));
     out.push('\n');
+    w.write_all(out.as_bytes())?;
     let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x:e}"));
     for s in samples {
+        out.clear();
         let _ = write!(out, "{}", s.t);
         for v in s.q.iter().chain(&s.q_dot) {
             let _ = write!(out, ",{v:e}");
@@ -76,8 +93,9 @@ pub fn samples_to_csv(report: &Report, samples: &[Sample]) -> String {
             let _ = write!(out, ",{}", opt(*c));
         }
         out.push('\n');
+        w.write_all(out.as_bytes())?;
     }
-    out
+    Ok(())
 }
 
 /// RFC 4180 quoting for names that contain separators or quotes.

@@ -4,19 +4,21 @@
 mod csv;
 mod gradcheck;
 mod report;
+mod size;
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use serde::Serialize;
 
-pub use csv::samples_to_csv;
+pub use csv::{samples_to_csv, write_csv};
 pub use gradcheck::{gradcheck, GradcheckOptions, GradcheckOutcome, GradcheckReport};
 pub use report::{
     BelowMargin, ClearanceReport, JointReport, LimitViolation, LinkMin, PairName, Report, Sample,
     SmoothnessReport, StartReport, TimingReport, TrackingReport,
 };
-pub use report::{TrackingFailure, TRACKING_FAILURE_M};
+pub use report::{TrackingFailure, MAX_BELOW_MARGIN_INTERVALS, TRACKING_FAILURE_M};
+pub use size::{OutputFormat, SizeBound};
 
 use crate::control::{solve_position_ik, ClearanceEval, Controller, ControllerError};
 use crate::math::VecN;

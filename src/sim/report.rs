@@ -142,6 +142,10 @@ pub struct BelowMargin {
     pub min_m: f64,
 }
 
+/// Most intervals below the margin listed in a report (the count and the
+/// total time cover all of them): keeps a report's size bounded.
+pub const MAX_BELOW_MARGIN_INTERVALS: usize = 1000;
+
 /// Clearance figures.
 #[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
 pub struct ClearanceReport {
@@ -155,8 +159,11 @@ pub struct ClearanceReport {
     pub per_link: Vec<LinkMin>,
     /// The safety margin [m].
     pub safety_margin_m: f64,
-    /// Intervals below the margin.
+    /// Intervals below the margin: the first [`MAX_BELOW_MARGIN_INTERVALS`]
+    /// (a chattering clearance can cross the margin every step).
     pub below_margin: Vec<BelowMargin>,
+    /// Number of intervals below the margin, listed or not.
+    pub below_margin_count: u64,
     /// Total time below the margin [s].
     pub time_below_margin_s: f64,
     /// True when any clearance was negative (penetration).
@@ -277,6 +284,8 @@ pub(crate) struct Accumulator<'a> {
     last_pair: Option<(usize, ObstacleId)>,
     switches: u64,
     below: Vec<BelowMargin>,
+    below_count: u64,
+    time_below: f64,
     open_below: Option<BelowMargin>,
     collision: bool,
     q_min: Vec<f64>,
@@ -322,6 +331,8 @@ impl<'a> Accumulator<'a> {
             last_pair: None,
             switches: 0,
             below: Vec::new(),
+            below_count: 0,
+            time_below: 0.0,
             open_below: None,
             collision: false,
             q_min: vec![f64::INFINITY; n],
@@ -409,8 +420,16 @@ impl<'a> Accumulator<'a> {
                     }
                 }
             } else if let Some(b) = self.open_below.take() {
-                self.below.push(b);
+                self.close_below(b);
             }
+        }
+    }
+
+    fn close_below(&mut self, b: BelowMargin) {
+        self.below_count += 1;
+        self.time_below += b.t_end_s - b.t_start_s + self.dt;
+        if self.below.len() < MAX_BELOW_MARGIN_INTERVALS {
+            self.below.push(b);
         }
     }
 
@@ -464,15 +483,12 @@ impl<'a> Accumulator<'a> {
 
     pub(crate) fn finish(mut self, compute_s: f64) -> Report {
         if let Some(b) = self.open_below.take() {
-            self.below.push(b);
+            self.close_below(b);
         }
         let task = self.task;
         let robot = &task.robot;
         let count = self.count.max(1) as f64;
-        let time_below = self
-            .below
-            .iter()
-            .fold(0.0, |acc, b| acc + (b.t_end_s - b.t_start_s + self.dt));
+        let time_below = self.time_below;
         let per_link = robot
             .capsules
             .iter()
@@ -521,6 +537,7 @@ impl<'a> Accumulator<'a> {
                 per_link,
                 safety_margin_m: task.safety_margin,
                 below_margin: self.below.clone(),
+                below_margin_count: self.below_count,
                 time_below_margin_s: time_below,
                 collision: self.collision,
                 closest_pair_switches: self.switches,

@@ -1,12 +1,16 @@
 //! The task spec: the one JSON contract of the CLI and the HTTP API
 //! ([`spec`]), and its validation into a [`Task`] the engine can run.
 
+pub mod domain;
 pub mod spec;
 mod tagged;
 mod validate;
 
 pub use spec::{parse_json, TaskSpec};
-pub use validate::{world_from_specs, Limits, SpecError, SpecErrorKind, Start, Task};
+pub use validate::{
+    check_joint_values, link_radius, world_from_specs, Limits, SpecError, SpecErrorKind, Start,
+    Task,
+};
 
 /// The embedded scenarios, by name.
 pub const SCENARIOS: &[(&str, &str)] = &[

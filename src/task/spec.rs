@@ -431,6 +431,30 @@ impl<'de> Deserialize<'de> for ObstacleSpec {
     }
 }
 
+/// The key serde names in "missing field `k`" / "duplicate field `k`".
+fn named_key(message: &str) -> Option<&str> {
+    ["missing field `", "duplicate field `"]
+        .iter()
+        .find_map(|p| message.strip_prefix(p))
+        .and_then(|rest| rest.split_once('`'))
+        .map(|(key, _)| key)
+        .filter(|k| !k.is_empty())
+}
+
+/// serde lets a struct be given as an array of its fields in order and
+/// then says "invalid length 0, expected struct X with 4 elements": say
+/// what is wanted instead.
+fn plain_struct_message(message: &str) -> String {
+    match message.split_once(", expected struct ") {
+        Some((head, tail)) if head.starts_with("invalid length") => {
+            let name = tail.split_whitespace().next().unwrap_or("object");
+            let position = message.rfind(" at line ").map_or("", |i| &message[i..]);
+            format!("expected a JSON object ({name}), not an array{position}")
+        }
+        _ => message.to_string(),
+    }
+}
+
 impl TaskSpec {
     /// Parse JSON text; the error names the offending field path.
     pub fn from_json(text: &str) -> Result<Self, super::SpecError> {
@@ -477,9 +501,19 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, super
         // A tagged enum's variant carries the rest of the path (see
         // `super::tagged`).
         let (inner_path, message) = super::tagged::split_path(&message);
+        let mut field = super::tagged::join(&outer, inner_path);
+        // serde names a missing or repeated key in the message only: put it
+        // in the field path too (`path.to`, not `path`).
+        let message = match named_key(message) {
+            Some(key) => {
+                field = super::tagged::join(&field, key);
+                message.to_string()
+            }
+            None => plain_struct_message(message),
+        };
         super::SpecError {
-            field: super::tagged::join(&outer, inner_path),
-            message: message.to_string(),
+            field,
+            message,
             kind,
         }
     })

@@ -154,7 +154,7 @@ mod tests {
             ),
             (
                 Box::new(|v| v["path"].as_object_mut().unwrap().clear()),
-                "path",
+                "path.type",
                 "missing field `type`",
             ),
             (Box::new(|v| v["path"] = 5.into()), "path", "expected a map"),

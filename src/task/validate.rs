@@ -7,6 +7,7 @@ use crate::math::{rot_from_rpy, Vec3};
 use crate::robot::{self, Robot};
 use crate::trajectory::{Path, PathError, QuinticPeriodic, Trajectory};
 
+use super::domain::{self, in_range, in_range_open_low, position, size};
 use super::spec::{GainSpec, MotionSpec, ObstacleSpec, PathSpec, RobotSpec, TaskSpec};
 
 /// Whether a spec error is malformed JSON or a valid document that fails
@@ -116,6 +117,40 @@ fn finite3(v: &[f64; 3], field: &str) -> Result<Vec3, SpecError> {
     }
 }
 
+/// A joint vector of the right length, finite, every value within
+/// +-[`domain::MAX_JOINT_RAD`]; with `within_limits`, also inside the
+/// joint's position limits (IK seeds: a seed outside them is refused, not
+/// clamped).
+pub fn check_joint_values(
+    q: &[f64],
+    robot: &Robot,
+    field: &str,
+    within_limits: bool,
+) -> Result<(), SpecError> {
+    check_q(q, robot, field)?;
+    for (i, (v, j)) in q.iter().zip(&robot.joints).enumerate() {
+        if v.abs() > domain::MAX_JOINT_RAD {
+            return Err(SpecError::invalid(
+                format!("{field}[{i}]"),
+                format!(
+                    "must be within +-{} [rad]",
+                    domain::fmt(domain::MAX_JOINT_RAD)
+                ),
+            ));
+        }
+        if within_limits && (*v < j.lower || *v > j.upper) {
+            return Err(SpecError::invalid(
+                format!("{field}[{i}]"),
+                format!(
+                    "must be within the limits of joint '{}': [{}, {}] [rad]",
+                    j.name, j.lower, j.upper
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 fn check_q(q: &[f64], robot: &Robot, field: &str) -> Result<(), SpecError> {
     if q.len() != robot.dof() {
         return Err(SpecError::invalid(
@@ -136,12 +171,9 @@ fn check_q(q: &[f64], robot: &Robot, field: &str) -> Result<(), SpecError> {
     Ok(())
 }
 
-fn nonneg(x: f64, field: &str) -> Result<f64, SpecError> {
-    if x.is_finite() && x >= 0.0 {
-        Ok(x)
-    } else {
-        Err(SpecError::invalid(field, "must be finite and >= 0"))
-    }
+/// A link capsule radius in [0, [`domain::MAX_LINK_RADIUS_M`]].
+pub fn link_radius(r: f64, field: &str) -> Result<f64, SpecError> {
+    in_range(r, 0.0, domain::MAX_LINK_RADIUS_M, field, "m")
 }
 
 impl Task {
@@ -169,11 +201,11 @@ impl Task {
             }
         };
         if let Some(r) = spec.link_radius {
-            robot.set_link_radius(nonneg(r, "link_radius")?);
+            robot.set_link_radius(link_radius(r, "link_radius")?);
         }
         for (link, r) in &spec.link_radii {
             let field = format!("link_radii.{link}");
-            let r = nonneg(*r, &field)?;
+            let r = link_radius(*r, &field)?;
             let mut found = false;
             for c in robot.capsules.iter_mut().filter(|c| &c.link == link) {
                 c.radius = r;
@@ -192,7 +224,7 @@ impl Task {
                 ))
             }
             (Some(q), None) => {
-                check_q(q, &robot, "start.q")?;
+                check_joint_values(q, &robot, "start.q", false)?;
                 if spec.start.ik.is_some() {
                     return Err(SpecError::invalid("start.ik", "IK options need start.seed"));
                 }
@@ -201,7 +233,7 @@ impl Task {
             (None, seed) => {
                 let seed = match seed {
                     Some(s) => {
-                        check_q(s, &robot, "start.seed")?;
+                        check_joint_values(s, &robot, "start.seed", true)?;
                         s.clone()
                     }
                     None if robot.name == "xarm7" && robot.dof() == 7 => {
@@ -210,24 +242,9 @@ impl Task {
                     None => vec![0.0; robot.dof()],
                 };
                 let ik = spec.start.ik.unwrap_or_default();
-                if !(ik.damping.is_finite() && ik.damping >= 0.0) {
-                    return Err(SpecError::invalid(
-                        "start.ik.damping",
-                        "must be finite and >= 0",
-                    ));
-                }
-                if !(ik.tolerance.is_finite() && ik.tolerance > 0.0) {
-                    return Err(SpecError::invalid(
-                        "start.ik.tolerance",
-                        "must be finite and > 0",
-                    ));
-                }
-                if !(ik.max_step.is_finite() && ik.max_step > 0.0) {
-                    return Err(SpecError::invalid(
-                        "start.ik.max_step",
-                        "must be finite and > 0",
-                    ));
-                }
+                in_range(ik.damping, 0.0, 1.0, "start.ik.damping", "m")?;
+                in_range(ik.tolerance, 1e-15, 1.0, "start.ik.tolerance", "m")?;
+                in_range_open_low(ik.max_step, 0.0, 10.0, "start.ik.max_step", "m")?;
                 if ik.max_iters > 100_000 {
                     return Err(SpecError::invalid(
                         "start.ik.max_iters",
@@ -240,7 +257,7 @@ impl Task {
 
         let path = match &spec.path {
             PathSpec::Line { from, to } => {
-                Path::line(finite3(from, "path.from")?, finite3(to, "path.to")?)
+                Path::line(position(from, "path.from")?, position(to, "path.to")?)
                     .map_err(|e| SpecError::invalid("path", e.to_string()))?
             }
             PathSpec::Polyline { points } => {
@@ -250,7 +267,7 @@ impl Task {
                 let pts = points
                     .iter()
                     .enumerate()
-                    .map(|(i, p)| finite3(p, &format!("path.points[{i}]")))
+                    .map(|(i, p)| position(p, &format!("path.points[{i}]")))
                     .collect::<Result<Vec<_>, _>>()?;
                 Path::polyline(pts).map_err(|e| match e {
                     PathError::TooFewPoints { .. } => {
@@ -262,6 +279,20 @@ impl Task {
         };
 
         let timing = &spec.timing;
+        let c = &spec.control;
+        if !(c.dt.is_finite() && c.dt > 0.0 && c.dt <= limits.max_dt) {
+            return Err(SpecError::invalid(
+                "control.dt",
+                format!("must be in (0, {}] [s]", limits.max_dt),
+            ));
+        }
+        in_range(
+            timing.half_period,
+            c.dt,
+            domain::MAX_TIME_S,
+            "timing.half_period",
+            "s; at least control.dt",
+        )?;
         let law = QuinticPeriodic::new(timing.half_period).ok_or_else(|| {
             SpecError::invalid("timing.half_period", "must be finite and > 0 [s]")
         })?;
@@ -278,13 +309,6 @@ impl Task {
             ));
         }
 
-        let c = &spec.control;
-        if !(c.dt.is_finite() && c.dt > 0.0 && c.dt <= limits.max_dt) {
-            return Err(SpecError::invalid(
-                "control.dt",
-                format!("must be in (0, {}] [s]", limits.max_dt),
-            ));
-        }
         // Round away the noise of the division (2e-3 / 1e-6 = 2000.0000000000002).
         let ratio = timing.duration / c.dt;
         let steps_f = if (ratio - ratio.round()).abs() <= 1e-9 * ratio {
@@ -296,38 +320,56 @@ impl Task {
             return Err(SpecError::invalid(
                 "timing.duration",
                 format!(
-                    "duration / control.dt = {steps_f:.0} steps exceeds the limit of {}",
+                    "duration / control.dt = {} steps exceeds the limit of {}",
+                    domain::fmt(steps_f),
                     limits.max_steps
                 ),
             ));
         }
         let steps = (steps_f as u64).max(1);
+        // Explicit Euler on e' = -K e: e_{k+1} = (1 - K dt) e_k, stable for
+        // K dt < 2 (K dt = 1 is deadbeat).
+        let gain = |k: f64, field: &str| {
+            if k.is_finite() && k >= 0.0 && k * c.dt < 2.0 {
+                Ok(k)
+            } else {
+                Err(SpecError::invalid(
+                    field,
+                    "must be >= 0 with k * control.dt < 2 (the explicit-Euler stability bound) [1/s]",
+                ))
+            }
+        };
         let k = match &c.k {
-            GainSpec::Scalar(k) => Vec3::repeat(nonneg(*k, "control.k")?),
+            GainSpec::Scalar(k) => Vec3::repeat(gain(*k, "control.k")?),
             GainSpec::PerAxis(k) => {
                 for (i, v) in k.iter().enumerate() {
-                    nonneg(*v, &format!("control.k[{i}]"))?;
+                    gain(*v, &format!("control.k[{i}]"))?;
                 }
                 Vec3::from(*k)
             }
         };
-        let k0 = nonneg(c.k0, "control.k0")?;
-        let damping = nonneg(c.damping, "control.damping")?;
+        let k0 = in_range(c.k0, 0.0, 1e3, "control.k0", "rad^2/(m s)")?;
+        if k0 * c.dt > 1.0 {
+            return Err(SpecError::invalid(
+                "control.k0",
+                "k0 * control.dt must be <= 1 (the null-space gradient step)",
+            ));
+        }
+        let damping = in_range(c.damping, 0.0, 1.0, "control.damping", "m")?;
         if !(c.numeric_step.is_finite() && c.numeric_step > 0.0 && c.numeric_step <= 0.1) {
             return Err(SpecError::invalid(
                 "control.numeric_step",
                 "must be in (0, 0.1] [rad]",
             ));
         }
-        let positive = |x: f64, field: &str| {
-            if x.is_finite() && x > 0.0 {
-                Ok(x)
-            } else {
-                Err(SpecError::invalid(field, "must be finite and > 0"))
-            }
-        };
-        let safety_margin = nonneg(spec.safety_margin, "safety_margin")?;
-        let influence_distance = positive(c.influence_distance, "control.influence_distance")?;
+        let safety_margin = in_range(spec.safety_margin, 0.0, 1.0, "safety_margin", "m")?;
+        let influence_distance = in_range_open_low(
+            c.influence_distance,
+            0.0,
+            10.0,
+            "control.influence_distance",
+            "m",
+        )?;
         if influence_distance <= safety_margin {
             return Err(SpecError::invalid(
                 "control.influence_distance",
@@ -339,30 +381,45 @@ impl Task {
             k,
             k0,
             damping,
-            singularity_threshold: nonneg(
+            singularity_threshold: in_range(
                 c.singularity_threshold,
+                0.0,
+                1.0,
                 "control.singularity_threshold",
+                "m^3",
             )?,
-            max_damping: nonneg(c.max_damping, "control.max_damping")?,
+            max_damping: in_range(c.max_damping, 0.0, 1.0, "control.max_damping", "m")?,
             mode: c.mode,
             gradient: c.gradient,
             numeric_step: c.numeric_step,
-            smooth_sharpness: positive(c.smooth_sharpness, "control.smooth_sharpness")?,
+            smooth_sharpness: in_range(
+                c.smooth_sharpness,
+                1.0,
+                1e12,
+                "control.smooth_sharpness",
+                "1/m",
+            )?,
             smooth_step: c.smooth_step,
             influence_distance,
             safety_margin,
-            damper_gain: nonneg(c.damper_gain, "control.damper_gain")?,
-            joint_limit_gain: positive(c.joint_limit_gain, "control.joint_limit_gain")?,
-            qp_null_weight: nonneg(c.qp_null_weight, "control.qp_null_weight")?,
+            damper_gain: in_range(c.damper_gain, 0.0, 100.0, "control.damper_gain", "m/s")?,
+            joint_limit_gain: in_range_open_low(
+                c.joint_limit_gain,
+                0.0,
+                1.0 / c.dt,
+                "control.joint_limit_gain",
+                "1/s; at most 1/control.dt",
+            )?,
+            qp_null_weight: in_range(c.qp_null_weight, 0.0, 1e6, "control.qp_null_weight", "")?,
         };
 
-        let sample_dt = spec.output.sample_dt;
-        if !(sample_dt.is_finite() && sample_dt > 0.0) {
-            return Err(SpecError::invalid(
-                "output.sample_dt",
-                "must be finite and > 0 [s]",
-            ));
-        }
+        let sample_dt = in_range_open_low(
+            spec.output.sample_dt,
+            0.0,
+            domain::MAX_TIME_S,
+            "output.sample_dt",
+            "s",
+        )?;
         let sample_every = ((sample_dt / c.dt).round() as u64).max(1);
         if steps / sample_every + 1 > limits.max_samples {
             return Err(SpecError::invalid(
@@ -420,22 +477,44 @@ pub fn world_from_specs(specs: &[ObstacleSpec], limits: &Limits) -> Result<World
     };
     let mut world = World::new(&obstacles).map_err(field_error)?;
     for (i, spec) in specs.iter().enumerate() {
+        let f = |name: &str| format!("obstacles[{i}].motion.{name}");
+        let speed = format!(
+            "the obstacle's speed must be at most {} [m/s]",
+            domain::MAX_OBSTACLE_SPEED
+        );
         let motion = match spec.motion() {
             None => continue,
-            Some(MotionSpec::Linear { velocity }) => Motion::Linear {
-                velocity: Vec3::from(*velocity),
-            },
+            Some(MotionSpec::Linear { velocity }) => {
+                let v = finite3(velocity, &f("velocity"))?;
+                if !(v.amax() <= domain::MAX_OBSTACLE_SPEED
+                    && v.norm() <= domain::MAX_OBSTACLE_SPEED)
+                {
+                    return Err(SpecError::invalid(f("velocity"), speed));
+                }
+                Motion::Linear { velocity: v }
+            }
             Some(MotionSpec::Sine {
                 axis,
                 amplitude,
                 period,
                 phase,
-            }) => Motion::Sine {
-                axis: Vec3::from(*axis),
-                amplitude: *amplitude,
-                period: *period,
-                phase: *phase,
-            },
+            }) => {
+                let amplitude =
+                    in_range(*amplitude, 0.0, domain::MAX_SIZE_M, &f("amplitude"), "m")?;
+                let period = in_range(*period, 1e-3, domain::MAX_TIME_S, &f("period"), "s")?;
+                if amplitude * std::f64::consts::TAU / period > domain::MAX_OBSTACLE_SPEED {
+                    return Err(SpecError::invalid(
+                        f("period"),
+                        format!("{speed}: amplitude * 2 pi / period is larger"),
+                    ));
+                }
+                Motion::Sine {
+                    axis: finite3(axis, &f("axis"))?,
+                    amplitude,
+                    period,
+                    phase: in_range(*phase, -1e6, 1e6, &f("phase"), "rad")?,
+                }
+            }
         };
         world
             .set_motion(ObstacleId(i), motion)
@@ -457,10 +536,10 @@ fn obstacle_from_spec(i: usize, o: &ObstacleSpec) -> Result<Obstacle, SpecError>
         } => (
             name,
             ObstacleShape::Cylinder {
-                center: finite3(center, &f("center"))?,
+                center: position(center, &f("center"))?,
                 axis: finite3(axis, &f("axis"))?,
-                radius: *radius,
-                height: *height,
+                radius: size(*radius, &f("radius"))?,
+                height: size(*height, &f("height"))?,
             },
         ),
         ObstacleSpec::Sphere {
@@ -471,8 +550,8 @@ fn obstacle_from_spec(i: usize, o: &ObstacleSpec) -> Result<Obstacle, SpecError>
         } => (
             name,
             ObstacleShape::Sphere {
-                center: finite3(center, &f("center"))?,
-                radius: *radius,
+                center: position(center, &f("center"))?,
+                radius: size(*radius, &f("radius"))?,
             },
         ),
         ObstacleSpec::Capsule {
@@ -484,9 +563,9 @@ fn obstacle_from_spec(i: usize, o: &ObstacleSpec) -> Result<Obstacle, SpecError>
         } => (
             name,
             ObstacleShape::Capsule {
-                from: finite3(from, &f("from"))?,
-                to: finite3(to, &f("to"))?,
-                radius: *radius,
+                from: position(from, &f("from"))?,
+                to: position(to, &f("to"))?,
+                radius: size(*radius, &f("radius"))?,
             },
         ),
         ObstacleSpec::Box {
@@ -496,12 +575,20 @@ fn obstacle_from_spec(i: usize, o: &ObstacleSpec) -> Result<Obstacle, SpecError>
             rpy,
             ..
         } => {
-            let rpy = finite3(rpy, &f("rpy"))?;
+            let rpy = Vec3::new(
+                in_range(rpy[0], -1e3, 1e3, &f("rpy[0]"), "rad")?,
+                in_range(rpy[1], -1e3, 1e3, &f("rpy[1]"), "rad")?,
+                in_range(rpy[2], -1e3, 1e3, &f("rpy[2]"), "rad")?,
+            );
             (
                 name,
                 ObstacleShape::Box {
-                    center: finite3(center, &f("center"))?,
-                    half_extents: finite3(half_extents, &f("half_extents"))?,
+                    center: position(center, &f("center"))?,
+                    half_extents: Vec3::new(
+                        size(half_extents[0], &f("half_extents[0]"))?,
+                        size(half_extents[1], &f("half_extents[1]"))?,
+                        size(half_extents[2], &f("half_extents[2]"))?,
+                    ),
                     rotation: rot_from_rpy(rpy.x, rpy.y, rpy.z),
                 },
             )

@@ -256,7 +256,7 @@ fn top_level_rejections_name_the_field_in_the_message() {
     v.as_object_mut().unwrap().remove("timing");
     let e = TaskSpec::from_json(&v.to_string()).unwrap_err();
     assert!(
-        e.field.is_empty() && e.message.contains("missing field `timing`"),
+        e.field == "timing" && e.message.contains("missing field `timing`"),
         "{e:?}"
     );
     let e = TaskSpec::from_json("3").unwrap_err();

@@ -232,11 +232,17 @@ fn dt_at_its_extremes() {
 
 #[test]
 fn non_finite_values_are_errors_with_time_and_cause() {
-    for (pointer, value) in [("/control/k", 1e308), ("/control/k0", 1e308)] {
+    // Validation refuses such gains (hostile::absurd_runs_are_refused_...);
+    // a library user can still build the task by hand.
+    for pointer in ["k", "k0"] {
         let mut v = study();
         v["timing"]["duration"] = json!(1.0);
-        *v.pointer_mut(pointer).unwrap() = json!(value);
-        match sim::run(&task(&v)) {
+        let mut t = task(&v);
+        match pointer {
+            "k" => t.control.k = Vec3::repeat(1e308),
+            _ => t.control.k0 = 1e308,
+        }
+        match sim::run(&t) {
             Err(e @ SimError::NonFinite { t_s, what }) => {
                 assert!(t_s.is_finite() && t_s >= 0.0, "{e}");
                 assert!(["q", "q_dot", "p", "p_dot"].contains(&what), "{e}");

@@ -333,6 +333,7 @@ async fn time_limit_answers_503_with_retry_after() {
     };
     let mut v = study();
     v["timing"]["duration"] = json!(2000.0);
+    v["output"]["sample_dt"] = json!(1.0);
     v["control"]["gradient"] = json!("numeric");
     let (s, h, body) = post_json(AppState::new(config), "/v1/plan", &v).await;
     assert_eq!(s, StatusCode::SERVICE_UNAVAILABLE, "{body}");
@@ -351,6 +352,7 @@ async fn busy_workers_answer_503_with_retry_after() {
     let state = AppState::new(config);
     let mut long = study();
     long["timing"]["duration"] = json!(2000.0);
+    long["output"]["sample_dt"] = json!(1.0);
     long["control"]["gradient"] = json!("numeric");
     let first = tokio::spawn({
         let state = state.clone();

@@ -1,0 +1,157 @@
+//! Bounds on the memory a run takes and the size of its output, known at
+//! validation (before the run), so that a service can refuse or queue a
+//! request whose answer would not fit its memory budget.
+//!
+//! The bounds are upper bounds, not estimates: every number is counted at
+//! the longest text a double can print as (24 characters,
+//! `-1.2345678901234567e-308`), names at their full length, and the heap
+//! of a sample at its capacity plus the allocator's overhead. Typical
+//! answers are 2 to 4 times smaller (the study's JSON: 375 bytes a sample
+//! against a bound of 1,331).
+
+use super::report::{Sample, MAX_BELOW_MARGIN_INTERVALS};
+use crate::task::Task;
+
+/// The longest text of one f64 in JSON or CSV, with its separator.
+const NUMBER: u64 = 25;
+/// Bytes of malloc bookkeeping counted per heap allocation.
+const ALLOC_OVERHEAD: u64 = 16;
+
+/// What a run is turned into.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum OutputFormat {
+    /// `{"samples": [...], "report": {...}}`.
+    Json,
+    /// JSON with each sample's geometry (`?include=geometry`).
+    JsonGeometry,
+    /// The samples as CSV.
+    Csv,
+    /// A figure (decimated: its size does not grow with the samples).
+    Plot,
+}
+
+/// Upper bounds [bytes] for one run of a task.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SizeBound {
+    /// Number of output samples.
+    pub samples: u64,
+    /// The response body.
+    pub response_bytes: u64,
+    /// The samples held in memory during the run (the report, the model and
+    /// the scene are apart: bounded by the request body).
+    pub samples_bytes: u64,
+}
+
+impl SizeBound {
+    /// The bounds of `task` rendered as `format`.
+    pub fn of(task: &Task, format: OutputFormat) -> Self {
+        let n = task.robot.dof() as u64;
+        let links = task.robot.capsules.len() as u64;
+        let samples = task.steps / task.sample_every + 1;
+        let link_name = task
+            .robot
+            .capsules
+            .iter()
+            .map(|c| c.link.len())
+            .max()
+            .unwrap_or(0) as u64;
+        let obstacle_name = task
+            .world
+            .obstacles()
+            .iter()
+            .map(|o| o.name.len())
+            .max()
+            .unwrap_or(0) as u64;
+        // A name in JSON: every byte may need a 6-byte \u escape.
+        let names = 6 * (link_name + obstacle_name);
+        // t, q, q_dot, 6 vectors of 3, error_m, manipulability, clearance,
+        // link_clearance: numbers; then the keys and punctuation.
+        let numbers = 1 + 2 * n + 18 + 3 + links;
+        let json_sample = numbers * NUMBER + 260 + names;
+        let per_sample = match format {
+            OutputFormat::Json => json_sample,
+            OutputFormat::JsonGeometry => {
+                let moving = if task.world.is_moving() {
+                    task.world.len() as u64
+                } else {
+                    0
+                };
+                // segments (6 per link), closest_points (9), offsets (3 per
+                // obstacle of a moving scene), rounded to 1 um (<= 16 chars).
+                json_sample + (6 * links + 9 + 3 * moving) * 17 + 120
+            }
+            OutputFormat::Csv => numbers * NUMBER + 2 * (link_name + obstacle_name) + 8,
+            OutputFormat::Plot => 0,
+        };
+        let report = 4096
+            + (n + links) * (20 * NUMBER + 64)
+            + links * (link_name + obstacle_name) * 6
+            + MAX_BELOW_MARGIN_INTERVALS as u64 * (3 * NUMBER + 48);
+        let response_bytes = match format {
+            // The figures are decimated to a fixed number of points.
+            OutputFormat::Plot => 4 << 20,
+            OutputFormat::Csv => per_sample * samples + 64 * (numbers + 8),
+            _ => per_sample * samples + report,
+        };
+        let heap = std::mem::size_of::<Sample>() as u64
+            // q, q_dot, link_clearance
+            + 3 * ALLOC_OVERHEAD
+            + 16 * n
+            + 16 * links
+            // the closest pair's two names
+            + 2 * ALLOC_OVERHEAD
+            + link_name
+            + obstacle_name;
+        Self {
+            samples,
+            response_bytes,
+            samples_bytes: samples * heap,
+        }
+    }
+
+    /// Everything a request holds at its peak: the samples and the response
+    /// being written.
+    pub fn peak_bytes(&self) -> u64 {
+        self.samples_bytes.saturating_add(self.response_bytes)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::task::{Limits, TaskSpec};
+
+    fn study(duration: f64) -> Task {
+        let mut spec = TaskSpec::from_json(crate::task::scenario("study").unwrap()).unwrap();
+        spec.timing.duration = duration;
+        Task::from_spec(&spec, &Limits::default()).unwrap()
+    }
+
+    #[test]
+    fn bounds_hold_for_every_format_of_a_run() {
+        let task = study(2.0);
+        let out = crate::sim::run(&task).unwrap();
+        let json = serde_json::to_vec(&out).unwrap().len() as u64;
+        let csv = crate::sim::samples_to_csv(&out.report, &out.samples).len() as u64;
+        let b = SizeBound::of(&task, OutputFormat::Json);
+        assert_eq!(b.samples, out.samples.len() as u64);
+        assert!(json <= b.response_bytes, "{json} > {}", b.response_bytes);
+        // A bound, but not a wild one.
+        assert!(
+            b.response_bytes < 6 * json,
+            "{} vs {json}",
+            b.response_bytes
+        );
+        assert!(csv <= SizeBound::of(&task, OutputFormat::Csv).response_bytes);
+    }
+
+    #[test]
+    fn bounds_grow_with_the_samples() {
+        let a = SizeBound::of(&study(1.0), OutputFormat::Json);
+        let b = SizeBound::of(&study(10.0), OutputFormat::Json);
+        assert!(b.response_bytes > 9 * (a.response_bytes - 200_000) / 2);
+        assert_eq!(b.samples, 1001);
+        assert!(b.samples_bytes >= 1001 * std::mem::size_of::<Sample>() as u64);
+    }
+}
