@@ -317,7 +317,7 @@ fn distance_capsule_core_counted(
 ///
 /// Point and segment cores use the closed-form core distance; a cylinder is bounded by the
 /// capsule around its axis segment, a box by the capsule around its longest local axis. A margin
-/// of 1e-12 m absorbs rounding.
+/// of 1e-12 m plus 1e-11 of the scale absorbs rounding.
 pub fn lower_bound_capsule_core(
     a: &Vector3<f64>,
     b: &Vector3<f64>,
@@ -348,11 +348,39 @@ pub fn lower_bound_capsule_core(
         } => {
             let i = he.imax();
             let h = rotation.column(i) * he[i];
-            let others = (he.norm_squared() - he[i] * he[i]).max(0.0).sqrt();
+            // From the two other extents, not |he|^2 - he_i^2: that loses
+            // them entirely when he_i is 1e9 times larger.
+            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+            let others = he[j].hypot(he[k]);
             seg_dist(center - h, center + h) - others
         }
     };
-    core_lb - link_radius - core_radius - LB_MARGIN
+    core_lb - link_radius - core_radius - lb_margin(a, b, core)
+}
+
+/// The rounding margin of [`lower_bound_capsule_core`] [m]: 1e-12 m plus
+/// 1e-11 of the largest magnitude involved (a coordinate or an extent of
+/// the core). The closest points of a short link and a 1e6 m axis carry
+/// errors near 1e-13 of that scale (found by the property test over the
+/// whole domain: 8.5e-8 m at 4e5 m), far above a fixed 1e-12 m.
+#[inline]
+fn lb_margin(a: &V3, b: &V3, core: &Core) -> f64 {
+    let core_scale = match core {
+        Core::Point(c) => c.amax(),
+        Core::Segment { a, b } => a.amax().max(b.amax()),
+        Core::Cylinder {
+            center,
+            half_height,
+            radius,
+            ..
+        } => center.amax() + half_height + radius,
+        Core::Cuboid {
+            center,
+            half_extents,
+            ..
+        } => center.amax() + half_extents.amax(),
+    };
+    LB_MARGIN + 1e-11 * a.amax().max(b.amax()).max(core_scale)
 }
 
 #[cfg(test)]
@@ -363,6 +391,36 @@ mod tests {
 
     const KINDS: [&str; 3] = ["capsule_cylinder", "capsule_capsule", "capsule_sphere"];
     const SQRT2: f64 = std::f64::consts::SQRT_2;
+
+    /// A box 1e9 times longer than wide (found by the property test over
+    /// the whole domain): its lower bound stays below the exact distance.
+    /// It took its width from |he|^2 - he_max^2, which was 0 there.
+    #[test]
+    fn box_lower_bound_holds_for_needle_boxes() {
+        let rotation = Rotation3::from_euler_angles(0.3, -1.1, 2.0).into_inner();
+        let core = Core::Cuboid {
+            center: V3::new(0.4, 0.0, 0.4),
+            rotation,
+            half_extents: V3::new(4.2e-4, 1.1e-5, 4.07e5),
+        };
+        let mut rng = crate::math::Lcg::new(3);
+        for _ in 0..2000 {
+            let a = V3::new(
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(0.0, 1.0),
+            );
+            let b = a + V3::new(
+                rng.uniform(-0.3, 0.3),
+                rng.uniform(-0.3, 0.3),
+                rng.uniform(-0.3, 0.3),
+            );
+            let lb = lower_bound_capsule_core(&a, &b, 0.063, &core, 0.0);
+            if let Some(p) = distance_capsule_core(&a, &b, 0.063, &core, 0.0) {
+                assert!(lb <= p.distance, "{lb} > {}", p.distance);
+            }
+        }
+    }
 
     fn reference() -> Value {
         let path = crate::test_support::reference_path("clearance_cases.json");

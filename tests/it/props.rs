@@ -551,3 +551,152 @@ fn the_non_finite_scan_ignores_names() {
         r#"A { name: "a\" NaN", infinite: false }"#
     ));
 }
+
+// --- the whole numeric domain ---------------------------------------------------
+
+/// A size drawn log-uniformly over the whole accepted range [1e-9, 1e6] m.
+fn domain_size() -> impl Strategy<Value = f64> {
+    (-9.0..6.0f64).prop_map(|e| 10f64.powf(e))
+}
+
+/// A position near the arm (within a few sizes of it) or anywhere in the
+/// domain (+-1e6 m).
+fn domain_point(size: f64) -> impl Strategy<Value = Vec3> {
+    let near = (-3.0..3.0f64, -3.0..3.0f64, -3.0..3.0f64)
+        .prop_map(move |(x, y, z)| Vec3::new(0.4 + x * size, y * size, 0.4 + z * size));
+    let anywhere =
+        (-1e6..1e6f64, -1e6..1e6f64, -1e6..1e6f64).prop_map(|(x, y, z)| Vec3::new(x, y, z));
+    prop_oneof![3 => near, 1 => anywhere].prop_map(|v: Vec3| v.map(|c| c.clamp(-1e6, 1e6)))
+}
+
+fn domain_obstacle() -> impl Strategy<Value = ObstacleShape> {
+    (
+        domain_size(),
+        domain_size(),
+        domain_size(),
+        0..4usize,
+        v3(1.0),
+        v3(3.0),
+    )
+        .prop_flat_map(|(a, b, c, kind, axis, rpy)| {
+            (domain_point(a.max(b)), domain_point(a.max(b))).prop_map(move |(p, p2)| {
+                let axis = if axis.norm() > 1e-3 { axis } else { Vec3::z() };
+                match kind {
+                    0 => ObstacleShape::Cylinder {
+                        center: p,
+                        axis,
+                        radius: a,
+                        height: b,
+                    },
+                    1 => ObstacleShape::Sphere {
+                        center: p,
+                        radius: a,
+                    },
+                    2 => ObstacleShape::Capsule {
+                        from: p,
+                        to: p2,
+                        radius: a,
+                    },
+                    _ => ObstacleShape::Box {
+                        center: p,
+                        half_extents: Vec3::new(a, b, c),
+                        rotation: rot_from_rpy(rpy.x, rpy.y, rpy.z),
+                    },
+                }
+            })
+        })
+}
+
+proptest! {
+    #![proptest_config(config(400))]
+
+    /// Over the whole accepted domain the exact routines give finite
+    /// answers (no panic, no NaN, a unit normal), their lower bounds hold,
+    /// and the closest pair is the minimum of all pairs.
+    #[test]
+    fn clearance_is_finite_and_the_minimum_over_the_whole_domain(
+        shapes in prop::collection::vec(domain_obstacle(), 1..8),
+        q in any_q(),
+    ) {
+        let obstacles: Vec<Obstacle> = shapes
+            .into_iter()
+            .enumerate()
+            .map(|(i, shape)| Obstacle { name: format!("o{i}"), shape })
+            .collect();
+        let world = World::new(&obstacles).unwrap();
+        let robot = xarm7();
+        let poses = robot.forward_kinematics(&q).unwrap();
+        let mut segments = Vec::new();
+        let mut radii = Vec::new();
+        for c in &robot.capsules {
+            let p = &poses[c.frame];
+            segments.push(((p * nalgebra::Point3::from(c.a_frame)).coords, (p * nalgebra::Point3::from(c.b_frame)).coords));
+            radii.push(c.radius);
+        }
+        let mut brute = f64::INFINITY;
+        for ((a, b), r) in segments.iter().zip(&radii) {
+            for o in 0..world.len() {
+                let p = world.proximity(a, b, *r, ObstacleId(o));
+                prop_assert!(p.distance.is_finite(), "{p:?}");
+                prop_assert!(p.point_on_link.iter().chain(&p.point_on_obstacle).all(|v| v.is_finite()), "{p:?}");
+                prop_assert!((p.normal.norm() - 1.0).abs() < 1e-6, "{p:?}");
+                let lb = world.lower_bound(a, b, *r, ObstacleId(o));
+                prop_assert!(lb <= p.distance, "lower bound {lb} above {}", p.distance);
+                brute = brute.min(p.distance);
+            }
+        }
+        let got = world.closest_pair(&segments, &radii, None).unwrap();
+        prop_assert_eq!(got.proximity.distance, brute);
+    }
+}
+
+/// A short study run with `extra` obstacles added, its report without the
+/// timing figures.
+fn run_with_obstacles(obstacles: &[Value]) -> Option<(Value, Value)> {
+    let mut v = study_json();
+    v["timing"]["duration"] = serde_json::json!(0.3);
+    v["obstacles"] = Value::Array(obstacles.to_vec());
+    let task = Task::from_spec(
+        &TaskSpec::from_json(&v.to_string()).unwrap(),
+        &Default::default(),
+    )
+    .unwrap();
+    let out = nullpath::sim::run(&task).ok()?;
+    let mut report = serde_json::to_value(&out.report).unwrap();
+    report["timing"] = Value::Null;
+    Some((serde_json::to_value(&out.samples).unwrap(), report))
+}
+
+proptest! {
+    #![proptest_config(config(12))]
+
+    /// Permuting the obstacles leaves the run unchanged: samples and report
+    /// (ties are broken by the obstacles' content, not their place).
+    #[test]
+    fn permuting_obstacles_leaves_the_run_unchanged(
+        extra in prop::collection::vec((0.2..0.6f64, -0.5..0.5f64, 0.0..0.8f64, 0.02..0.08f64), 0..5),
+        perm in any::<u64>(),
+    ) {
+        let mut obstacles: Vec<Value> = study_json()["obstacles"].as_array().unwrap().clone();
+        for (i, (x, y, z, r)) in extra.iter().enumerate() {
+            // Mirror images of each other where possible: exact ties.
+            obstacles.push(serde_json::json!({"name": format!("s{i}"), "shape": "sphere", "center": [x + 0.3, *y, *z], "radius": r}));
+            obstacles.push(serde_json::json!({"name": format!("t{i}"), "shape": "sphere", "center": [x + 0.3, -*y, *z], "radius": r}));
+        }
+        // A random placement can put the start inside an obstacle.
+        let reference = run_with_obstacles(&obstacles);
+        prop_assume!(reference.is_some());
+        let reference = reference.unwrap();
+        let mut shuffled = obstacles.clone();
+        let mut state = perm | 1;
+        for i in (1..shuffled.len()).rev() {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            shuffled.swap(i, (state % (i as u64 + 1)) as usize);
+        }
+        let permuted = run_with_obstacles(&shuffled).unwrap();
+        prop_assert_eq!(&reference.1, &permuted.1);
+        prop_assert!(reference.0 == permuted.0, "samples differ");
+    }
+}
