@@ -52,7 +52,8 @@ start_server() {
     PORT=$(free_port)
     BASE=http://127.0.0.1:$PORT
     NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$PORT" \
-        --body-timeout-s "$TIMEOUT_S" --header-timeout-s "$TIMEOUT_S" >>"$LOG" 2>&1 &
+        --body-timeout-s "$TIMEOUT_S" --header-timeout-s "$TIMEOUT_S" \
+        --write-timeout-s "$TIMEOUT_S" >>"$LOG" 2>&1 &
     SERVER_PID=$!
     wait_healthy "$BASE" "$SERVER_PID" && return 0
     fail "server ready within 30 s"; finish
@@ -68,6 +69,7 @@ json.dump(s, open(f"{tmp}/valid.json", "w"))
 s["timing"]["duration"] = 80.0
 json.dump(s, open(f"{tmp}/full.json", "w"))
 s["timing"]["duration"] = 2000.0
+s["output"]["sample_dt"] = 1.0
 s["control"]["gradient"] = "numeric"
 json.dump(s, open(f"{tmp}/long.json", "w"))
 open(f"{tmp}/syntax.json", "w").write('{"path": [')
@@ -233,6 +235,44 @@ sys.exit(0 if body_ok and closed is not None and closed <= limit + 2 else 1)
 EOF
 ); then ok "slow clients cut after ${TIMEOUT_S} s: $(echo "$out" | tr '\n' ';')"; else fail "slow clients cut after ${TIMEOUT_S} s" "$(echo "$out" | tr '\n' ';')"; fi
 curl -s -f --max-time 2 -o /dev/null "$BASE/healthz" && ok "healthy after the faults" || fail "healthy after the faults"
+
+# --- extreme magnitudes: every answer a 4xx naming the field, never a 5xx -------------
+extreme_fail=
+for edit in '["obstacles"][0]["radius"] = 1e300' '["obstacles"][1]["height"] = 1e15' \
+    '["obstacles"][0]["center"] = [1e160, 0, 0]' '["control"]["k"] = 3000' '["control"]["k0"] = 1e99' \
+    '["timing"]["half_period"] = 5e-324' '["control"]["damping"] = 1e200' '["start"] = {"seed": [0, 1e15, 0, 1.57, 0, 0.87, 0]}'; do
+    python3 -c "
+import json; s = json.load(open('$TMP/valid.json')); s$edit; json.dump(s, open('$TMP/extreme.json', 'w'))"
+    code=$(curl -s -o "$TMP/extreme.out" -w '%{http_code}' -H 'Content-Type: application/json' \
+        --data-binary "@$TMP/extreme.json" "$BASE/v1/plan")
+    field=$(python3 -c "import json; print(json.load(open('$TMP/extreme.out'))['error']['field'])" 2>/dev/null)
+    if [ "$code" != 422 ] || [ -z "$field" ]; then extreme_fail="$extreme_fail [$edit -> $code $field]"; fi
+done
+if [ -z "$extreme_fail" ]; then ok "extreme magnitudes: 8 plans answered 422 with the field named"
+else fail "extreme magnitudes answered 422 with the field" "$extreme_fail"; fi
+
+# --- a geometry run whose client goes away: cancelled ------------------------------------
+python3 - "$TMP" <<'EOF2'
+import json, sys
+s = json.load(open(f"{sys.argv[1]}/valid.json"))
+# A short run (dt = 10 ms) whose geometry (50,000 samples) takes longer.
+s["timing"]["duration"] = 500.0; s["output"]["sample_dt"] = 0.01; s["control"]["dt"] = 0.01
+json.dump(s, open(f"{sys.argv[1]}/geometry.json", "w"))
+EOF2
+lines_before=$(wc -l <"$LOG")
+curl -s -o /dev/null --max-time 0.2 -H 'Content-Type: application/json' --data-binary "@$TMP/geometry.json" "$BASE/v1/plan?include=geometry"
+sleep 2
+t0=$(cpu_ticks); sleep 2; t1=$(cpu_ticks)
+cpu_s=$(python3 -c "print(($t1 - $t0) / $hz)")
+new_log=$(tail -n +"$((lines_before + 1))" "$LOG")
+if echo "$new_log" | grep -q 'cancelled computation stopped' && python3 -c "import sys; sys.exit(0 if $cpu_s < 0.5 else 1)"; then
+    ok "geometry run cancelled with its client ($(echo "$new_log" | grep -o 'ran_ms="[0-9.]*"' | head -n 1)), server idle afterwards (${cpu_s} s CPU in 2 s)"
+else fail "geometry run cancelled with its client" "cpu ${cpu_s} s; log: $(echo "$new_log" | tail -n 2)"; fi
+
+# --- six clients that never read the largest plan the limits allow ------------------------
+if out=$(python3 tests/stalled_readers.py "$PORT" "$TIMEOUT_S" "$SERVER_PID" "$TMP"
+); then ok "stalled readers: $(echo "$out" | tr '\n' ';')"; else fail "stalled readers: RSS <= 1 GB and connections closed" "$(echo "$out" | tr '\n' ';')"; fi
+curl -s -f --max-time 2 -o /dev/null "$BASE/healthz" && ok "healthy after the stalled readers" || fail "healthy after the stalled readers"
 
 # --- SIGTERM during load ----------------------------------------------------------------
 mkdir -p "$TMP/term"

@@ -421,6 +421,7 @@ pub(super) async fn plan(
     let task = Task::from_spec(&spec, &state.config.limits)?;
     let (bound, mut reservation) = reserve(&state, &task, format).await?;
     let cap = state.config.max_response_bytes as usize;
+    let st = state.clone();
     let body = compute(&state, move |cancel| {
         let out = sim::run_with(&task, Some(cancel), &mut |_, _| {})?;
         let mut w = CappedWriter::new(cap, bound.response_bytes as usize, cancel);
@@ -439,7 +440,7 @@ pub(super) async fn plan(
                 "the computation exceeded the time limit",
                 5,
             )),
-            (Err(_), Some(WriteStop::Cap)) => Err(over_response_cap(cap as u64)),
+            (Err(_), Some(WriteStop::Cap)) => Err(over_response_cap(&st, &bound)),
             (Err(e), None) => {
                 tracing::error!(error = %e, "serialising a plan failed");
                 Err(ApiError::internal())
@@ -456,12 +457,17 @@ pub(super) async fn plan(
         .into_response())
 }
 
-fn over_response_cap(cap: u64) -> ApiError {
+fn over_response_cap(state: &AppState, bound: &SizeBound) -> ApiError {
+    let cap = state.config.max_response_bytes;
+    let most = bound.max_samples(cap, state.budget.total_bytes());
     ApiError::invalid(
         "output.sample_dt",
         format!(
-            "the response could be larger than the limit of {} MB: raise output.sample_dt or shorten timing.duration",
-            cap / 1_000_000
+            "this answer could take up to {} MB for {} samples, over the service's limits ({} MB a response, {} MB for all requests in flight): at most {most} samples fit; raise output.sample_dt or shorten timing.duration",
+            bound.peak_bytes() / 1_000_000,
+            bound.samples,
+            cap / 1_000_000,
+            state.budget.total_bytes() / 1_000_000,
         ),
     )
 }
@@ -477,7 +483,7 @@ async fn reserve(
     if bound.response_bytes > state.config.max_response_bytes
         || !state.budget.fits(bound.peak_bytes())
     {
-        return Err(over_response_cap(state.config.max_response_bytes));
+        return Err(over_response_cap(state, &bound));
     }
     let deadline = tokio::time::Instant::now() + state.config.queue_timeout;
     let reservation = state

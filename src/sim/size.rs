@@ -41,6 +41,10 @@ pub struct SizeBound {
     /// The samples held in memory during the run (the report, the model and
     /// the scene are apart: bounded by the request body).
     pub samples_bytes: u64,
+    /// The response's bytes per sample (its part that grows with the run).
+    pub response_per_sample: u64,
+    /// The samples' memory per sample.
+    pub memory_per_sample: u64,
 }
 
 impl SizeBound {
@@ -107,7 +111,24 @@ impl SizeBound {
             samples,
             response_bytes,
             samples_bytes: samples * heap,
+            response_per_sample: per_sample,
+            memory_per_sample: heap,
         }
+    }
+
+    /// The most samples whose response stays within `max_response` and whose
+    /// peak memory stays within `max_peak` [bytes].
+    pub fn max_samples(&self, max_response: u64, max_peak: u64) -> u64 {
+        let fixed = self.response_bytes - self.response_per_sample * self.samples;
+        let by_response = max_response
+            .saturating_sub(fixed)
+            .checked_div(self.response_per_sample)
+            .unwrap_or(u64::MAX);
+        let by_peak = max_peak
+            .saturating_sub(fixed)
+            .checked_div(self.response_per_sample + self.memory_per_sample)
+            .unwrap_or(u64::MAX);
+        by_response.min(by_peak)
     }
 
     /// Everything a request holds at its peak: the samples and the response
@@ -150,8 +171,17 @@ mod tests {
     fn bounds_grow_with_the_samples() {
         let a = SizeBound::of(&study(1.0), OutputFormat::Json);
         let b = SizeBound::of(&study(10.0), OutputFormat::Json);
-        assert!(b.response_bytes > 9 * (a.response_bytes - 200_000) / 2);
-        assert_eq!(b.samples, 1001);
+        assert_eq!((a.samples, b.samples), (101, 1001));
+        assert_eq!(
+            b.response_bytes - a.response_bytes,
+            900 * a.response_per_sample
+        );
         assert!(b.samples_bytes >= 1001 * std::mem::size_of::<Sample>() as u64);
+        // The largest run under a cap: its bound fits, one more sample does not.
+        let cap = 10 << 20;
+        let n = b.max_samples(cap, u64::MAX);
+        let fixed = b.response_bytes - b.response_per_sample * b.samples;
+        assert!(fixed + n * b.response_per_sample <= cap);
+        assert!(fixed + (n + 1) * b.response_per_sample > cap);
     }
 }
