@@ -5,7 +5,7 @@
 //! assertion, so a violation is a crash the fuzzer reports.
 
 use nullpath::service::ApiError;
-use nullpath::sim::{self, RunOutput, SimError};
+use nullpath::sim::{self, OutputFormat, RunOutput, SimError, SizeBound};
 use nullpath::task::{Limits, SpecError, Task, TaskSpec};
 
 /// Caps that keep one execution short (at most 2000 control steps).
@@ -54,6 +54,8 @@ pub(crate) fn plan(data: &[u8]) -> Outcome {
     match sim::run(&task) {
         Ok(out) => {
             check_output(&out, &limits);
+            check_bounds(&task, &out);
+            check_order_independence(&spec, &out, &limits);
             Outcome::Planned
         }
         Err(e) => {
@@ -97,6 +99,66 @@ pub(crate) fn names_a_field(message: &str) -> bool {
         || message.contains("duplicate field `")
         || message.contains("expected struct TaskSpec")
         || message.contains("expected a JSON object (TaskSpec)")
+}
+
+/// The size bounds known before the run hold for what the run produced.
+fn check_bounds(task: &Task, out: &RunOutput) {
+    let json = serde_json::to_vec(out)
+        .expect("a run output serialises")
+        .len() as u64;
+    let bound = SizeBound::of(task, OutputFormat::Json);
+    assert!(
+        json <= bound.response_bytes,
+        "JSON {json} > bound {}",
+        bound.response_bytes
+    );
+    let csv = sim::samples_to_csv(&out.report, &out.samples).len() as u64;
+    let bound = SizeBound::of(task, OutputFormat::Csv);
+    assert!(
+        csv <= bound.response_bytes,
+        "CSV {csv} > bound {}",
+        bound.response_bytes
+    );
+    // The sample's clearance is the smallest of its links' (the closest pair
+    // is the minimum of all pairs).
+    for s in &out.samples {
+        let links = s
+            .link_clearance
+            .iter()
+            .flatten()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
+        if let Some(c) = s.clearance {
+            assert_eq!(
+                c, links,
+                "clearance {c} vs links' minimum {links} at t = {}",
+                s.t
+            );
+        }
+    }
+}
+
+/// The obstacles in reverse order give the same run.
+fn check_order_independence(spec: &TaskSpec, out: &RunOutput, limits: &Limits) {
+    if spec.obstacles.len() < 2 {
+        return;
+    }
+    let mut reversed = spec.clone();
+    reversed.obstacles.reverse();
+    // Default names follow the list position: name them as the first run did.
+    for (i, o) in reversed.obstacles.iter_mut().enumerate() {
+        let original = spec.obstacles.len() - 1 - i;
+        o.set_default_name(original);
+    }
+    let task = Task::from_spec(&reversed, limits).expect("a permutation validates");
+    let again = sim::run(&task).expect("a permutation runs");
+    assert_eq!(
+        again.samples, out.samples,
+        "obstacle order changed the samples"
+    );
+    let (mut a, mut b) = (again.report.clone(), out.report.clone());
+    a.timing = b.timing.clone();
+    assert_eq!(a, b, "obstacle order changed the report");
 }
 
 fn check_api_error(e: &ApiError, status: u16) {

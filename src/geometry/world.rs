@@ -696,6 +696,14 @@ impl World {
                 }
             }
         }
+        self.sort_canonically(out);
+    }
+
+    /// Pairs in the canonical order (capsule, then obstacle rank), so that
+    /// sums over them (the soft-min) do not depend on the obstacles' list
+    /// order. In place, no allocation.
+    fn sort_canonically(&self, pairs: &mut [ClosestPair]) {
+        pairs.sort_unstable_by_key(|p| (p.capsule, self.ranks[p.obstacle.0]));
     }
 
     /// [`World::pairs_below`] with the caller's [`ProximityCache`] (one per
@@ -727,6 +735,7 @@ impl World {
                     });
                 }
             });
+        self.sort_canonically(out);
     }
 
     /// The closest pair over all capsules (segments `segments_w[i]`, radii

@@ -301,6 +301,16 @@ pub enum ObstacleSpec {
 }
 
 impl ObstacleSpec {
+    /// Give an unnamed obstacle the name it gets at list position `index`
+    /// (`obstacle<index>`), so that it keeps it when the list is reordered.
+    pub fn set_default_name(&mut self, index: usize) {
+        let (ObstacleSpec::Cylinder { name, .. }
+        | ObstacleSpec::Sphere { name, .. }
+        | ObstacleSpec::Capsule { name, .. }
+        | ObstacleSpec::Box { name, .. }) = self;
+        name.get_or_insert_with(|| format!("obstacle{index}"));
+    }
+
     /// The obstacle's motion, if any.
     pub fn motion(&self) -> Option<&MotionSpec> {
         match self {

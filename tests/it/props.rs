@@ -652,9 +652,10 @@ proptest! {
 
 /// A short study run with `extra` obstacles added, its report without the
 /// timing figures.
-fn run_with_obstacles(obstacles: &[Value]) -> Option<(Value, Value)> {
+fn run_with_obstacles(obstacles: &[Value], mode: &str) -> Option<(Value, Value)> {
     let mut v = study_json();
     v["timing"]["duration"] = serde_json::json!(0.3);
+    v["control"]["mode"] = serde_json::json!(mode);
     v["obstacles"] = Value::Array(obstacles.to_vec());
     let task = Task::from_spec(
         &TaskSpec::from_json(&v.to_string()).unwrap(),
@@ -668,14 +669,16 @@ fn run_with_obstacles(obstacles: &[Value]) -> Option<(Value, Value)> {
 }
 
 proptest! {
-    #![proptest_config(config(12))]
+    #![proptest_config(config(24))]
 
-    /// Permuting the obstacles leaves the run unchanged: samples and report
-    /// (ties are broken by the obstacles' content, not their place).
+    /// Permuting the obstacles leaves the run unchanged in every mode:
+    /// samples and report (ties are broken, and pairs summed, in an order of
+    /// the obstacles' content, not of their place in the list).
     #[test]
     fn permuting_obstacles_leaves_the_run_unchanged(
         extra in prop::collection::vec((0.2..0.6f64, -0.5..0.5f64, 0.0..0.8f64, 0.02..0.08f64), 0..5),
         perm in any::<u64>(),
+        mode in prop::sample::select(vec!["nullspace_gradient", "nullspace_smooth", "qp"]),
     ) {
         let mut obstacles: Vec<Value> = study_json()["obstacles"].as_array().unwrap().clone();
         for (i, (x, y, z, r)) in extra.iter().enumerate() {
@@ -684,7 +687,7 @@ proptest! {
             obstacles.push(serde_json::json!({"name": format!("t{i}"), "shape": "sphere", "center": [x + 0.3, -*y, *z], "radius": r}));
         }
         // A random placement can put the start inside an obstacle.
-        let reference = run_with_obstacles(&obstacles);
+        let reference = run_with_obstacles(&obstacles, mode);
         prop_assume!(reference.is_some());
         let reference = reference.unwrap();
         let mut shuffled = obstacles.clone();
@@ -695,7 +698,7 @@ proptest! {
             state ^= state << 17;
             shuffled.swap(i, (state % (i as u64 + 1)) as usize);
         }
-        let permuted = run_with_obstacles(&shuffled).unwrap();
+        let permuted = run_with_obstacles(&shuffled, mode).unwrap();
         prop_assert_eq!(&reference.1, &permuted.1);
         prop_assert!(reference.0 == permuted.0, "samples differ");
     }
