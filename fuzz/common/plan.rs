@@ -156,7 +156,7 @@ fn check_order_independence(spec: &TaskSpec, out: &RunOutput, limits: &Limits) {
         again.samples, out.samples,
         "obstacle order changed the samples"
     );
-    let (mut a, mut b) = (again.report.clone(), out.report.clone());
+    let (mut a, b) = (again.report.clone(), out.report.clone());
     a.timing = b.timing.clone();
     assert_eq!(a, b, "obstacle order changed the report");
 }
