@@ -193,6 +193,31 @@ http e12 POST /v1/plan -H 'Content-Type: text/plain' --data-binary "@$TMP/study.
 check_error "Content-Type: text/plain" e12 "$STATUS" 415
 http e13 GET /v1/nope;                             check_error "GET /v1/nope" e13 "$STATUS" 404
 http e14 GET /v1/plan;                             check_error "GET /v1/plan" e14 "$STATUS" 405
+# Hostile input (issue 17): extreme magnitudes, missing keys, encodings, the
+# declared length, a path parameter that is not UTF-8.
+mkspec s.json 's["obstacles"][0]["radius"] = 1e300'
+post_json h1 /v1/plan s.json;                      check_error "radius 1e300 is 422, not 500" h1 "$STATUS" 422 "" "obstacles[0].radius"
+mkspec s.json 's["control"]["k"] = 3000'
+post_json h2 /v1/plan s.json;                      check_error "K dt = 3 is refused" h2 "$STATUS" 422 "" control.k
+mkspec s.json 'del s["path"]["to"]'
+post_json h3 /v1/plan s.json;                      check_error "missing path.to is named" h3 "$STATUS" 422 "" path.to
+mkspec s.json 's["timing"]["duration"] = 9000'
+post_json h4 /v1/plan s.json;                      check_error "a response over 128 MiB is 422" h4 "$STATUS" 422 "" output.sample_dt
+mkspec s.json 's["timing"]["duration"] = 1.0'
+gzip -c "$TMP/s.json" >"$TMP/s.json.gz"
+http h5 POST /v1/plan -H 'Content-Type: application/json' -H 'Content-Encoding: gzip' --data-binary "@$TMP/s.json.gz"
+check_status "a gzip body is decoded" 200 "$STATUS" h5
+http h6 POST /v1/plan -H 'Content-Type: application/json' -H 'Content-Encoding: gzip' --data-binary "@$TMP/s.json"
+check_error "a false Content-Encoding: gzip is 400" h6 "$STATUS" 400 malformed_json Content-Encoding
+http h7 POST /v1/plan -H 'Content-Type: application/json' -H 'Content-Encoding: br' --data-binary "@$TMP/s.json"
+check_error "Content-Encoding: br is 415" h7 "$STATUS" 415
+started=$(date +%s.%N)
+http h8 POST /v1/plan -H 'Content-Type: application/json' -H 'Expect: 100-continue' --data-binary "@$TMP/big.json"
+took=$(python3 -c "import time; print(f'{time.time() - $started:.2f}')")
+check_error "a declared 1.5 MB body is 413 without 100 Continue (${took} s)" h8 "$STATUS" 413 payload_too_large
+python3 -c "import sys; sys.exit(0 if $took < 0.9 else 1)" && ok "the 413 came at once (${took} s)" || fail "the 413 came at once" "${took} s"
+http h9 GET /v1/robots/%ff%fe
+check_error "a path parameter that is not UTF-8 is a JSON 400" h9 "$STATUS" 400 invalid_path
 fivexx=$(grep -c '^5' "$TMP/statuses")
 if [ "$fivexx" -eq 0 ]; then ok "no 5xx response"; else fail "no 5xx response" "$(grep '^5' "$TMP/statuses" | tr '\n' ';')"; fi
 
