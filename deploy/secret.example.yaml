@@ -1,0 +1,9 @@
+# An example only: create the real Secret out of band, e.g.
+#   kubectl create secret generic nullpath --from-literal=token=$(openssl rand -hex 32)
+apiVersion: v1
+kind: Secret
+metadata:
+  name: nullpath
+type: Opaque
+stringData:
+  token: change-me
