@@ -235,5 +235,8 @@ mod modes;
 #[path = "it/robust.rs"]
 mod robust;
 
+#[path = "it/hostile.rs"]
+mod hostile;
+
 #[path = "it/robots.rs"]
 mod robots;

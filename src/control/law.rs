@@ -221,8 +221,9 @@ impl ClearanceEval {
         self.with_self(w.map(Pair::from))
     }
 
-    /// `best` or the closest self pair, whichever is closer.
-    fn with_self(&self, best: Option<Pair>) -> Option<Pair> {
+    /// `best` or the closest self pair, whichever is closer (a self pair
+    /// only when strictly closer).
+    pub fn with_self(&self, best: Option<Pair>) -> Option<Pair> {
         if self.self_pairs.is_empty() {
             return best;
         }

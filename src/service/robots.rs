@@ -5,7 +5,7 @@
 
 use std::sync::Arc;
 
-use axum::extract::{Path, State};
+use axum::extract::State;
 use axum::http::StatusCode;
 use axum::routing::{get, post};
 use axum::{Json, Router};
@@ -13,7 +13,7 @@ use axum::{Json, Router};
 use super::dto::{
     ErrorBody, FrameDto, KinematicsRequest, KinematicsResponse, PairDto, RobotDto, RobotList,
 };
-use super::routes::{compute, JsonBody};
+use super::routes::{compute, ApiPath, JsonBody};
 use super::{ApiError, AppState};
 use crate::control::ClearanceEval;
 use crate::geometry::query::self_pair;
@@ -71,7 +71,7 @@ pub(super) async fn list(State(state): State<AppState>) -> Json<RobotList> {
     responses((status = 200, body = RobotDto), (status = 404, body = ErrorBody)))]
 pub(super) async fn by_id(
     State(state): State<AppState>,
-    Path(id): Path<String>,
+    ApiPath(id): ApiPath<String>,
 ) -> Result<Json<RobotDto>, ApiError> {
     describe(&state, &id)
         .map(Json)
@@ -111,7 +111,7 @@ pub(super) async fn register(
     responses((status = 204), (status = 404, body = ErrorBody), (status = 409, body = ErrorBody)))]
 pub(super) async fn remove(
     State(state): State<AppState>,
-    Path(id): Path<String>,
+    ApiPath(id): ApiPath<String>,
 ) -> Result<StatusCode, ApiError> {
     if robot::builtin(&id).is_some() {
         return Err(ApiError::new(
@@ -148,7 +148,7 @@ pub(super) async fn kinematics(
     let inner = state.clone();
     let resp = compute(&state, move |_| {
         let robot = resolve(&inner, &req.robot)?;
-        super::routes::check_q(&robot, &req.q)?;
+        crate::task::check_joint_values(&req.q, &robot, "q", false)?;
         let poses = robot
             .forward_kinematics(&req.q)
             .map_err(|e| ApiError::invalid("q", e.to_string()))?;
