@@ -339,3 +339,53 @@ async fn a_self_colliding_start_is_422_naming_both_links() {
         "{message}"
     );
 }
+
+#[test]
+fn robot_inspect_prints_chain_capsules_fits_and_pairs() {
+    let exe = env!("CARGO_BIN_EXE_nullpath");
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/robots/panda");
+    let out = std::process::Command::new(exe)
+        .args([
+            "robot",
+            "inspect",
+            &format!("{dir}/panda.urdf"),
+            "--srdf",
+            &format!("{dir}/panda.srdf"),
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    for needle in [
+        "chain panda_link0 -> panda_link8",
+        "panda_joint7",
+        "panda_hand",
+        "x hull",
+        "25 capsule pairs checked, 34 link pairs disabled",
+        "named state 'ready'",
+    ] {
+        assert!(text.contains(needle), "{needle}:\n{text}");
+    }
+    // A missing mesh names the link and the file, exit status non-zero.
+    let tmp = std::env::temp_dir().join(format!("nullpath-inspect-{}.urdf", std::process::id()));
+    std::fs::write(
+        &tmp,
+        std::fs::read_to_string(format!("{dir}/panda.urdf")).unwrap(),
+    )
+    .unwrap();
+    let out = std::process::Command::new(exe)
+        .args(["robot", "inspect", tmp.to_str().unwrap()])
+        .output()
+        .unwrap();
+    std::fs::remove_file(&tmp).ok();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("link 'panda_link0'") && err.contains("meshes/collision/link0.obj"),
+        "{err}"
+    );
+}
