@@ -95,6 +95,11 @@ pub trait RobotResolver {
     fn named(&self, name: &str) -> Option<Arc<Robot>>;
     /// Names and ids that would resolve (for error messages).
     fn known(&self) -> Vec<String>;
+    /// The robot built from `source` (an inline robot); a resolver may
+    /// keep recent ones so that the same content is built once.
+    fn inline(&self, source: &RobotSource) -> Result<Arc<Robot>, super::RobotError> {
+        source.build().map(Arc::new)
+    }
 }
 
 /// The built-in robots only.
@@ -190,6 +195,8 @@ impl RobotSource {
 pub struct Registry {
     robots: RwLock<BTreeMap<String, Arc<Robot>>>,
     capacity: usize,
+    /// Inline robots built recently, by content id, most recent last.
+    inline: std::sync::Mutex<Vec<(String, Arc<Robot>)>>,
 }
 
 /// The registry holds [`Registry::capacity`] robots already.
@@ -220,6 +227,7 @@ impl Registry {
         Self {
             robots: RwLock::new(BTreeMap::new()),
             capacity,
+            inline: std::sync::Mutex::new(Vec::new()),
         }
     }
 
@@ -259,9 +267,35 @@ impl Registry {
     }
 }
 
+/// Inline robots a [`Registry`] keeps built (least recently used dropped).
+const INLINE_CACHE: usize = 8;
+
 impl RobotResolver for Registry {
     fn named(&self, name: &str) -> Option<Arc<Robot>> {
         builtin(name).or_else(|| self.get(name))
+    }
+    fn inline(&self, source: &RobotSource) -> Result<Arc<Robot>, super::RobotError> {
+        let id = source.id();
+        if let Some(r) = self.get(&id) {
+            return Ok(r);
+        }
+        {
+            let mut cache = self.inline.lock().unwrap_or_else(|e| e.into_inner());
+            if let Some(i) = cache.iter().position(|(k, _)| *k == id) {
+                let hit = cache.remove(i);
+                let robot = hit.1.clone();
+                cache.push(hit);
+                return Ok(robot);
+            }
+        }
+        // Built outside the lock: other requests go on meanwhile.
+        let robot = Arc::new(source.build()?);
+        let mut cache = self.inline.lock().unwrap_or_else(|e| e.into_inner());
+        if cache.len() >= INLINE_CACHE {
+            cache.remove(0);
+        }
+        cache.push((id, robot.clone()));
+        Ok(robot)
     }
     fn known(&self) -> Vec<String> {
         let mut k = BuiltIns.known();
@@ -554,6 +588,10 @@ mod tests {
             RegistryFull { capacity: 1 }
         );
         assert!(reg.named(&src.id()).is_some() && reg.named("panda").is_some());
+        // Inline robots are built once per content.
+        let i1 = reg.inline(&other).unwrap();
+        let i2 = reg.inline(&other).unwrap();
+        assert!(Arc::ptr_eq(&i1, &i2));
         assert!(reg.remove(&src.id()) && reg.named(&src.id()).is_none());
     }
 

@@ -73,7 +73,8 @@ pub fn build_inline(inline: &InlineRobotSpec, prefix: &str) -> Result<(String, R
 }
 
 /// Resolve `robot` (field `robot`): a name or id through `robots` (unknown:
-/// a [`SpecErrorKind::NotFound`] error), or an inline robot, built here.
+/// a [`SpecErrorKind::NotFound`] error), or an inline robot, built by
+/// `robots` (which may keep it: the registry builds the same content once).
 pub fn resolve_robot(
     spec: &RobotSpec,
     robots: &dyn RobotResolver,
@@ -87,6 +88,11 @@ pub fn resolve_robot(
             ),
             kind: SpecErrorKind::NotFound,
         }),
-        RobotSpec::Inline(inline) => Ok(Arc::new(build_inline(inline, "robot")?.1)),
+        RobotSpec::Inline(inline) => {
+            let source = robot_source(inline, "robot")?;
+            robots
+                .inline(&source)
+                .map_err(|e| robot_error(e, &source, "robot"))
+        }
     }
 }
