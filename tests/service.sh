@@ -247,6 +247,38 @@ EOF
 ); then ok "concurrent plans identical without report.timing ($out)"
 else fail "concurrent plans identical without report.timing" "$out"; fi
 
+# --- metrics, readiness, compression ---------------------------------------------------
+python3 -c 'import prometheus_client' 2>/dev/null || python3 -m pip install -q prometheus-client >/dev/null 2>&1
+http ready GET /readyz;                            check_status "GET /readyz" 200 "$STATUS" ready
+metrics_check() {  # metrics_check OUT: parse with prometheus_client's OpenMetrics parser, print plan 200s
+    python3 - "$TMP/$1" <<'EOF'
+import sys
+from prometheus_client.openmetrics.parser import text_string_to_metric_families
+fams = {f.name: f for f in text_string_to_metric_families(open(sys.argv[1]).read())}
+plans = sum(s.value for s in fams["nullpath_http_requests"].samples
+            if s.name.endswith("_total") and s.labels["route"] == "/v1/plan" and s.labels["status"] == "200")
+steps = sum(s.value for s in fams["nullpath_plan_steps"].samples if s.name.endswith("_total"))
+hist = [s for s in fams["nullpath_http_request_duration_seconds"].samples if s.name.endswith("_count")]
+assert hist and "nullpath_queue_depth" in fams and "nullpath_memory_budget_used_bytes" in fams
+assert "nullpath_rejections" in fams
+print(int(plans), int(steps))
+EOF
+}
+http m1 GET /metrics
+if before=$(metrics_check m1); then ok "/metrics parses as OpenMetrics (plans 200, steps: $before)"; else fail "/metrics parses" "$(head -c 300 "$TMP/m1")"; fi
+mkspec s.json 's["timing"]["duration"] = 1.0'
+post_json m2 /v1/plan s.json
+http m3 GET /metrics
+after=$(metrics_check m3 || echo "0 0")
+if python3 -c "import sys; b, a = [list(map(int, x.split())) for x in sys.argv[1:]]; sys.exit(0 if a[0] == b[0] + 1 and a[1] == b[1] + 1000 else 1)" "$before" "$after"; then
+    ok "metrics move with the traffic: plans 200 and steps $before -> $after"
+else fail "metrics move with the traffic" "$before -> $after"; fi
+http gz POST /v1/plan -H 'Content-Type: application/json' -H 'Accept-Encoding: gzip' --data-binary "@$TMP/study.json"
+raw=$(wc -c <"$TMP/plan"); packed=$(wc -c <"$TMP/gz")
+if [ "$STATUS" = 200 ] && gunzip -c "$TMP/gz" | python3 -c 'import json, sys; assert len(json.load(sys.stdin)["samples"]) == 8001'; then
+    ok "Accept-Encoding: gzip: the study plan $raw -> $packed bytes"
+else fail "Accept-Encoding: gzip" "status $STATUS"; fi
+
 # --- bearer token (a second server with NULLPATH_TOKEN) -------------------------------
 TPORT=$(free_port)
 NULLPATH_TOKEN=t0ken-for-tests NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$TPORT" >"$TMP/token.log" 2>&1 &

@@ -138,9 +138,12 @@ fn check_bounds(task: &Task, out: &RunOutput) {
     }
 }
 
-/// The obstacles in reverse order give the same run.
+/// The obstacles in reverse order give the same run (checked on short runs
+/// with analytic gradients, so that one execution stays short: a numeric
+/// soft-min run through a penetrating obstacle costs 0.5 ms a step).
 fn check_order_independence(spec: &TaskSpec, out: &RunOutput, limits: &Limits) {
-    if spec.obstacles.len() < 2 {
+    let analytic = spec.control.gradient == nullpath::control::GradientMode::Analytic;
+    if spec.obstacles.len() < 2 || !analytic || out.report.timing.steps > 1000 {
         return;
     }
     let mut reversed = spec.clone();

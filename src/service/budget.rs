@@ -57,7 +57,6 @@ impl ResponseBudget {
     }
 
     /// Bytes free now.
-    #[cfg(test)]
     pub(crate) fn available_bytes(&self) -> u64 {
         self.units.available_permits() as u64 * UNIT
     }

@@ -6,6 +6,7 @@
 mod budget;
 mod dto;
 mod error;
+mod metrics;
 mod openapi;
 mod routes;
 mod view;
@@ -108,6 +109,7 @@ pub struct AppState {
     config: Arc<ServiceConfig>,
     permits: Arc<Semaphore>,
     budget: budget::ResponseBudget,
+    metrics: Arc<metrics::Metrics>,
 }
 
 impl AppState {
@@ -115,10 +117,12 @@ impl AppState {
     pub fn new(config: ServiceConfig) -> Self {
         let permits = Arc::new(Semaphore::new(config.max_concurrency.max(1)));
         let budget = budget::ResponseBudget::new(config.memory_budget_bytes);
+        let metrics = metrics::Metrics::new(budget.total_bytes());
         Self {
             config: Arc::new(config),
             permits,
             budget,
+            metrics,
         }
     }
 }

@@ -14,6 +14,7 @@ use crate::task::spec;
     ),
     paths(
         routes::healthz,
+        routes::readyz,
         routes::robots,
         routes::robot_by_name,
         routes::scenarios,

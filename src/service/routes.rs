@@ -29,6 +29,8 @@ pub(super) fn router(state: AppState) -> Router {
         .route("/", get(super::view::index))
         .route("/assets/app.js", get(super::view::app_js))
         .route("/healthz", get(healthz))
+        .route("/readyz", get(readyz))
+        .route("/metrics", get(metrics))
         .route("/v1/robots", get(robots))
         .route("/v1/robots/{name}", get(robot_by_name))
         .route("/v1/scenarios", get(scenarios))
@@ -40,9 +42,17 @@ pub(super) fn router(state: AppState) -> Router {
         .route("/openapi.json", get(openapi))
         .fallback(not_found)
         .method_not_allowed_fallback(method_not_allowed)
+        .route_layer(middleware::from_fn(tag_route))
         .layer(axum::extract::DefaultBodyLimit::max(body_limit))
         .layer(middleware::from_fn_with_state(state.clone(), require_token))
-        .layer(middleware::from_fn(log_request))
+        // gzip or zstd by Accept-Encoding (bodies under 32 bytes and images
+        // are sent as they are).
+        .layer(
+            tower_http::compression::CompressionLayer::new()
+                .gzip(true)
+                .zstd(true),
+        )
+        .layer(middleware::from_fn_with_state(state.clone(), log_request))
         .with_state(state)
 }
 
@@ -55,7 +65,7 @@ async fn require_token(State(state): State<AppState>, req: Request, next: Next) 
     };
     if matches!(
         req.uri().path(),
-        "/healthz" | "/openapi.json" | "/" | "/assets/app.js"
+        "/healthz" | "/readyz" | "/metrics" | "/openapi.json" | "/" | "/assets/app.js"
     ) {
         return next.run(req).await;
     }
@@ -81,13 +91,50 @@ async fn require_token(State(state): State<AppState>, req: Request, next: Next) 
     resp
 }
 
-async fn log_request(req: Request, next: Next) -> Response {
+/// The matched route's pattern, carried out on the response for the
+/// metrics (the outer layers run before routing).
+#[derive(Clone)]
+struct RouteTag(axum::extract::MatchedPath);
+
+async fn tag_route(req: Request, next: Next) -> Response {
+    let matched = req
+        .extensions()
+        .get::<axum::extract::MatchedPath>()
+        .cloned();
+    let mut resp = next.run(req).await;
+    if let Some(m) = matched {
+        resp.extensions_mut().insert(RouteTag(m));
+    }
+    resp
+}
+
+async fn log_request(State(state): State<AppState>, req: Request, next: Next) -> Response {
     let started = Instant::now();
     let method = req.method().clone();
     let path = req.uri().path().to_string();
     let resp = next.run(req).await;
     let status = resp.status().as_u16();
-    let latency_ms = started.elapsed().as_secs_f64() * 1e3;
+    let elapsed = started.elapsed().as_secs_f64();
+    let route = resp
+        .extensions()
+        .get::<RouteTag>()
+        .map_or("unmatched", |t| t.0.as_str())
+        .to_string();
+    let m = &state.metrics;
+    m.requests
+        .get_or_create(&super::metrics::RequestLabels {
+            route: route.clone(),
+            method: method.to_string(),
+            status,
+        })
+        .inc();
+    m.latency
+        .get_or_create(&super::metrics::RouteLabels {
+            route,
+            method: method.to_string(),
+        })
+        .observe(elapsed);
+    let latency_ms = elapsed * 1e3;
     tracing::info!(%method, %path, status, latency_ms = format!("{latency_ms:.3}"), "request");
     resp
 }
@@ -285,9 +332,16 @@ async fn compute<T: Send + 'static>(
 ) -> Result<T, ApiError> {
     let deadline = tokio::time::Instant::now() + state.config.request_timeout;
     let queue_deadline = deadline.min(tokio::time::Instant::now() + state.config.queue_timeout);
-    let permit = tokio::time::timeout_at(queue_deadline, state.permits.clone().acquire_owned())
-        .await
-        .map_err(|_| ApiError::unavailable("busy", "all workers are busy; retry later", 1))?
+    let m = &state.metrics;
+    m.queue_depth.inc();
+    let waited =
+        tokio::time::timeout_at(queue_deadline, state.permits.clone().acquire_owned()).await;
+    m.queue_depth.dec();
+    let permit = waited
+        .map_err(|_| {
+            reject(state, "busy");
+            ApiError::unavailable("busy", "all workers are busy; retry later", 1)
+        })?
         .map_err(|_| ApiError::internal())?;
     let cancel = Arc::new(AtomicBool::new(false));
     let mut guard = CancelOnDrop {
@@ -308,11 +362,14 @@ async fn compute<T: Send + 'static>(
         result
     });
     let result = match tokio::time::timeout_at(deadline, handle).await {
-        Err(_) => Err(ApiError::unavailable(
-            "timeout",
-            "the computation exceeded the time limit",
-            5,
-        )),
+        Err(_) => {
+            reject(state, "timeout");
+            Err(ApiError::unavailable(
+                "timeout",
+                "the computation exceeded the time limit",
+                5,
+            ))
+        }
         Ok(Err(join)) => {
             guard.finished = true;
             tracing::error!(error = %join, "computation panicked");
@@ -325,6 +382,38 @@ async fn compute<T: Send + 'static>(
     };
     drop(guard);
     result
+}
+
+fn reject(state: &AppState, reason: &'static str) {
+    state
+        .metrics
+        .rejections
+        .get_or_create(&super::metrics::RejectionLabels { reason })
+        .inc();
+}
+
+/// Readiness: the service can take requests (it keeps no store yet, so this
+/// is liveness plus the memory budget's state).
+#[utoipa::path(get, path = "/readyz", responses((status = 200, body = Health)))]
+pub(super) async fn readyz() -> Json<Health> {
+    Json(Health {
+        status: "ready",
+        version: env!("CARGO_PKG_VERSION"),
+    })
+}
+
+/// Prometheus metrics in the OpenMetrics text format.
+pub(super) async fn metrics(State(state): State<AppState>) -> Response {
+    let used = state.budget.total_bytes() - state.budget.available_bytes();
+    state.metrics.budget_used_bytes.set(used);
+    (
+        [(
+            header::CONTENT_TYPE,
+            "application/openmetrics-text; version=1.0.0; charset=utf-8",
+        )],
+        state.metrics.encode(),
+    )
+        .into_response()
 }
 
 /// Liveness.
@@ -424,6 +513,7 @@ pub(super) async fn plan(
     let st = state.clone();
     let body = compute(&state, move |cancel| {
         let out = sim::run_with(&task, Some(cancel), &mut |_, _| {})?;
+        st.metrics.plan_steps.inc_by(task.steps);
         let mut w = CappedWriter::new(cap, bound.response_bytes as usize, cancel);
         let written = match format {
             OutputFormat::Csv => sim::write_csv(&out.report, &out.samples, &mut w),
@@ -491,6 +581,7 @@ async fn reserve(
         .reserve(bound.peak_bytes(), deadline)
         .await
         .ok_or_else(|| {
+            reject(state, "busy");
             ApiError::unavailable(
                 "busy",
                 "the memory budget for requests in flight is spent; retry later",
@@ -518,8 +609,10 @@ pub(super) async fn plot(
         .map_err(|e: crate::plot::PlotError| ApiError::not_found(e.to_string()))?;
     let task = Task::from_spec(&spec, &state.config.limits)?;
     let (_, mut reservation) = reserve(&state, &task, OutputFormat::Plot).await?;
+    let st = state.clone();
     let svg = compute(&state, move |cancel| {
         let out = sim::run_with(&task, Some(cancel), &mut |_, _| {})?;
+        st.metrics.plan_steps.inc_by(task.steps);
         if cancel.load(Ordering::Relaxed) {
             return Err(sim::SimError::Cancelled { t_s: task.duration }.into());
         }

@@ -6,8 +6,8 @@
 //! the longest text a double can print as (24 characters,
 //! `-1.2345678901234567e-308`), names at their full length, and the heap
 //! of a sample at its capacity plus the allocator's overhead. Typical
-//! answers are 2 to 4 times smaller (the study's JSON: 375 bytes a sample
-//! against a bound of 1,331).
+//! answers are about 1.5 times smaller (the study's JSON: 918 bytes a
+//! sample against a bound of 1,423).
 
 use super::report::{Sample, MAX_BELOW_MARGIN_INTERVALS};
 use crate::task::Task;
@@ -156,6 +156,11 @@ mod tests {
         let json = serde_json::to_vec(&out).unwrap().len() as u64;
         let csv = crate::sim::samples_to_csv(&out.report, &out.samples).len() as u64;
         let b = SizeBound::of(&task, OutputFormat::Json);
+        eprintln!(
+            "study JSON: {} bytes a sample, bound {}",
+            json / b.samples,
+            b.response_per_sample
+        );
         assert_eq!(b.samples, out.samples.len() as u64);
         assert!(json <= b.response_bytes, "{json} > {}", b.response_bytes);
         // A bound, but not a wild one.
