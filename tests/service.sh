@@ -279,16 +279,27 @@ if [ "$STATUS" = 200 ] && gunzip -c "$TMP/gz" | python3 -c 'import json, sys; as
     ok "Accept-Encoding: gzip: the study plan $raw -> $packed bytes"
 else fail "Accept-Encoding: gzip" "status $STATUS"; fi
 
-# --- bearer token (a second server with NULLPATH_TOKEN) -------------------------------
+# --- bearer token and JSON logs (a second server with NULLPATH_TOKEN) ---------------------
 TPORT=$(free_port)
-NULLPATH_TOKEN=t0ken-for-tests NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$TPORT" >"$TMP/token.log" 2>&1 &
+NULLPATH_TOKEN=t0ken-for-tests NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$TPORT" \
+    --log-format json >"$TMP/token.log" 2>&1 &
 TOKEN_PID=$!
 wait_healthy "http://127.0.0.1:$TPORT" "$TOKEN_PID"  # the checks below fail otherwise
 code=$(curl -s --max-time 10 -o "$TMP/t401" -w '%{http_code}' "http://127.0.0.1:$TPORT/v1/robots")
 check_error "token server: GET /v1/robots without a token" t401 "$code" 401 unauthorized
 code=$(curl -s --max-time 10 -o "$TMP/t200" -w '%{http_code}' -H 'Authorization: Bearer t0ken-for-tests' "http://127.0.0.1:$TPORT/v1/robots")
 check_status "token server: GET /v1/robots with Authorization: Bearer" 200 "$code" t200
+rid=$(curl -s --max-time 10 -o /dev/null -D - -H 'x-request-id: req-42' "http://127.0.0.1:$TPORT/healthz" | tr -d '\r' | awk -F': ' 'tolower($1) == "x-request-id" {print $2}')
 kill -TERM "$TOKEN_PID"; wait "$TOKEN_PID" 2>/dev/null
+if [ "$rid" = req-42 ] && python3 - "$TMP/token.log" <<'EOF'
+import json, sys
+lines = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
+requests = [l for l in lines if l["fields"].get("message") == "request"]
+assert len(requests) >= 3 and all(l["span"]["request_id"] not in ("", "-") for l in requests)
+assert any(l["span"]["request_id"] == "req-42" and l["fields"]["path"] == "/healthz" for l in requests)
+EOF
+then ok "JSON logs: every line parses, each request line carries its request id (echoed: $rid)"
+else fail "JSON logs with request ids" "echoed '$rid'; $(tail -n 2 "$TMP/token.log")"; fi
 
 # --- graceful shutdown ---------------------------------------------------------------
 kill -TERM "$SERVER_PID"

@@ -88,6 +88,10 @@ enum Command {
         /// samples and responses, held until each body is sent.
         #[arg(long, default_value_t = 512 << 20)]
         memory_budget_bytes: u64,
+        /// Log format on stderr: `text`, or `json` (one object a line, with
+        /// the request id of each request's span).
+        #[arg(long, default_value = "text", value_parser = ["text", "json"])]
+        log_format: String,
         /// Bearer token every /v1 route requires (default: the NULLPATH_TOKEN
         /// environment variable; none: no authentication). Prefer the
         /// variable: arguments are visible to other local users.
@@ -509,16 +513,28 @@ fn run_cli() -> Result<()> {
             write_timeout_s,
             max_response_bytes,
             memory_budget_bytes,
+            log_format,
             token,
         } => {
-            tracing_subscriber::fmt()
-                .with_env_filter(
-                    tracing_subscriber::EnvFilter::try_from_default_env()
-                        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info")),
-                )
-                .with_writer(std::io::stderr)
-                .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
-                .init();
+            let filter = || {
+                tracing_subscriber::EnvFilter::try_from_default_env()
+                    .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info"))
+            };
+            if log_format == "json" {
+                tracing_subscriber::fmt()
+                    .json()
+                    .with_current_span(true)
+                    .with_span_list(false)
+                    .with_env_filter(filter())
+                    .with_writer(std::io::stderr)
+                    .init();
+            } else {
+                tracing_subscriber::fmt()
+                    .with_env_filter(filter())
+                    .with_writer(std::io::stderr)
+                    .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
+                    .init();
+            }
             let token = token
                 .or_else(|| std::env::var("NULLPATH_TOKEN").ok())
                 .filter(|t| !t.is_empty());

@@ -53,6 +53,22 @@ pub(super) fn router(state: AppState) -> Router {
                 .zstd(true),
         )
         .layer(middleware::from_fn_with_state(state.clone(), log_request))
+        // A request id (x-request-id, made here unless the client sent one)
+        // on every request's span and log lines, echoed in the response.
+        .layer(
+            tower_http::trace::TraceLayer::new_for_http().make_span_with(|req: &Request| {
+                let id = req
+                    .headers()
+                    .get("x-request-id")
+                    .and_then(|v| v.to_str().ok())
+                    .unwrap_or("-");
+                tracing::info_span!("request", request_id = %id)
+            }),
+        )
+        .layer(tower_http::request_id::PropagateRequestIdLayer::x_request_id())
+        .layer(tower_http::request_id::SetRequestIdLayer::x_request_id(
+            tower_http::request_id::MakeRequestUuid,
+        ))
         .with_state(state)
 }
 
@@ -348,7 +364,9 @@ async fn compute<T: Send + 'static>(
         cancel: cancel.clone(),
         finished: false,
     };
+    let span = tracing::Span::current();
     let handle = tokio::task::spawn_blocking(move || {
+        let _entered = span.enter();
         let _permit = permit;
         let started = Instant::now();
         let result = work(&cancel);
