@@ -274,16 +274,59 @@ EOF
 ); then ok "concurrent plans identical without report.timing ($out)"
 else fail "concurrent plans identical without report.timing" "$out"; fi
 
-# --- bearer token (a second server with NULLPATH_TOKEN) -------------------------------
+# --- metrics, readiness, compression ---------------------------------------------------
+python3 -c 'import prometheus_client' 2>/dev/null || python3 -m pip install -q prometheus-client >/dev/null 2>&1
+http ready GET /readyz;                            check_status "GET /readyz" 200 "$STATUS" ready
+metrics_check() {  # metrics_check OUT: parse with prometheus_client's OpenMetrics parser, print plan 200s
+    python3 - "$TMP/$1" <<'EOF'
+import sys
+from prometheus_client.openmetrics.parser import text_string_to_metric_families
+fams = {f.name: f for f in text_string_to_metric_families(open(sys.argv[1]).read())}
+plans = sum(s.value for s in fams["nullpath_http_requests"].samples
+            if s.name.endswith("_total") and s.labels["route"] == "/v1/plan" and s.labels["status"] == "200")
+steps = sum(s.value for s in fams["nullpath_plan_steps"].samples if s.name.endswith("_total"))
+hist = [s for s in fams["nullpath_http_request_duration_seconds"].samples if s.name.endswith("_count")]
+assert hist and "nullpath_queue_depth" in fams and "nullpath_memory_budget_used_bytes" in fams
+assert "nullpath_rejections" in fams
+print(int(plans), int(steps))
+EOF
+}
+http m1 GET /metrics
+if before=$(metrics_check m1); then ok "/metrics parses as OpenMetrics (plans 200, steps: $before)"; else fail "/metrics parses" "$(head -c 300 "$TMP/m1")"; fi
+mkspec s.json 's["timing"]["duration"] = 1.0'
+post_json m2 /v1/plan s.json
+http m3 GET /metrics
+after=$(metrics_check m3 || echo "0 0")
+if python3 -c "import sys; b, a = [list(map(int, x.split())) for x in sys.argv[1:]]; sys.exit(0 if a[0] == b[0] + 1 and a[1] == b[1] + 1000 else 1)" "$before" "$after"; then
+    ok "metrics move with the traffic: plans 200 and steps $before -> $after"
+else fail "metrics move with the traffic" "$before -> $after"; fi
+http gz POST /v1/plan -H 'Content-Type: application/json' -H 'Accept-Encoding: gzip' --data-binary "@$TMP/study.json"
+raw=$(wc -c <"$TMP/plan"); packed=$(wc -c <"$TMP/gz")
+if [ "$STATUS" = 200 ] && gunzip -c "$TMP/gz" | python3 -c 'import json, sys; assert len(json.load(sys.stdin)["samples"]) == 8001'; then
+    ok "Accept-Encoding: gzip: the study plan $raw -> $packed bytes"
+else fail "Accept-Encoding: gzip" "status $STATUS"; fi
+
+# --- bearer token and JSON logs (a second server with NULLPATH_TOKEN) ---------------------
 TPORT=$(free_port)
-NULLPATH_TOKEN=t0ken-for-tests NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$TPORT" >"$TMP/token.log" 2>&1 &
+NULLPATH_TOKEN=t0ken-for-tests NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$TPORT" \
+    --log-format json >"$TMP/token.log" 2>&1 &
 TOKEN_PID=$!
 wait_healthy "http://127.0.0.1:$TPORT" "$TOKEN_PID"  # the checks below fail otherwise
 code=$(curl -s --max-time 10 -o "$TMP/t401" -w '%{http_code}' "http://127.0.0.1:$TPORT/v1/robots")
 check_error "token server: GET /v1/robots without a token" t401 "$code" 401 unauthorized
 code=$(curl -s --max-time 10 -o "$TMP/t200" -w '%{http_code}' -H 'Authorization: Bearer t0ken-for-tests' "http://127.0.0.1:$TPORT/v1/robots")
 check_status "token server: GET /v1/robots with Authorization: Bearer" 200 "$code" t200
+rid=$(curl -s --max-time 10 -o /dev/null -D - -H 'x-request-id: req-42' "http://127.0.0.1:$TPORT/healthz" | tr -d '\r' | awk -F': ' 'tolower($1) == "x-request-id" {print $2}')
 kill -TERM "$TOKEN_PID"; wait "$TOKEN_PID" 2>/dev/null
+if [ "$rid" = req-42 ] && python3 - "$TMP/token.log" <<'EOF'
+import json, sys
+lines = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
+requests = [l for l in lines if l["fields"].get("message") == "request"]
+assert len(requests) >= 3 and all(l["span"]["request_id"] not in ("", "-") for l in requests)
+assert any(l["span"]["request_id"] == "req-42" and l["fields"]["path"] == "/healthz" for l in requests)
+EOF
+then ok "JSON logs: every line parses, each request line carries its request id (echoed: $rid)"
+else fail "JSON logs with request ids" "echoed '$rid'; $(tail -n 2 "$TMP/token.log")"; fi
 
 # --- graceful shutdown ---------------------------------------------------------------
 kill -TERM "$SERVER_PID"

@@ -6,6 +6,7 @@
 mod budget;
 mod dto;
 mod error;
+mod metrics;
 mod openapi;
 mod robots;
 mod routes;
@@ -111,6 +112,7 @@ pub struct AppState {
     /// Registered robots (in memory) and the built-ins.
     registry: Arc<crate::robot::Registry>,
     budget: budget::ResponseBudget,
+    metrics: Arc<metrics::Metrics>,
 }
 
 impl AppState {
@@ -118,11 +120,13 @@ impl AppState {
     pub fn new(config: ServiceConfig) -> Self {
         let permits = Arc::new(Semaphore::new(config.max_concurrency.max(1)));
         let budget = budget::ResponseBudget::new(config.memory_budget_bytes);
+        let metrics = metrics::Metrics::new(budget.total_bytes());
         Self {
             config: Arc::new(config),
             permits,
             registry: Arc::new(crate::robot::Registry::new()),
             budget,
+            metrics,
         }
     }
 }

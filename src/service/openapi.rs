@@ -14,6 +14,7 @@ use crate::task::spec;
     ),
     paths(
         routes::healthz,
+        routes::readyz,
         robots::list,
         robots::by_id,
         robots::register,
