@@ -237,3 +237,6 @@ mod robust;
 
 #[path = "it/hostile.rs"]
 mod hostile;
+
+#[path = "it/robots.rs"]
+mod robots;

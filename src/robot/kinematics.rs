@@ -1,9 +1,13 @@
 //! Forward kinematics of every frame and the analytic position Jacobian of
-//! any point fixed on any link.
+//! any point fixed on any link (revolute and prismatic joints), and the
+//! 6 x n Jacobian (linear and angular rows) of a point.
 
 use crate::math::{Jac3, Pose, Rot3, Vec3};
 
-use super::Robot;
+use super::{JointKind, Robot};
+
+/// A 6 x n Jacobian: rows vx, vy, vz, wx, wy, wz in world axes.
+pub type Jac6 = nalgebra::Matrix6xX<f64>;
 
 /// Errors of kinematic queries.
 #[derive(Debug, thiserror::Error, PartialEq)]
@@ -58,11 +62,18 @@ impl Robot {
                 poses_w[i + 1] = Pose::from_parts(t.into(), Rot3::from_matrix_unchecked(r));
                 continue;
             }
-            let rot = joint_rotation(joint.axis_is_z, &joint.axis, q[i]);
-            let pose_prev_i = Pose::from_parts(
-                joint.pose_prev_joint.translation,
-                joint.pose_prev_joint.rotation * rot,
-            );
+            let pose_prev_i = match joint.kind {
+                JointKind::Revolute => Pose::from_parts(
+                    joint.pose_prev_joint.translation,
+                    joint.pose_prev_joint.rotation * joint_rotation(false, &joint.axis, q[i]),
+                ),
+                JointKind::Prismatic => Pose::from_parts(
+                    (joint.pose_prev_joint.translation.vector
+                        + joint.pose_prev_joint.rotation * (joint.axis.into_inner() * q[i]))
+                        .into(),
+                    joint.pose_prev_joint.rotation,
+                ),
+            };
             poses_w[i + 1] = poses_w[i] * pose_prev_i;
         }
     }
@@ -95,7 +106,8 @@ impl Robot {
 
     /// Position Jacobian (3xn, world axes) of the point `p_w` [m] taken as
     /// fixed on frame `frame`: column j is axis_w_j x (p_w - o_w_j) for the
-    /// joints that move that frame (j <= frame), zero for the others.
+    /// revolute joints that move that frame (j <= frame), axis_w_j for the
+    /// prismatic ones, zero for the others.
     /// Written into `jac` (no allocation when it is 3xn already).
     pub fn point_jacobian_into(&self, poses_w: &[Pose], frame: usize, p_w: &Vec3, jac: &mut Jac3) {
         let n = self.dof();
@@ -111,12 +123,47 @@ impl Robot {
                 } else {
                     pose.rotation * joint.axis.into_inner()
                 };
-                axis_w.cross(&(p_w - pose.translation.vector))
+                match joint.kind {
+                    JointKind::Revolute => axis_w.cross(&(p_w - pose.translation.vector)),
+                    JointKind::Prismatic => axis_w,
+                }
             } else {
                 Vec3::zeros()
             };
             jac.set_column(j, &col);
         }
+    }
+
+    /// 6 x n Jacobian of the point `p_w` [m] fixed on frame `frame`: the
+    /// position rows of [`Robot::point_jacobian_into`] over the angular
+    /// rows (axis_w_j for revolute joints moving the frame, 0 otherwise).
+    pub fn point_jacobian6(&self, poses_w: &[Pose], frame: usize, p_w: &Vec3) -> Jac6 {
+        let n = self.dof();
+        let mut lin = Jac3::zeros(n);
+        self.point_jacobian_into(poses_w, frame, p_w, &mut lin);
+        let mut jac = Jac6::zeros(n);
+        for j in 0..n {
+            jac.fixed_view_mut::<3, 1>(0, j).copy_from(&lin.column(j));
+            if j < frame && self.joints[j].kind == JointKind::Revolute {
+                let axis_w = poses_w[j + 1].rotation * self.joints[j].axis.into_inner();
+                jac.fixed_view_mut::<3, 1>(3, j).copy_from(&axis_w);
+            }
+        }
+        jac
+    }
+
+    /// 6 x n Jacobian of the end-effector point (the tip link's origin).
+    pub fn ee_jacobian6(&self, poses_w: &[Pose]) -> Jac6 {
+        let p = self.ee_position(poses_w);
+        self.point_jacobian6(poses_w, self.dof(), &p)
+    }
+
+    /// World pose of every carried link (in `Robot::links` order).
+    pub fn link_poses(&self, poses_w: &[Pose]) -> Vec<Pose> {
+        self.links
+            .iter()
+            .map(|l| poses_w[l.frame] * l.pose_frame_link)
+            .collect()
     }
 
     /// Position Jacobian of the end-effector point (3xn).
@@ -363,5 +410,81 @@ mod tests {
         let robot = embedded("xarm7").unwrap();
         let rule = robot.default_capsules(0.063);
         assert_eq!(robot.capsules, rule);
+    }
+}
+
+#[cfg(test)]
+mod prismatic_tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    /// Revolute, prismatic (tilted axis), revolute; a flange through a fixed
+    /// joint, a camera hanging off link a, a gripper finger on an off-chain
+    /// prismatic joint (held at 0 clamped into its limits).
+    const URDF: &str = r#"<robot name="rpr">
+      <link name="base"/><link name="a"/><link name="b"/><link name="c"/><link name="flange"/>
+      <link name="camera"/><link name="finger"/>
+      <joint name="j1" type="revolute"><parent link="base"/><child link="a"/><origin xyz="0 0 0.3"/>
+        <axis xyz="0 0 1"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
+      <joint name="j2" type="prismatic"><parent link="a"/><child link="b"/><origin xyz="0.1 0 0" rpy="0.2 0.1 0"/>
+        <axis xyz="1 0 1"/><limit lower="-0.2" upper="0.5" velocity="0.3" effort="1"/></joint>
+      <joint name="j3" type="revolute"><parent link="b"/><child link="c"/><origin xyz="0 0.2 0"/>
+        <axis xyz="0 1 0"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
+      <joint name="fl" type="fixed"><parent link="c"/><child link="flange"/><origin xyz="0.15 0 0"/></joint>
+      <joint name="cam" type="fixed"><parent link="a"/><child link="camera"/><origin xyz="0 0.05 0.1"/></joint>
+      <joint name="fing" type="prismatic"><parent link="flange"/><child link="finger"/><origin xyz="0.02 0 0"/>
+        <axis xyz="0 1 0"/><limit lower="0.01" upper="0.04" velocity="1" effort="1"/></joint>
+    </robot>"#;
+
+    #[test]
+    fn prismatic_columns_and_6xn_jacobian_match_finite_differences() {
+        let robot = Robot::from_urdf(URDF, "base", "flange").unwrap();
+        assert_eq!(robot.dof(), 3);
+        assert_eq!(robot.joints[1].kind, JointKind::Prismatic);
+        let names: Vec<&str> = robot.links.iter().map(|l| l.name.as_str()).collect();
+        for l in ["base", "a", "b", "c", "flange", "camera", "finger"] {
+            assert!(names.contains(&l), "{l} carried");
+        }
+        let q = [0.4, 0.25, -0.7];
+        let frames = robot.forward_kinematics(&q).unwrap();
+        let jac = robot.ee_jacobian6(&frames);
+        let h = 1e-6;
+        let rot = |q: &[f64]| *robot.forward_kinematics(q).unwrap()[3].rotation.matrix();
+        for j in 0..3 {
+            let (mut qp, mut qm) = (q, q);
+            qp[j] += h;
+            qm[j] -= h;
+            let fp = robot.forward_kinematics(&qp).unwrap();
+            let fm = robot.forward_kinematics(&qm).unwrap();
+            let v = (robot.ee_position(&fp) - robot.ee_position(&fm)) / (2.0 * h);
+            assert_relative_eq!(jac.fixed_view::<3, 1>(0, j).into_owned(), v, epsilon = 1e-8);
+            // Angular velocity: the axial vector of dR/dq R^T.
+            let dr = (rot(&qp) - rot(&qm)) / (2.0 * h);
+            let w = dr * rot(&q).transpose();
+            let omega = Vec3::new(w[(2, 1)], w[(0, 2)], w[(1, 0)]);
+            assert_relative_eq!(
+                jac.fixed_view::<3, 1>(3, j).into_owned(),
+                omega,
+                epsilon = 1e-8
+            );
+        }
+        // The prismatic column: the joint axis in world axes, no angular part.
+        let axis_w = frames[2].rotation * robot.joints[1].axis.into_inner();
+        assert_relative_eq!(
+            jac.fixed_view::<3, 1>(0, 1).into_owned(),
+            axis_w,
+            epsilon = 1e-15
+        );
+        assert_eq!(jac.fixed_view::<3, 1>(3, 1).amax(), 0.0);
+        // The finger is held at 0.01 (0 clamped into [0.01, 0.04]).
+        let poses = robot.link_poses(&frames);
+        let i = names.iter().position(|n| *n == "finger").unwrap();
+        let f = names.iter().position(|n| *n == "flange").unwrap();
+        let rel = poses[f].inverse() * poses[i];
+        assert_relative_eq!(
+            rel.translation.vector,
+            Vec3::new(0.02, 0.01, 0.0),
+            epsilon = 1e-15
+        );
     }
 }

@@ -8,6 +8,7 @@ mod dto;
 mod error;
 mod metrics;
 mod openapi;
+mod robots;
 mod routes;
 mod view;
 
@@ -103,11 +104,13 @@ impl Default for ServiceConfig {
     }
 }
 
-/// Shared state: configuration and the computation permits.
+/// Shared state: configuration, the computation permits and the robot registry.
 #[derive(Clone, Debug)]
 pub struct AppState {
     config: Arc<ServiceConfig>,
     permits: Arc<Semaphore>,
+    /// Registered robots (in memory) and the built-ins.
+    registry: Arc<crate::robot::Registry>,
     budget: budget::ResponseBudget,
     metrics: Arc<metrics::Metrics>,
 }
@@ -121,6 +124,7 @@ impl AppState {
         Self {
             config: Arc::new(config),
             permits,
+            registry: Arc::new(crate::robot::Registry::new()),
             budget,
             metrics,
         }

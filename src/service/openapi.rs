@@ -2,7 +2,7 @@
 //! task-spec types and the route annotations.
 
 use super::dto::*;
-use super::routes;
+use super::{robots, routes};
 use crate::task::spec;
 
 /// The API description served at `/openapi.json`.
@@ -15,13 +15,15 @@ use crate::task::spec;
     paths(
         routes::healthz,
         routes::readyz,
-        routes::robots,
-        routes::robot_by_name,
+        robots::list,
+        robots::by_id,
+        robots::register,
+        robots::remove,
         routes::scenarios,
         routes::scenario_by_name,
         routes::plan,
         routes::plot,
-        routes::kinematics,
+        robots::kinematics,
         routes::clearance
     ),
     components(schemas(

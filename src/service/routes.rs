@@ -18,8 +18,7 @@ use super::dto::*;
 use super::{ApiError, AppState};
 use crate::control::{ClearanceEval, ControlOptions, Controller, GradientMode};
 use crate::geometry::ObstacleId;
-use crate::robot;
-use crate::sim::{self, OutputFormat, PairName, SizeBound};
+use crate::sim::{self, OutputFormat, SizeBound};
 use crate::task::{self, Task, TaskSpec};
 
 /// All routes with their fallbacks and middleware.
@@ -31,15 +30,13 @@ pub(super) fn router(state: AppState) -> Router {
         .route("/healthz", get(healthz))
         .route("/readyz", get(readyz))
         .route("/metrics", get(metrics))
-        .route("/v1/robots", get(robots))
-        .route("/v1/robots/{name}", get(robot_by_name))
         .route("/v1/scenarios", get(scenarios))
         .route("/v1/scenarios/{name}", get(scenario_by_name))
         .route("/v1/plan", post(plan))
         .route("/v1/plot/{figure}", post(plot))
-        .route("/v1/kinematics", post(kinematics))
         .route("/v1/clearance", post(clearance))
         .route("/openapi.json", get(openapi))
+        .merge(super::robots::router())
         .fallback(not_found)
         .method_not_allowed_fallback(method_not_allowed)
         .route_layer(middleware::from_fn(tag_route))
@@ -342,7 +339,7 @@ impl Drop for CancelOnDrop {
 
 /// Run `work` on the blocking pool behind the concurrency permits, within
 /// the request time limit.
-async fn compute<T: Send + 'static>(
+pub(super) async fn compute<T: Send + 'static>(
     state: &AppState,
     work: impl FnOnce(&AtomicBool) -> Result<T, ApiError> + Send + 'static,
 ) -> Result<T, ApiError> {
@@ -443,36 +440,6 @@ pub(super) async fn healthz() -> Json<Health> {
     })
 }
 
-/// The embedded robots.
-#[utoipa::path(get, path = "/v1/robots", responses((status = 200, body = RobotList)))]
-pub(super) async fn robots() -> Json<RobotList> {
-    let robots = robot::EMBEDDED_ROBOTS
-        .iter()
-        .filter_map(|n| robot::embedded(n))
-        .map(|r| RobotDto::from(&r))
-        .collect();
-    Json(RobotList { robots })
-}
-
-fn embedded_robot(name: &str) -> Result<robot::Robot, ApiError> {
-    robot::embedded(name).ok_or_else(|| {
-        ApiError::not_found(format!(
-            "unknown robot '{name}' (embedded: {})",
-            robot::EMBEDDED_ROBOTS.join(", ")
-        ))
-        .field("robot")
-    })
-}
-
-/// One embedded robot: joints, limits, link capsules.
-#[utoipa::path(get, path = "/v1/robots/{name}", params(("name" = String, Path, description = "robot name, e.g. xarm7")),
-    responses((status = 200, body = RobotDto), (status = 404, body = ErrorBody)))]
-pub(super) async fn robot_by_name(
-    ApiPath(name): ApiPath<String>,
-) -> Result<Json<RobotDto>, ApiError> {
-    Ok(Json(RobotDto::from(&embedded_robot(&name)?)))
-}
-
 /// The embedded scenarios.
 #[utoipa::path(get, path = "/v1/scenarios", responses((status = 200, body = ScenarioList)))]
 pub(super) async fn scenarios() -> Json<ScenarioList> {
@@ -525,7 +492,7 @@ pub(super) async fn plan(
         OutputFormat::Json
     };
     // Validation before a worker is awaited: a bad spec is answered at once.
-    let task = Task::from_spec(&spec, &state.config.limits)?;
+    let task = Task::from_spec_in(&spec, &state.config.limits, &*state.registry)?;
     let (bound, mut reservation) = reserve(&state, &task, format).await?;
     let cap = state.config.max_response_bytes as usize;
     let st = state.clone();
@@ -625,7 +592,7 @@ pub(super) async fn plot(
     let figure: crate::plot::Figure = figure
         .parse()
         .map_err(|e: crate::plot::PlotError| ApiError::not_found(e.to_string()))?;
-    let task = Task::from_spec(&spec, &state.config.limits)?;
+    let task = Task::from_spec_in(&spec, &state.config.limits, &*state.registry)?;
     let (_, mut reservation) = reserve(&state, &task, OutputFormat::Plot).await?;
     let st = state.clone();
     let svg = compute(&state, move |cancel| {
@@ -648,42 +615,6 @@ pub(super) async fn plot(
         .into_response())
 }
 
-/// Forward kinematics and the end-effector position Jacobian.
-#[utoipa::path(post, path = "/v1/kinematics", request_body = KinematicsRequest, responses(
-    (status = 200, body = KinematicsResponse), (status = 400, body = ErrorBody), (status = 415, body = ErrorBody), (status = 422, body = ErrorBody)))]
-pub(super) async fn kinematics(
-    JsonBody(req): JsonBody<KinematicsRequest>,
-) -> Result<Json<KinematicsResponse>, ApiError> {
-    let robot = robot::embedded(&req.robot)
-        .ok_or_else(|| ApiError::invalid("robot", format!("unknown robot '{}'", req.robot)))?;
-    task::check_joint_values(&req.q, &robot, "q", false)?;
-    let poses = robot
-        .forward_kinematics(&req.q)
-        .map_err(|e| ApiError::invalid("q", e.to_string()))?;
-    let mut jac = crate::math::Jac3::zeros(robot.dof());
-    robot.ee_jacobian_into(&poses, &mut jac);
-    let frames = poses
-        .iter()
-        .zip(&robot.frame_links)
-        .map(|(p, link)| {
-            let m = p.rotation.matrix();
-            FrameDto {
-                link: link.clone(),
-                position: p.translation.vector.into(),
-                rotation: [0, 1, 2].map(|r| [m[(r, 0)], m[(r, 1)], m[(r, 2)]]),
-            }
-        })
-        .collect();
-    Ok(Json(KinematicsResponse {
-        robot: req.robot,
-        frames,
-        ee_position: robot.ee_position(&poses).into(),
-        jacobian: (0..3)
-            .map(|r| jac.row(r).iter().copied().collect())
-            .collect(),
-    }))
-}
-
 /// Every link-obstacle distance with witnesses and normals, and grad V both ways.
 #[utoipa::path(post, path = "/v1/clearance", request_body = ClearanceRequest, responses(
     (status = 200, body = ClearanceResponse), (status = 400, body = ErrorBody), (status = 415, body = ErrorBody),
@@ -693,8 +624,7 @@ pub(super) async fn clearance(
     JsonBody(req): JsonBody<ClearanceRequest>,
 ) -> Result<Json<ClearanceResponse>, ApiError> {
     let limits = state.config.limits;
-    let mut robot = robot::embedded(&req.robot)
-        .ok_or_else(|| ApiError::invalid("robot", format!("unknown robot '{}'", req.robot)))?;
+    let mut robot = (*super::robots::resolve(&state, &req.robot)?).clone();
     task::check_joint_values(&req.q, &robot, "q", false)?;
     if let Some(r) = req.link_radius {
         robot.set_link_radius(task::link_radius(r, "link_radius")?);
@@ -720,9 +650,11 @@ pub(super) async fn clearance(
                     point_on_link: p.point_on_link.into(),
                     point_on_obstacle: p.point_on_obstacle.into(),
                     normal: p.normal.into(),
+                    self_collision: false,
                 });
             }
         }
+        pairs.extend(crate::service::robots::self_pair_dtos(&robot, &eval));
         let mut ctrl = Controller::new(&robot, ControlOptions::default());
         let closest = ctrl.clearance_gradient(&robot, &world, &req.q, GradientMode::Analytic);
         let analytic: Vec<f64> = ctrl.gradient().iter().copied().collect();
@@ -736,15 +668,21 @@ pub(super) async fn clearance(
                 .iter()
                 .copied()
                 .reduce(|a, b| if world.beats(&b, &a) { b } else { a });
-            if brute.map(|b| (b.capsule, b.obstacle)) != Some((c.capsule, c.obstacle)) {
+            let brute = eval.with_self(brute.map(crate::geometry::Pair::from));
+            if brute.map(|b| (b.capsule, b.other)) != Some((c.capsule, c.other)) {
                 tracing::error!("closest pair disagrees with the pairs' minimum");
                 return Err(ApiError::internal());
             }
         }
         let mut ties = Vec::new();
+        let mut candidates: Vec<crate::geometry::Pair> =
+            all.iter().map(|p| crate::geometry::Pair::from(*p)).collect();
+        candidates.extend(eval.self_pairs.iter().map(|&(i, j)| {
+            crate::geometry::query::self_pair(&eval.segments_w, &eval.radii, i, j)
+        }));
         if let Some(c) = &closest {
-            for p in &all {
-                let same = (p.capsule, p.obstacle) == (c.capsule, c.obstacle);
+            for p in &candidates {
+                let same = (p.capsule, p.other) == (c.capsule, c.other);
                 if same || p.proximity.distance > c.proximity.distance + TIE_TOLERANCE_M {
                     continue;
                 }
@@ -752,7 +690,8 @@ pub(super) async fn clearance(
                 if self::max_abs_diff(&g, &analytic) > 1e-9 {
                     ties.push(TiedPairDto {
                         link: robot.capsules[p.capsule].link.clone(),
-                        obstacle: world.name(p.obstacle).to_string(),
+                        obstacle: crate::sim::pair_name(&robot, &world, p.capsule, p.other)
+                            .obstacle,
                         distance_m: p.proximity.distance,
                         gradient: g,
                     });
@@ -767,10 +706,7 @@ pub(super) async fn clearance(
         });
         Ok(ClearanceResponse {
             min_m: closest.map(|c| c.proximity.distance),
-            closest: closest.map(|c| PairName {
-                link: robot.capsules[c.capsule].link.clone(),
-                obstacle: world.name(c.obstacle).to_string(),
-            }),
+            closest: closest.map(|c| crate::sim::pair_name(&robot, &world, c.capsule, c.other)),
             pairs,
             gradient: GradientDto {
                 analytic,

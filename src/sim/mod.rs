@@ -6,6 +6,8 @@ mod gradcheck;
 mod report;
 mod size;
 
+pub(crate) use report::pair_name;
+
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
@@ -49,12 +51,15 @@ pub enum SimError {
         max: f64,
     },
     /// The start configuration is in collision.
-    #[error("the start configuration is in collision: link {link} and obstacle {obstacle} at {distance_m:.4} m")]
+    #[error("the start configuration is in collision: link {link} and {} {obstacle} at {distance_m:.4} m",
+        if *self_collision { "link" } else { "obstacle" })]
     StartInCollision {
         /// Link name.
         link: String,
-        /// Obstacle name.
+        /// Obstacle name, or the other link's for a self-collision.
         obstacle: String,
+        /// True when `obstacle` is another link.
+        self_collision: bool,
         /// Signed distance [m] (negative = penetration depth).
         distance_m: f64,
     },
@@ -170,7 +175,8 @@ pub fn run_with(
         if pair.proximity.distance < 0.0 {
             return Err(SimError::StartInCollision {
                 link: robot.capsules[pair.capsule].link.clone(),
-                obstacle: task.world.name(pair.obstacle).to_string(),
+                obstacle: report::pair_name(robot, &task.world, pair.capsule, pair.other).obstacle,
+                self_collision: matches!(pair.other, crate::geometry::Counterpart::Link(_)),
                 distance_m: pair.proximity.distance,
             });
         }

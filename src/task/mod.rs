@@ -2,10 +2,12 @@
 //! ([`spec`]), and its validation into a [`Task`] the engine can run.
 
 pub mod domain;
+mod robot;
 pub mod spec;
 mod tagged;
 mod validate;
 
+pub use robot::{build_inline, resolve_robot, robot_error, robot_source};
 pub use spec::{parse_json, TaskSpec};
 pub use validate::{
     check_joint_values, link_radius, world_from_specs, Limits, SpecError, SpecErrorKind, Start,
@@ -22,6 +24,10 @@ pub const SCENARIOS: &[(&str, &str)] = &[
     (
         "moving_obstacles",
         include_str!("../../assets/scenarios/moving_obstacles.json"),
+    ),
+    (
+        "panda_table_pick",
+        include_str!("../../assets/scenarios/panda_table_pick.json"),
     ),
 ];
 

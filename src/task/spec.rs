@@ -43,9 +43,16 @@ pub struct TaskSpec {
     /// Clearance below which the report flags an interval [m].
     #[serde(default = "default_margin")]
     pub safety_margin: f64,
+    /// Whether link-link pairs (not disabled) enter the clearance V.
+    #[serde(default = "default_true")]
+    pub self_collision: bool,
     /// Output sampling.
     #[serde(default)]
     pub output: OutputSpec,
+}
+
+fn default_true() -> bool {
+    true
 }
 
 fn default_margin() -> f64 {
@@ -79,10 +86,17 @@ pub struct InlineRobotSpec {
     /// Tip link; its origin is the end-effector point.
     pub tip_link: String,
     /// Capsule file JSON (same format as assets/robots/xarm7.capsules.json);
-    /// default: one capsule per segment between joint origins, 0.063 m.
+    /// default: capsules fitted to the links' `<collision>` geometry, else
+    /// one capsule per segment between joint origins, 0.063 m.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(value_type = Option<Object>)]
     pub capsules: Option<serde_json::Value>,
+    /// SRDF XML (disabled collision pairs, named states).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub srdf: Option<String>,
+    /// Collision meshes (OBJ, STL) by filename as the URDF names them, base64.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub meshes: BTreeMap<String, String>,
 }
 
 /// Start configuration: exactly one of `q` or `seed`.

@@ -8,7 +8,7 @@ use crate::robot::{self, Robot};
 use crate::trajectory::{Path, PathError, QuinticPeriodic, Trajectory};
 
 use super::domain::{self, in_range, in_range_open_low, position, size};
-use super::spec::{GainSpec, MotionSpec, ObstacleSpec, PathSpec, RobotSpec, TaskSpec};
+use super::spec::{GainSpec, MotionSpec, ObstacleSpec, PathSpec, TaskSpec};
 
 /// Whether a spec error is malformed JSON or a valid document that fails
 /// validation.
@@ -19,6 +19,8 @@ pub enum SpecErrorKind {
     Syntax,
     /// JSON of the wrong shape (type, unknown field) or a bad value.
     Invalid,
+    /// A name (the robot) that resolves to nothing.
+    NotFound,
 }
 
 /// A rejected task spec: the field path (`control.dt`, `obstacles[1].radius`)
@@ -177,29 +179,21 @@ pub fn link_radius(r: f64, field: &str) -> Result<f64, SpecError> {
 }
 
 impl Task {
-    /// Validate a spec against `limits`.
+    /// Validate a spec against `limits` (built-in robots only).
     pub fn from_spec(spec: &TaskSpec, limits: &Limits) -> Result<Self, SpecError> {
-        let mut robot = match &spec.robot {
-            RobotSpec::Named(name) => robot::embedded(name).ok_or_else(|| {
-                SpecError::invalid(
-                    "robot",
-                    format!(
-                        "unknown robot '{name}' (embedded: {})",
-                        robot::EMBEDDED_ROBOTS.join(", ")
-                    ),
-                )
-            })?,
-            RobotSpec::Inline(inline) => {
-                let capsules = inline.capsules.as_ref().map(|v| v.to_string());
-                Robot::from_urdf_with_capsules(
-                    &inline.urdf,
-                    &inline.base_link,
-                    &inline.tip_link,
-                    capsules.as_deref(),
-                )
-                .map_err(|e| SpecError::invalid("robot", e.to_string()))?
-            }
-        };
+        Self::from_spec_in(spec, limits, &robot::BuiltIns)
+    }
+
+    /// Validate a spec against `limits`, resolving `robot` through `robots`.
+    pub fn from_spec_in(
+        spec: &TaskSpec,
+        limits: &Limits,
+        robots: &dyn robot::RobotResolver,
+    ) -> Result<Self, SpecError> {
+        let mut robot = (*super::resolve_robot(&spec.robot, robots)?).clone();
+        if !spec.self_collision {
+            robot.self_pairs.clear();
+        }
         if let Some(r) = spec.link_radius {
             robot.set_link_radius(link_radius(r, "link_radius")?);
         }
@@ -235,6 +229,9 @@ impl Task {
                     Some(s) => {
                         check_joint_values(s, &robot, "start.seed", true)?;
                         s.clone()
+                    }
+                    None if robot.named_state("ready").is_some() => {
+                        robot.named_state("ready").unwrap_or_default().to_vec()
                     }
                     None if robot.name == "xarm7" && robot.dof() == 7 => {
                         robot::xarm7_ready_pose().to_vec()
