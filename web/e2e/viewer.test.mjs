@@ -92,7 +92,7 @@ test("viewer", { timeout: 240_000 }, async (t) => {
       assert.equal(await replan(page), "error");
       const msg = page.locator('.field-error[data-for="obstacles[0].radius"]');
       await msg.waitFor({ state: "visible" });
-      assert.match(await msg.innerText(), /radius|> ?0|positive/i);
+      assert.match(await msg.innerText(), /must be in \[1e-9, 1e6\] \[m\]/);
       assert.equal(await input.getAttribute("aria-invalid"), "true");
       // Right after the input's label.
       const adjacent = await input.evaluate(
