@@ -13,6 +13,31 @@ pub(crate) fn reference_path(file: &str) -> std::path::PathBuf {
 
 pub(crate) use crate::math::Lcg;
 
+/// A JSON fixture file, parsed.
+pub(crate) fn read_json(path: &std::path::Path) -> serde_json::Value {
+    let text =
+        std::fs::read_to_string(path).unwrap_or_else(|e| panic!("fixture {}: {e}", path.display()));
+    serde_json::from_str(&text).expect("fixture json")
+}
+
+/// A JSON array of three numbers as a vector.
+pub(crate) fn json_vec3(v: &serde_json::Value) -> crate::math::Vec3 {
+    crate::math::Vec3::new(
+        v[0].as_f64().unwrap(),
+        v[1].as_f64().unwrap(),
+        v[2].as_f64().unwrap(),
+    )
+}
+
+/// A JSON array of numbers.
+pub(crate) fn json_f64s(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
 /// `n` random segments: first endpoint uniform in the box `lo`..`hi` [m],
 /// second endpoint within +-`reach` [m] of it on each axis.
 pub(crate) fn random_segments(

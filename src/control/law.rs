@@ -257,6 +257,31 @@ impl ClearanceEval {
     /// written to `out` (cleared first).
     pub fn pairs_below(&mut self, world: &World, limit: f64, out: &mut Vec<Pair>) {
         world.pairs_below(&self.segments_w, &self.radii, limit, &mut self.world_pairs);
+        self.with_self_pairs_below(limit, out);
+    }
+
+    /// [`ClearanceEval::pairs_below`] through the caller's proximity cache
+    /// (see [`World::pairs_below_cached`]).
+    pub fn pairs_below_cached(
+        &mut self,
+        world: &World,
+        limit: f64,
+        cache: &mut ProximityCache,
+        out: &mut Vec<Pair>,
+    ) {
+        world.pairs_below_cached(
+            &self.segments_w,
+            &self.radii,
+            limit,
+            cache,
+            &mut self.world_pairs,
+        );
+        self.with_self_pairs_below(limit, out);
+    }
+
+    /// `out` = the link-obstacle pairs just queried, then the self pairs
+    /// below `limit`.
+    fn with_self_pairs_below(&self, limit: f64, out: &mut Vec<Pair>) {
         out.clear();
         out.extend(self.world_pairs.iter().map(|p| Pair::from(*p)));
         self_pairs_below(&self.segments_w, &self.radii, &self.self_pairs, limit, out);
@@ -349,7 +374,6 @@ pub struct Controller {
     soft_min_cache: ProximityCache,
     damper_cache: ProximityCache,
     pairs: Vec<Pair>,
-    world_pairs: Vec<ClosestPair>,
     probe_pairs: Vec<Pair>,
     /// Task part J+ (p_d_dot + K e) of q_dot [rad/s].
     task_velocity: VecN,
@@ -378,7 +402,6 @@ impl Controller {
             soft_min_cache: ProximityCache::new(),
             damper_cache: ProximityCache::new(),
             pairs: Vec::with_capacity(64),
-            world_pairs: Vec::with_capacity(64),
             probe_pairs: Vec::with_capacity(64),
             task_velocity: VecN::zeros(n),
             pair_grads: Vec::with_capacity(64 * n),
@@ -506,22 +529,8 @@ impl Controller {
             let beta = self.options.smooth_sharpness;
             let d_min = closest.proximity.distance;
             let limit = soft_min_reach(d_min, beta, self.candidate_band());
-            world.pairs_below_cached(
-                &self.eval.segments_w,
-                &self.eval.radii,
-                limit,
-                &mut self.soft_min_cache,
-                &mut self.world_pairs,
-            );
-            self.pairs
-                .extend(self.world_pairs.iter().map(|p| Pair::from(*p)));
-            self_pairs_below(
-                &self.eval.segments_w,
-                &self.eval.radii,
-                &self.eval.self_pairs,
-                limit,
-                &mut self.pairs,
-            );
+            self.eval
+                .pairs_below_cached(world, limit, &mut self.soft_min_cache, &mut self.pairs);
             if self.pairs.is_empty() {
                 self.pairs.push(closest);
             }
@@ -730,21 +739,10 @@ impl Controller {
         }
         let bound_rows = qp.rows;
         // Velocity dampers for every pair within the influence distance.
-        world.pairs_below_cached(
-            &self.eval.segments_w,
-            &self.eval.radii,
+        self.eval.pairs_below_cached(
+            world,
             o.influence_distance,
             &mut self.damper_cache,
-            &mut self.world_pairs,
-        );
-        self.pairs.clear();
-        self.pairs
-            .extend(self.world_pairs.iter().map(|p| Pair::from(*p)));
-        self_pairs_below(
-            &self.eval.segments_w,
-            &self.eval.radii,
-            &self.eval.self_pairs,
-            o.influence_distance,
             &mut self.pairs,
         );
         let span = (o.influence_distance - o.safety_margin).max(1e-9);

@@ -422,15 +422,10 @@ mod tests {
         }
     }
 
-    fn reference() -> Value {
-        let path = crate::test_support::reference_path("clearance_cases.json");
-        let path = path.display().to_string();
-        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-        serde_json::from_str(&text).expect("valid JSON")
-    }
+    use crate::test_support::json_vec3 as v3;
 
-    fn v3(v: &Value) -> V3 {
-        V3::from_fn(|i, _| v[i].as_f64().unwrap())
+    fn reference() -> Value {
+        crate::test_support::read_json(&crate::test_support::reference_path("clearance_cases.json"))
     }
 
     fn num(v: &Value) -> f64 {

@@ -628,6 +628,23 @@ impl World {
         }
     }
 
+    /// The hinted pair evaluated (the warm start of a closest-pair query),
+    /// or None without a hint or for one out of range.
+    fn hint_pair(
+        &self,
+        segments_w: &[(Vec3, Vec3)],
+        radii: &[f64],
+        hint: Option<(usize, ObstacleId)>,
+    ) -> Option<ClosestPair> {
+        let (c, o) = hint.filter(|(c, o)| *c < segments_w.len() && o.0 < self.len())?;
+        let (a, b) = &segments_w[c];
+        Some(ClosestPair {
+            capsule: c,
+            obstacle: o,
+            proximity: self.proximity(a, b, radii[c], o),
+        })
+    }
+
     /// [`World::closest_pair`] with the caller's [`ProximityCache`] (temporal
     /// coherence between calls for slowly moving capsules): the same minimum,
     /// each capsule rescanning only its cached candidates while they are
@@ -643,11 +660,7 @@ impl World {
             return self.closest_pair(segments_w, radii, hint);
         }
         let hint = hint.filter(|(c, o)| *c < segments_w.len() && o.0 < self.len());
-        let best = hint.map(|(c, o)| ClosestPair {
-            capsule: c,
-            obstacle: o,
-            proximity: self.proximity(&segments_w[c].0, &segments_w[c].1, radii[c], o),
-        });
+        let best = self.hint_pair(segments_w, radii, hint);
         let exact = |a: &Vec3, b: &Vec3, r, id| self.proximity(a, b, r, id);
         self.broad.closest_pair_cached(
             segments_w,
@@ -750,17 +763,7 @@ impl World {
         radii: &[f64],
         hint: Option<(usize, ObstacleId)>,
     ) -> Option<ClosestPair> {
-        let mut best: Option<ClosestPair> = None;
-        if let Some((c, o)) = hint {
-            if c < segments_w.len() && o.0 < self.len() {
-                let (a, b) = &segments_w[c];
-                best = Some(ClosestPair {
-                    capsule: c,
-                    obstacle: o,
-                    proximity: self.proximity(a, b, radii[c], o),
-                });
-            }
-        }
+        let mut best = self.hint_pair(segments_w, radii, hint);
         if self.len() > LINEAR_SCAN_MAX {
             let exact = |a: &Vec3, b: &Vec3, r, id| self.proximity(a, b, r, id);
             return self.broad.closest_pair(

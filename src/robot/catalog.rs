@@ -308,30 +308,10 @@ impl RobotResolver for Registry {
 mod tests {
     use super::*;
     use crate::geometry::{Obstacle, ObstacleShape, World};
-    use crate::math::{rot_from_rpy, Vec3};
+    use crate::math::rot_from_rpy;
     use nalgebra::Point3;
-    use serde_json::Value;
 
-    fn json(path: &std::path::Path) -> Value {
-        serde_json::from_str(&std::fs::read_to_string(path).expect("fixture readable"))
-            .expect("fixture json")
-    }
-
-    fn v3(v: &Value) -> Vec3 {
-        Vec3::new(
-            v[0].as_f64().unwrap(),
-            v[1].as_f64().unwrap(),
-            v[2].as_f64().unwrap(),
-        )
-    }
-
-    fn qvec(v: &Value) -> Vec<f64> {
-        v.as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.as_f64().unwrap())
-            .collect()
-    }
+    use crate::test_support::{json_f64s as qvec, json_vec3 as v3, read_json as json};
 
     /// An MBM scene converted by tests/fixtures/mbm/convert.py.
     pub(crate) fn mbm_obstacles(file: &str) -> Vec<Obstacle> {

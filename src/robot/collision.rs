@@ -546,18 +546,7 @@ impl Fitter {
     fn fit(&mut self, points: &[Vec3], start: &[Vec3], refine: usize) -> (f64, Piece, Vec3) {
         let mut cands: Vec<Vec3> = start.to_vec();
         cands.extend([Vec3::x(), Vec3::y(), Vec3::z()]);
-        let centroid = points.iter().sum::<Vec3>() / points.len() as f64;
-        let cov = points.iter().fold(nalgebra::Matrix3::zeros(), |m, p| {
-            let q = p - centroid;
-            m + q * q.transpose()
-        });
-        let eig = nalgebra::SymmetricEigen::new(cov);
-        for i in 0..3 {
-            let e = eig.eigenvectors.column(i).into_owned();
-            if e.norm() > 0.5 && e.iter().all(|x| x.is_finite()) {
-                cands.push(e.normalize());
-            }
-        }
+        cands.extend(principal_axes(points));
         let mut best: Option<(f64, Piece, Vec3)> = None;
         for d in cands {
             let (vol, piece) = self.along(points, &d);
@@ -634,18 +623,7 @@ pub(crate) fn fit_link(
     if hull.is_some() && !geometry.edges.is_empty() {
         // Split directions: the single capsule's axis and the principal axes.
         let mut dirs = vec![d_one];
-        let centroid = points.iter().sum::<Vec3>() / points.len() as f64;
-        let cov = points.iter().fold(nalgebra::Matrix3::zeros(), |m, p| {
-            let q = p - centroid;
-            m + q * q.transpose()
-        });
-        let eig = nalgebra::SymmetricEigen::new(cov);
-        for i in 0..3 {
-            let e = eig.eigenvectors.column(i).into_owned();
-            if e.iter().all(|x| x.is_finite()) && e.norm() > 0.5 {
-                dirs.push(e.normalize());
-            }
-        }
+        dirs.extend(principal_axes(points));
         for k in 2..=options.max_capsules.max(1) {
             let mut best_k: Option<(f64, Vec<Piece>)> = None;
             for d in &dirs {
@@ -736,6 +714,22 @@ pub(crate) fn fit_link(
         points: points.len(),
     };
     (pieces, fit)
+}
+
+/// The unit principal axes of a point set (eigenvectors of its covariance
+/// about the centroid), the non-finite ones left out.
+fn principal_axes(points: &[Vec3]) -> Vec<Vec3> {
+    let centroid = points.iter().sum::<Vec3>() / points.len() as f64;
+    let cov = points.iter().fold(nalgebra::Matrix3::zeros(), |m, p| {
+        let q = p - centroid;
+        m + q * q.transpose()
+    });
+    let eig = nalgebra::SymmetricEigen::new(cov);
+    (0..3)
+        .map(|i| eig.eigenvectors.column(i).into_owned())
+        .filter(|e| e.iter().all(|x| x.is_finite()) && e.norm() > 0.5)
+        .map(|e| e.normalize())
+        .collect()
 }
 
 #[cfg(test)]

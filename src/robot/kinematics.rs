@@ -180,26 +180,12 @@ mod tests {
     use approx::assert_relative_eq;
     use serde_json::Value;
 
+    use crate::test_support::{json_f64s as qvec, json_vec3 as vec3};
+
     fn reference() -> Value {
-        let path = crate::test_support::reference_path("xarm7_fk_pinocchio.json");
-        serde_json::from_str(&std::fs::read_to_string(&path).expect("reference data readable"))
-            .expect("reference json")
-    }
-
-    fn vec3(v: &Value) -> Vec3 {
-        Vec3::new(
-            v[0].as_f64().unwrap(),
-            v[1].as_f64().unwrap(),
-            v[2].as_f64().unwrap(),
-        )
-    }
-
-    fn qvec(v: &Value) -> Vec<f64> {
-        v.as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.as_f64().unwrap())
-            .collect()
+        crate::test_support::read_json(&crate::test_support::reference_path(
+            "xarm7_fk_pinocchio.json",
+        ))
     }
 
     /// Modified DH transform: Rx(alpha) Tx(a) Rz(q) Tz(d) (SEED.md table).

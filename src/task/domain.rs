@@ -42,14 +42,7 @@ pub(crate) fn in_range(
     field: &str,
     unit: &str,
 ) -> Result<f64, SpecError> {
-    if x.is_finite() && x >= lo && x <= hi {
-        Ok(x)
-    } else {
-        Err(SpecError::invalid(
-            field,
-            format!("must be in [{}, {}]{}", fmt(lo), fmt(hi), unit_suffix(unit)),
-        ))
-    }
+    checked(x, x >= lo, lo, hi, '[', field, unit)
 }
 
 /// `x` in the half-open range (lo, hi].
@@ -60,12 +53,31 @@ pub(crate) fn in_range_open_low(
     field: &str,
     unit: &str,
 ) -> Result<f64, SpecError> {
-    if x.is_finite() && x > lo && x <= hi {
+    checked(x, x > lo, lo, hi, '(', field, unit)
+}
+
+/// `x` when finite, `above_lo` and <= hi; else the range error (`open` is
+/// the bracket of the lower bound).
+fn checked(
+    x: f64,
+    above_lo: bool,
+    lo: f64,
+    hi: f64,
+    open: char,
+    field: &str,
+    unit: &str,
+) -> Result<f64, SpecError> {
+    if x.is_finite() && above_lo && x <= hi {
         Ok(x)
     } else {
         Err(SpecError::invalid(
             field,
-            format!("must be in ({}, {}]{}", fmt(lo), fmt(hi), unit_suffix(unit)),
+            format!(
+                "must be in {open}{}, {}]{}",
+                fmt(lo),
+                fmt(hi),
+                unit_suffix(unit)
+            ),
         ))
     }
 }
