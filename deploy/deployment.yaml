@@ -1,5 +1,6 @@
-# nullpath on Kubernetes: one Deployment of stateless replicas behind a
-# Service, scaled on CPU. The bearer token comes from a Secret (see
+# nullpath on Kubernetes: one Deployment of replicas behind a Service,
+# scaled on CPU, sharing one PostgreSQL store (robots, scenes, stored plans).
+# The bearer token and the database URL come from a Secret (see
 # secret.example.yaml).
 apiVersion: apps/v1
 kind: Deployment
@@ -34,6 +35,11 @@ spec:
                 secretKeyRef:
                   name: nullpath
                   key: token
+            - name: NULLPATH_DATABASE_URL
+              valueFrom:
+                secretKeyRef:
+                  name: nullpath
+                  key: database-url
             - name: RUST_LOG
               value: info
           # The memory limit covers the request budget (512 MiB) plus the
@@ -46,9 +52,12 @@ spec:
             limits:
               cpu: "2"
               memory: 1Gi
+          # Ready while the store is reachable (/readyz); alive while the
+          # process answers (/healthz), so a database outage takes the pods
+          # out of the Service without restarting them.
           readinessProbe:
             httpGet:
-              path: /healthz
+              path: /readyz
               port: http
             periodSeconds: 5
             timeoutSeconds: 2

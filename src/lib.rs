@@ -18,6 +18,7 @@ pub mod plot;
 pub mod robot;
 pub mod service;
 pub mod sim;
+pub mod store;
 pub mod task;
 pub mod trajectory;
 

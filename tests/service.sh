@@ -25,7 +25,8 @@ trap cleanup EXIT
 body() { head -c 400 "$TMP/$1" 2>/dev/null | tr '\n' ' '; }
 
 # Python prelude: d = the JSON document of argv[1]; helpers for the checks.
-PY='import json, math, re, sys
+PY='import json, math, os, re, sys
+def other(name): return json.load(open(os.path.join(os.path.dirname(sys.argv[1]), name)))  # another response
 def num(x): return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
 def vec(x, n): return isinstance(x, list) and len(x) == n and all(num(v) for v in x)
 def close(a, b, tol): return vec(a, len(b)) and all(abs(u - v) <= tol for u, v in zip(a, b))
@@ -84,8 +85,11 @@ s = json.load(open(sys.argv[1])); exec(sys.argv[3]); json.dump(s, open(sys.argv[
 cargo build --release --bin nullpath -q || { fail "cargo build --release"; finish; }
 PORT=$(free_port)
 BASE=http://127.0.0.1:$PORT
-NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$PORT" >"$LOG" 2>&1 &
-SERVER_PID=$!
+start_server() {  # the main server, on its SQLite store in $TMP/data
+    NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$PORT" --data-dir "$TMP/data" >>"$LOG" 2>&1 &
+    SERVER_PID=$!
+}
+start_server
 wait_healthy "$BASE" "$SERVER_PID"  # checked just below
 
 # --- read-only endpoints -------------------------------------------------------
@@ -274,6 +278,93 @@ EOF
 ); then ok "concurrent plans identical without report.timing ($out)"
 else fail "concurrent plans identical without report.timing" "$out"; fi
 
+# --- the store: named scenes, stored plans, persistence across a restart ------------------
+mkspec scene.json 's = {"description": "the study cell", "obstacles": s["obstacles"]}'
+http sc1 PUT /v1/scenes/study_cell -H 'Content-Type: application/json' --data-binary "@$TMP/scene.json"
+check_status "PUT /v1/scenes/study_cell (new)" 201 "$STATUS" sc1
+check_json "scene info: 2 obstacles" sc1 'd["name"] == "study_cell" and d["obstacles"] == 2 and d["updated_ms"] > 0'
+http sc2 PUT /v1/scenes/study_cell -H 'Content-Type: application/json' --data-binary "@$TMP/scene.json"
+check_status "PUT /v1/scenes/study_cell again (replaced)" 200 "$STATUS" sc2
+http scl GET /v1/scenes
+check_json "GET /v1/scenes lists it" scl '[x["name"] for x in d["scenes"]] == ["study_cell"]'
+http scg GET /v1/scenes/study_cell
+check_json "GET /v1/scenes/study_cell gives its obstacles back" scg 'sub(other("scene.json")["obstacles"], d["obstacles"])'
+mkspec badscene.json 's = {"obstacles": [{"shape": "sphere", "center": [1, 0, 0], "radius": -1}]}'
+http scb PUT /v1/scenes/bad -H 'Content-Type: application/json' --data-binary "@$TMP/badscene.json"
+check_error "PUT a scene with a negative radius" scb "$STATUS" 422 invalid_spec "obstacles[0].radius"
+http scn PUT '/v1/scenes/a%2Fb' -H 'Content-Type: application/json' --data-binary "@$TMP/scene.json"
+check_error "PUT /v1/scenes/a%2Fb (bad name)" scn "$STATUS" 400 invalid_path name
+mkspec byscene.json 's["scene"] = "study_cell"; s["obstacles"] = []'
+post_json bysc /v1/plan byscene.json
+check_status "POST /v1/plan with \"scene\": \"study_cell\"" 200 "$STATUS" bysc
+check_json "a plan on the named scene has the study's clearance report" bysc 'd["report"]["clearance"] == other("plan")["report"]["clearance"]'
+mkspec nosc.json 's["scene"] = "nope"'
+post_json nosc /v1/plan nosc.json
+check_error "POST /v1/plan with an unknown scene" nosc "$STATUS" 404 unknown_scene scene
+
+mkspec short.json 's["name"] = "short_study"; s["timing"]["duration"] = 2.0'
+http st1 POST /v1/plans -H 'Content-Type: application/json' --data-binary "@$TMP/short.json" -D "$TMP/st1.h"
+check_status "POST /v1/plans" 201 "$STATUS" st1
+PID1=$(json_get "$TMP/st1" 'd["id"]' 2>/dev/null)
+loc=$(tr -d '\r' <"$TMP/st1.h" | awk -F': ' 'tolower($1) == "location" {print $2}')
+if [ -n "$PID1" ] && [ "$loc" = "/v1/plans/$PID1" ]; then ok "201 Location: $loc"; else fail "201 Location" "'$loc' for id '$PID1'"; fi
+check_json "stored plan record: report, samples, links" st1 'd["name"] == "short_study" and d["samples"] == 201
+    and d["stored_bytes"] > 0 and num(d["report"]["clearance"]["min_m"]) and d["links"]["viewer"] == "/?plan=" + d["id"]'
+http st2 GET "/v1/plans/$PID1"
+check_json "GET /v1/plans/{id}: the spec it was computed from" st2 'd["spec"]["timing"]["duration"] == 2.0 and d["report"] == other("st1")["report"]'
+post_json direct /v1/plan short.json
+http st3 GET "/v1/plans/$PID1/samples"
+check_status "GET /v1/plans/{id}/samples" 200 "$STATUS" st3
+check_json "stored samples are the ones POST /v1/plan gives (report timing apart)" st3 'd["samples"] == other("direct")["samples"]'
+http st4 GET "/v1/plans/$PID1/samples" -H 'Accept: text/csv'
+rows=$(wc -l <"$TMP/st4")
+case "$CTYPE" in text/csv*) [ "$rows" -eq 202 ] && ok "stored samples as CSV: 201 rows" || fail "stored samples as CSV" "$rows lines";; *) fail "stored samples as CSV" "type $CTYPE";; esac
+http st5 GET "/v1/plans/$PID1/samples?include=geometry"
+check_json "stored samples with geometry (the viewer's)" st5 'len(d["samples"]) == 201 and "segments" in d["samples"][0]'
+http st6 POST /v1/plans -H 'Content-Type: application/json' --data-binary "@$TMP/short.json"
+PID2=$(json_get "$TMP/st6" 'd["id"]' 2>/dev/null)
+http stl GET '/v1/plans?limit=1'
+check_json "GET /v1/plans?limit=1: the newest, and a cursor" stl '[p["id"] for p in d["plans"]] == [other("st6")["id"]] and d["next_cursor"]'
+CUR=$(json_get "$TMP/stl" 'd["next_cursor"]' 2>/dev/null)
+http stl2 GET "/v1/plans?limit=1&cursor=$CUR"
+check_json "the next page holds the older plan" stl2 '[p["id"] for p in d["plans"]] == [other("st1")["id"]]'
+http stq GET '/v1/plans?limit=0'
+check_error "GET /v1/plans?limit=0" stq "$STATUS" 400 invalid_query limit
+http stq2 GET '/v1/plans?limit=abc'
+check_error "GET /v1/plans?limit=abc" stq2 "$STATUS" 400 invalid_query limit
+http stbad GET /v1/plans/not-a-uuid
+check_error "GET /v1/plans/not-a-uuid" stbad "$STATUS" 400 invalid_path id
+http st404 GET /v1/plans/00000000-0000-7000-8000-000000000000
+check_error "GET an unknown plan" st404 "$STATUS" 404 unknown_plan
+http stdel DELETE "/v1/plans/$PID2"
+check_status "DELETE /v1/plans/{id}" 204 "$STATUS" stdel
+python3 - "$TMP/reg.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1])); d["tip_link"] = "b"; d["urdf"] = d["urdf"].replace('upper="0.5"', 'upper="0.4"')
+json.dump(d, open(sys.argv[1] + ".2", "w"))
+PY
+cp "$TMP/reg.json.2" "$TMP/reg2.json"
+post_json reg2.out /v1/robots reg2.json
+RID2=$(json_get "$TMP/reg2.out" 'd["id"]' 2>/dev/null)
+check_status "POST /v1/robots (kept across the restart)" 201 "$STATUS" reg2.out
+# Restart on the same data directory: the plan, the scene and the robot are still there.
+kill -TERM "$SERVER_PID"; wait "$SERVER_PID" 2>/dev/null
+start_server
+wait_healthy "$BASE" "$SERVER_PID" || fail "restarted server healthy"
+http rs1 GET "/v1/plans/$PID1"
+check_status "after a restart: GET /v1/plans/{id}" 200 "$STATUS" rs1
+check_json "after a restart: the same report" rs1 'd["report"] == other("st1")["report"]'
+http rs2 GET /v1/scenes/study_cell
+check_status "after a restart: GET /v1/scenes/study_cell" 200 "$STATUS" rs2
+http rs3 GET "/v1/robots/$RID2"
+check_status "after a restart: GET /v1/robots/{registered id}" 200 "$STATUS" rs3
+http rs4 GET /readyz
+check_status "after a restart: /readyz (store reachable)" 200 "$STATUS" rs4
+http scd DELETE /v1/scenes/study_cell
+check_status "DELETE /v1/scenes/study_cell" 204 "$STATUS" scd
+http scd2 GET /v1/scenes/study_cell
+check_error "GET a deleted scene" scd2 "$STATUS" 404 unknown_scene
+
 # --- metrics, readiness, compression ---------------------------------------------------
 python3 -c 'import prometheus_client' 2>/dev/null || python3 -m pip install -q prometheus-client >/dev/null 2>&1
 http ready GET /readyz;                            check_status "GET /readyz" 200 "$STATUS" ready
@@ -309,7 +400,7 @@ else fail "Accept-Encoding: gzip" "status $STATUS"; fi
 # --- bearer token and JSON logs (a second server with NULLPATH_TOKEN) ---------------------
 TPORT=$(free_port)
 NULLPATH_TOKEN=t0ken-for-tests NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$TPORT" \
-    --log-format json >"$TMP/token.log" 2>&1 &
+    --data-dir "$TMP/tdata" --log-format json >"$TMP/token.log" 2>&1 &
 TOKEN_PID=$!
 wait_healthy "http://127.0.0.1:$TPORT" "$TOKEN_PID"  # the checks below fail otherwise
 code=$(curl -s --max-time 10 -o "$TMP/t401" -w '%{http_code}' "http://127.0.0.1:$TPORT/v1/robots")

@@ -175,8 +175,8 @@ fn path_leaving_the_workspace_reports_tracking_error_not_nan() {
 #[test]
 fn cli_run_json_has_the_contract_fields() {
     let exe = env!("CARGO_BIN_EXE_nullpath");
-    let dir = std::env::temp_dir().join(format!("nullpath-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
     let mut v = study_json();
     v["timing"]["duration"] = 1.0.into();
     let file = dir.join("short.json");
@@ -214,7 +214,6 @@ fn cli_run_json_has_the_contract_fields() {
         .unwrap();
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("control.dt"));
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[path = "it/router.rs"]

@@ -97,6 +97,22 @@ enum Command {
         /// variable: arguments are visible to other local users.
         #[arg(long)]
         token: Option<String>,
+        /// Directory of the embedded SQLite store (`nullpath.db`, created
+        /// if missing); unused with a database URL.
+        #[arg(long, default_value = "nullpath-data")]
+        data_dir: std::path::PathBuf,
+        /// PostgreSQL store instead of SQLite, for several replicas:
+        /// `postgres://user:password@host:5432/db` (default: the
+        /// NULLPATH_DATABASE_URL environment variable). Prefer the variable:
+        /// arguments are visible to other local users.
+        #[arg(long)]
+        database_url: Option<String>,
+        /// Most stored plans kept (the oldest go first).
+        #[arg(long, default_value_t = 1000)]
+        retain_plans: u64,
+        /// Most bytes of stored plans kept (compressed) [bytes].
+        #[arg(long, default_value_t = 1 << 30)]
+        retain_bytes: u64,
     },
     /// Run every control mode on one scenario and print a comparison table.
     Compare {
@@ -684,6 +700,10 @@ fn run_cli() -> Result<()> {
             memory_budget_bytes,
             log_format,
             token,
+            data_dir,
+            database_url,
+            retain_plans,
+            retain_bytes,
         } => {
             let filter = || {
                 tracing_subscriber::EnvFilter::try_from_default_env()
@@ -742,6 +762,35 @@ fn run_cli() -> Result<()> {
             }
             config.max_response_bytes = max_response_bytes;
             config.memory_budget_bytes = memory_budget_bytes;
+            if retain_plans == 0 || retain_bytes == 0 {
+                bail!("--retain-plans and --retain-bytes must be positive");
+            }
+            config.retention = nullpath::store::Retention {
+                max_plans: retain_plans,
+                max_bytes: retain_bytes,
+            };
+            let database_url = database_url
+                .or_else(|| std::env::var("NULLPATH_DATABASE_URL").ok())
+                .filter(|u| !u.is_empty());
+            config.database_url = Some(match database_url {
+                Some(url) => {
+                    if nullpath::store::Backend::of_url(&url).is_none() {
+                        bail!(
+                            "--database-url: expected postgres://... or sqlite:... (got {})",
+                            nullpath::store::redact_url(&url)
+                        );
+                    }
+                    url
+                }
+                None => {
+                    std::fs::create_dir_all(&data_dir).with_context(|| {
+                        format!("--data-dir: cannot create {}", data_dir.display())
+                    })?;
+                    let path = data_dir.join("nullpath.db");
+                    let path = path.to_str().context("--data-dir: the path is not UTF-8")?;
+                    format!("sqlite://{path}?mode=rwc")
+                }
+            });
             let runtime = tokio::runtime::Builder::new_multi_thread()
                 .enable_all()
                 .build()?;

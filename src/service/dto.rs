@@ -307,3 +307,113 @@ pub(crate) struct ErrorDetail {
 pub(crate) struct ErrorBody {
     pub(crate) error: ErrorDetail,
 }
+
+/// A stored scene's description.
+#[derive(Serialize, utoipa::ToSchema)]
+pub(crate) struct SceneInfo {
+    /// Its name.
+    pub(crate) name: String,
+    /// What it is.
+    pub(crate) description: Option<String>,
+    /// Number of obstacles.
+    pub(crate) obstacles: usize,
+    /// When it was last written [ms since the Unix epoch].
+    pub(crate) updated_ms: i64,
+}
+
+/// `GET /v1/scenes` response.
+#[derive(Serialize, utoipa::ToSchema)]
+pub(crate) struct SceneList {
+    pub(crate) scenes: Vec<SceneInfo>,
+}
+
+/// Where a stored plan's parts are.
+#[derive(Serialize, utoipa::ToSchema)]
+pub(crate) struct PlanLinks {
+    /// This record.
+    #[serde(rename = "self")]
+    pub(crate) this: String,
+    /// Samples and report as `POST /v1/plan` answers them (JSON; CSV with
+    /// `Accept: text/csv`; with geometry for the viewer with
+    /// `?include=geometry`).
+    pub(crate) samples: String,
+    /// The viewer on this plan.
+    pub(crate) viewer: String,
+}
+
+/// A stored plan: `POST /v1/plans` and `GET /v1/plans/{id}`.
+#[derive(Serialize, utoipa::ToSchema)]
+pub(crate) struct PlanRecord {
+    /// Its id (UUID v7: ids sort by time of storing).
+    pub(crate) id: String,
+    /// When it was stored [ms since the Unix epoch].
+    pub(crate) created_ms: i64,
+    /// The task's name.
+    pub(crate) name: String,
+    /// The robot: built-in name or registered id (`inline` for an inline one).
+    pub(crate) robot: String,
+    /// Number of samples.
+    pub(crate) samples: u64,
+    /// Bytes it takes in the store (compressed).
+    pub(crate) stored_bytes: u64,
+    /// The run's report, as in `POST /v1/plan`.
+    #[schema(value_type = Object)]
+    pub(crate) report: serde_json::Value,
+    /// The task spec it was computed from (absent in listings).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(value_type = Option<Object>)]
+    pub(crate) spec: Option<serde_json::Value>,
+    /// Links to its parts.
+    pub(crate) links: PlanLinks,
+}
+
+/// A stored plan in a listing.
+#[derive(Serialize, utoipa::ToSchema)]
+pub(crate) struct PlanSummary {
+    /// Its id.
+    pub(crate) id: String,
+    /// When it was stored [ms since the Unix epoch].
+    pub(crate) created_ms: i64,
+    /// The task's name.
+    pub(crate) name: String,
+    /// The robot.
+    pub(crate) robot: String,
+    /// Number of samples.
+    pub(crate) samples: u64,
+    /// Bytes it takes in the store.
+    pub(crate) stored_bytes: u64,
+    /// Links to its parts.
+    pub(crate) links: PlanLinks,
+}
+
+/// `GET /v1/plans` response: newest first.
+#[derive(Serialize, utoipa::ToSchema)]
+pub(crate) struct PlanList {
+    pub(crate) plans: Vec<PlanSummary>,
+    /// Pass as `cursor` for the next page; null on the last page.
+    pub(crate) next_cursor: Option<String>,
+}
+
+/// `GET /v1/plans` query.
+#[derive(Deserialize, utoipa::IntoParams)]
+#[serde(deny_unknown_fields)]
+#[into_params(parameter_in = Query)]
+pub(crate) struct PlanListQuery {
+    /// Most plans on the page (1 to 1000, default 50).
+    #[param(minimum = 1, maximum = 1000)]
+    pub(crate) limit: Option<u32>,
+    /// `next_cursor` of the previous page.
+    pub(crate) cursor: Option<String>,
+}
+
+/// The `include` query of the plan routes.
+#[derive(Deserialize, utoipa::IntoParams)]
+#[into_params(parameter_in = Query)]
+pub(crate) struct IncludeQuery {
+    /// `geometry`: add to each sample `segments` (capsule axis endpoints
+    /// [ax,ay,az,bx,by,bz] per link, m), `closest_points` (point_on_link,
+    /// point_on_obstacle, normal) and, with moving obstacles,
+    /// `obstacle_offsets`; for the viewer at `/`.
+    #[param(pattern = "^(geometry)?$")]
+    pub(crate) include: Option<String>,
+}

@@ -36,6 +36,13 @@ pub(crate) struct RejectionLabels {
     pub(crate) reason: &'static str,
 }
 
+/// A failed store operation.
+#[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
+pub(crate) struct StoreLabels {
+    /// What was asked of the store: `robots`, `scenes`, `plans` or `ping`.
+    pub(crate) op: &'static str,
+}
+
 /// Every metric of the service.
 #[derive(Debug)]
 pub(crate) struct Metrics {
@@ -46,6 +53,7 @@ pub(crate) struct Metrics {
     pub(crate) queue_depth: Gauge,
     pub(crate) rejections: Family<RejectionLabels, Counter>,
     pub(crate) budget_used_bytes: Gauge<u64, AtomicU64>,
+    pub(crate) store_errors: Family<StoreLabels, Counter>,
 }
 
 impl Metrics {
@@ -102,8 +110,18 @@ impl Metrics {
             "The request memory budget [bytes]",
             budget_total,
         );
+        let store_errors = Family::<StoreLabels, Counter>::default();
+        for op in ["robots", "scenes", "plans", "ping"] {
+            let _ = store_errors.get_or_create(&StoreLabels { op });
+        }
+        registry.register(
+            "store_errors",
+            "Store operations that failed (database unreachable or failing), by kind",
+            store_errors.clone(),
+        );
         Arc::new(Self {
             registry,
+            store_errors,
             requests,
             latency,
             plan_steps,

@@ -8,8 +8,10 @@ mod dto;
 mod error;
 mod metrics;
 mod openapi;
+mod plans;
 mod robots;
 mod routes;
+mod scenes;
 mod view;
 
 use std::net::SocketAddr;
@@ -54,6 +56,13 @@ pub struct ServiceConfig {
     /// for a worker, held until its body is sent or dropped); a request that
     /// finds it spent waits up to the queue timeout, then gets 503 busy.
     pub memory_budget_bytes: u64,
+    /// The store's database: `sqlite://PATH?mode=rwc` or
+    /// `postgres://user:password@host:port/db`; `None`: an in-memory SQLite
+    /// database that lives as long as the process (the CLI's `serve` gives a
+    /// file under `--data-dir` instead).
+    pub database_url: Option<String>,
+    /// Which stored plans are kept.
+    pub retention: crate::store::Retention,
 }
 
 /// A bearer token; its `Debug` does not show it.
@@ -100,6 +109,8 @@ impl Default for ServiceConfig {
             write_timeout: Duration::from_secs(10),
             max_response_bytes: 128 << 20,
             memory_budget_bytes: 512 << 20,
+            database_url: None,
+            retention: crate::store::Retention::default(),
         }
     }
 }
@@ -113,11 +124,47 @@ pub struct AppState {
     registry: Arc<crate::robot::Registry>,
     budget: budget::ResponseBudget,
     metrics: Arc<metrics::Metrics>,
+    /// Registered robots, named scenes and stored plans.
+    store: Arc<crate::store::Store>,
 }
 
 impl AppState {
-    /// State for a configuration.
+    /// State for a configuration (the database is connected lazily).
+    ///
+    /// # Errors
+    /// The database URL is not one the store supports.
+    pub fn try_new(config: ServiceConfig) -> Result<Self, crate::store::StoreError> {
+        let store = match &config.database_url {
+            Some(url) => crate::store::Store::open(url, config.retention)?,
+            None => crate::store::Store::open("sqlite::memory:", config.retention)?,
+        };
+        Ok(Self::with_store(config, store))
+    }
+
+    /// State for a configuration; a database URL the store does not support
+    /// is replaced by an in-memory store (logged). Use [`AppState::try_new`]
+    /// to refuse it instead.
     pub fn new(config: ServiceConfig) -> Self {
+        let mut config = config;
+        let store = match config
+            .database_url
+            .as_deref()
+            .map(|u| crate::store::Store::open(u, config.retention))
+        {
+            Some(Ok(s)) => s,
+            Some(Err(e)) => {
+                tracing::error!(error = %e, "database URL refused; using an in-memory store");
+                config.database_url = None;
+                crate::store::Store::open("sqlite::memory:", config.retention)
+                    .expect("the in-memory URL is valid")
+            }
+            None => crate::store::Store::open("sqlite::memory:", config.retention)
+                .expect("the in-memory URL is valid"),
+        };
+        Self::with_store(config, store)
+    }
+
+    fn with_store(config: ServiceConfig, store: crate::store::Store) -> Self {
         let permits = Arc::new(Semaphore::new(config.max_concurrency.max(1)));
         let budget = budget::ResponseBudget::new(config.memory_budget_bytes);
         let metrics = metrics::Metrics::new(budget.total_bytes());
@@ -127,6 +174,30 @@ impl AppState {
             registry: Arc::new(crate::robot::Registry::new()),
             budget,
             metrics,
+            store: Arc::new(store),
+        }
+    }
+
+    /// Count a failed store operation and log it; the 503 clients get.
+    fn store_error(&self, op: &'static str, e: &crate::store::StoreError) -> ApiError {
+        self.metrics
+            .store_errors
+            .get_or_create(&metrics::StoreLabels { op })
+            .inc();
+        match e {
+            crate::store::StoreError::TooLarge { .. } => ApiError::new(
+                axum::http::StatusCode::INSUFFICIENT_STORAGE,
+                "store_full",
+                e.to_string(),
+            ),
+            _ => {
+                tracing::error!(op, error = %e, "store operation failed");
+                ApiError::unavailable(
+                    "store_unavailable",
+                    "the store (database) is unavailable; retry later",
+                    5,
+                )
+            }
         }
     }
 }
@@ -147,7 +218,14 @@ pub async fn serve(addr: SocketAddr, config: ServiceConfig) -> std::io::Result<(
         auth = config.token.is_some(), "nullpath serving");
     let header_timeout = config.header_timeout;
     let write_timeout = config.write_timeout;
-    let state = AppState::new(config);
+    let state = AppState::try_new(config)
+        .map_err(|e| std::io::Error::new(std::io::ErrorKind::InvalidInput, e.to_string()))?;
+    match state.store.ping().await {
+        Ok(()) => tracing::info!(backend = state.store.backend().name(), "store ready"),
+        Err(e) => {
+            tracing::warn!(error = %e, "store not reachable yet; the routes that need it answer 503 until it is")
+        }
+    }
     tracing::info!(
         memory_budget_mb = state.budget.total_bytes() / 1_000_000,
         "memory budget of the requests in flight"

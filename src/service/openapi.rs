@@ -2,7 +2,7 @@
 //! task-spec types and the route annotations.
 
 use super::dto::*;
-use super::{robots, routes};
+use super::{plans, robots, routes, scenes};
 use crate::task::spec;
 
 /// The API description served at `/openapi.json`.
@@ -24,7 +24,16 @@ use crate::task::spec;
         routes::plan,
         routes::plot,
         robots::kinematics,
-        routes::clearance
+        routes::clearance,
+        scenes::list,
+        scenes::by_name,
+        scenes::put,
+        scenes::remove,
+        plans::create,
+        plans::list,
+        plans::by_id,
+        plans::samples,
+        plans::remove
     ),
     components(schemas(
         spec::TaskSpec,
@@ -37,6 +46,8 @@ use crate::task::spec;
         spec::ControlSpec,
         spec::ObstacleSpec,
         spec::OutputSpec,
+        crate::task::SceneRef,
+        crate::task::SceneSpec,
         ErrorBody,
         ErrorDetail
     ))

@@ -35,6 +35,61 @@ pub(super) fn resolve(state: &AppState, spec: &RobotSpec) -> Result<Arc<Robot>, 
     Ok(crate::task::resolve_robot(spec, &*state.registry)?)
 }
 
+/// Bring the in-memory registry up to date with the store for a request's
+/// named robot: a robot registered through another replica is built here
+/// (once), one deleted through another is forgotten. Built-in names and
+/// inline robots need no store. With the store down, a robot this replica
+/// holds is used as it is (logged); one it does not hold is a 503.
+pub(super) async fn sync(state: &AppState, spec: &RobotSpec) -> Result<(), ApiError> {
+    let RobotSpec::Named(id) = spec else {
+        return Ok(());
+    };
+    if robot::builtin(id).is_some() {
+        return Ok(());
+    }
+    sync_id(state, id).await
+}
+
+async fn sync_id(state: &AppState, id: &str) -> Result<(), ApiError> {
+    match state.store.get_robot(id).await {
+        Ok(Some(text)) => {
+            if state.registry.get(id).is_some() {
+                return Ok(());
+            }
+            let spec: InlineRobotSpec = serde_json::from_str(&text).map_err(|e| {
+                tracing::error!(id, error = %e, "a stored robot does not parse");
+                ApiError::internal()
+            })?;
+            let registry = state.registry.clone();
+            let id = id.to_string();
+            compute(state, move |_| {
+                let (_, robot) = crate::task::build_inline(&spec, "")?;
+                // Over capacity here the robot is still served from the
+                // store next time; the registry only caches.
+                let _ = registry.insert(id, robot);
+                Ok(())
+            })
+            .await
+        }
+        Ok(None) => {
+            state.registry.remove(id);
+            Ok(())
+        }
+        Err(e) => {
+            let err = state.store_error("robots", &e);
+            if state.registry.get(id).is_some() {
+                tracing::warn!(
+                    id,
+                    "store unavailable: using this replica's copy of the robot"
+                );
+                Ok(())
+            } else {
+                Err(err)
+            }
+        }
+    }
+}
+
 fn unknown(state: &AppState, id: &str) -> ApiError {
     crate::task::resolve_robot(&RobotSpec::Named(id.to_string()), &*state.registry)
         .err()
@@ -49,20 +104,24 @@ fn describe(state: &AppState, id: &str) -> Option<RobotDto> {
 }
 
 /// The built-in and registered robots.
-#[utoipa::path(get, path = "/v1/robots", responses((status = 200, body = RobotList)))]
-pub(super) async fn list(State(state): State<AppState>) -> Json<RobotList> {
+#[utoipa::path(get, path = "/v1/robots", responses((status = 200, body = RobotList), (status = 503, body = ErrorBody)))]
+pub(super) async fn list(State(state): State<AppState>) -> Result<Json<RobotList>, ApiError> {
     let mut robots: Vec<RobotDto> = robot::BUILTIN_ROBOTS
         .iter()
         .filter_map(|n| describe(&state, n))
         .collect();
-    robots.extend(
-        state
-            .registry
-            .list()
-            .iter()
-            .map(|(id, r)| RobotDto::new(id, false, r)),
-    );
-    Json(RobotList { robots })
+    let ids = state
+        .store
+        .robot_ids()
+        .await
+        .map_err(|e| state.store_error("robots", &e))?;
+    for id in ids {
+        sync_id(&state, &id).await?;
+        if let Some(d) = describe(&state, &id) {
+            robots.push(d);
+        }
+    }
+    Ok(Json(RobotList { robots }))
 }
 
 /// One robot by built-in name or registered id: joints, limits, links and
@@ -73,6 +132,9 @@ pub(super) async fn by_id(
     State(state): State<AppState>,
     ApiPath(id): ApiPath<String>,
 ) -> Result<Json<RobotDto>, ApiError> {
+    if robot::builtin(&id).is_none() {
+        sync_id(&state, &id).await?;
+    }
     describe(&state, &id)
         .map(Json)
         .ok_or_else(|| unknown(&state, &id))
@@ -91,19 +153,39 @@ pub(super) async fn register(
     JsonBody(spec): JsonBody<InlineRobotSpec>,
 ) -> Result<(StatusCode, Json<RobotDto>), ApiError> {
     let registry = state.registry.clone();
-    let dto = compute(&state, move |_| {
+    let text = serde_json::to_string(&spec).map_err(|_| ApiError::internal())?;
+    let (id, robot) = compute(&state, move |_| {
         let (id, robot) = crate::task::build_inline(&spec, "")?;
-        let robot = registry.insert(id.clone(), robot).map_err(|e| {
-            ApiError::new(
-                StatusCode::INSUFFICIENT_STORAGE,
-                "registry_full",
-                e.to_string(),
-            )
-        })?;
-        Ok(RobotDto::new(&id, false, &robot))
+        Ok((id, robot))
     })
     .await?;
-    Ok((StatusCode::CREATED, Json(dto)))
+    let ids = state
+        .store
+        .robot_ids()
+        .await
+        .map_err(|e| state.store_error("robots", &e))?;
+    let capacity = registry.capacity();
+    if !ids.contains(&id) && ids.len() >= capacity {
+        return Err(ApiError::new(
+            StatusCode::INSUFFICIENT_STORAGE,
+            "registry_full",
+            crate::robot::RegistryFull { capacity }.to_string(),
+        ));
+    }
+    // Stored first: a robot is registered once the store has it.
+    state
+        .store
+        .put_robot(&id, &text)
+        .await
+        .map_err(|e| state.store_error("robots", &e))?;
+    let robot = registry.insert(id.clone(), robot).map_err(|e| {
+        ApiError::new(
+            StatusCode::INSUFFICIENT_STORAGE,
+            "registry_full",
+            e.to_string(),
+        )
+    })?;
+    Ok((StatusCode::CREATED, Json(RobotDto::new(&id, false, &robot))))
 }
 
 /// Forget a registered robot (204); built-in robots stay (409).
@@ -120,7 +202,13 @@ pub(super) async fn remove(
             format!("'{id}' is a built-in robot and cannot be deleted"),
         ));
     }
-    if state.registry.remove(&id) {
+    let stored = state
+        .store
+        .delete_robot(&id)
+        .await
+        .map_err(|e| state.store_error("robots", &e))?;
+    let held = state.registry.remove(&id);
+    if stored || held {
         Ok(StatusCode::NO_CONTENT)
     } else {
         Err(unknown(&state, &id))
@@ -145,6 +233,7 @@ pub(super) async fn kinematics(
     State(state): State<AppState>,
     JsonBody(req): JsonBody<KinematicsRequest>,
 ) -> Result<Json<KinematicsResponse>, ApiError> {
+    sync(&state, &req.robot).await?;
     let inner = state.clone();
     let resp = compute(&state, move |_| {
         let robot = resolve(&inner, &req.robot)?;

@@ -37,6 +37,8 @@ pub(super) fn router(state: AppState) -> Router {
         .route("/v1/clearance", post(clearance))
         .route("/openapi.json", get(openapi))
         .merge(super::robots::router())
+        .merge(super::scenes::router())
+        .merge(super::plans::router())
         .fallback(not_found)
         .method_not_allowed_fallback(method_not_allowed)
         .route_layer(middleware::from_fn(tag_route))
@@ -318,6 +320,49 @@ where
     }
 }
 
+/// A query string (axum's `Query`) whose rejection is a JSON 400 naming
+/// the parameter.
+pub(super) struct ApiQuery<T>(pub(super) T);
+
+impl<T, S> FromRequestParts<S> for ApiQuery<T>
+where
+    T: DeserializeOwned + Send,
+    S: Send + Sync,
+{
+    type Rejection = ApiError;
+
+    async fn from_request_parts(
+        parts: &mut axum::http::request::Parts,
+        state: &S,
+    ) -> Result<Self, Self::Rejection> {
+        axum::extract::Query::<T>::from_request_parts(parts, state)
+            .await
+            .map(|axum::extract::Query(v)| ApiQuery(v))
+            .map_err(|e| {
+                let text = e.body_text();
+                // serde_urlencoded names the parameter as `name: why`, or
+                // in backticks for an unknown or missing one.
+                let ident = |f: &&str| {
+                    !f.is_empty() && f.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+                };
+                let detail = text.rsplit("query string: ").next().unwrap_or("");
+                let field = detail
+                    .split_once(": ")
+                    .map(|(f, _)| f)
+                    .filter(ident)
+                    .or_else(|| detail.split('`').nth(1).filter(ident))
+                    .unwrap_or("")
+                    .to_string();
+                ApiError::new(
+                    StatusCode::BAD_REQUEST,
+                    "invalid_query",
+                    format!("invalid query string: {text}"),
+                )
+                .field(field)
+            })
+    }
+}
+
 /// Sets a cancel flag when dropped: a request whose client went away, or
 /// that timed out, stops its computation.
 struct CancelOnDrop {
@@ -407,14 +452,20 @@ fn reject(state: &AppState, reason: &'static str) {
         .inc();
 }
 
-/// Readiness: the service can take requests (it keeps no store yet, so this
-/// is liveness plus the memory budget's state).
-#[utoipa::path(get, path = "/readyz", responses((status = 200, body = Health)))]
-pub(super) async fn readyz() -> Json<Health> {
-    Json(Health {
+/// Readiness: the store is reachable (and migrated); 503 otherwise, while
+/// the routes that need no store go on working.
+#[utoipa::path(get, path = "/readyz", responses((status = 200, body = Health),
+    (status = 503, body = ErrorBody, description = "the store is unreachable")))]
+pub(super) async fn readyz(State(state): State<AppState>) -> Result<Json<Health>, ApiError> {
+    state
+        .store
+        .ping()
+        .await
+        .map_err(|e| state.store_error("ping", &e))?;
+    Ok(Json(Health {
         status: "ready",
         version: env!("CARGO_PKG_VERSION"),
-    })
+    }))
 }
 
 /// Prometheus metrics in the OpenMetrics text format.
@@ -462,7 +513,7 @@ pub(super) async fn scenario_by_name(ApiPath(name): ApiPath<String>) -> Result<R
     Ok(([(header::CONTENT_TYPE, "application/json")], text).into_response())
 }
 
-fn wants_csv(headers: &HeaderMap) -> bool {
+pub(super) fn wants_csv(headers: &HeaderMap) -> bool {
     headers
         .get(header::ACCEPT)
         .and_then(|v| v.to_str().ok())
@@ -479,11 +530,12 @@ fn wants_csv(headers: &HeaderMap) -> bool {
 pub(super) async fn plan(
     State(state): State<AppState>,
     headers: HeaderMap,
-    uri: axum::http::Uri,
+    ApiQuery(query): ApiQuery<IncludeQuery>,
     JsonBody(spec): JsonBody<TaskSpec>,
 ) -> Result<Response, ApiError> {
     let csv = wants_csv(&headers);
-    let geometry = super::view::wants_geometry(uri.query())?;
+    let geometry = super::view::wants_geometry(query.include.as_deref())?;
+    let spec = prepare(&state, spec).await?;
     let format = if csv {
         OutputFormat::Csv
     } else if geometry {
@@ -494,33 +546,11 @@ pub(super) async fn plan(
     // Validation before a worker is awaited: a bad spec is answered at once.
     let task = Task::from_spec_in(&spec, &state.config.limits, &*state.registry)?;
     let (bound, mut reservation) = reserve(&state, &task, format).await?;
-    let cap = state.config.max_response_bytes as usize;
     let st = state.clone();
     let body = compute(&state, move |cancel| {
         let out = sim::run_with(&task, Some(cancel), &mut |_, _| {})?;
         st.metrics.plan_steps.inc_by(task.steps);
-        let mut w = CappedWriter::new(cap, bound.response_bytes as usize, cancel);
-        let written = match format {
-            OutputFormat::Csv => sim::write_csv(&out.report, &out.samples, &mut w),
-            OutputFormat::JsonGeometry => {
-                super::view::write_with_geometry(&task, &out, &mut w).map_err(std::io::Error::from)
-            }
-            _ => serde_json::to_writer(&mut w, &out).map_err(std::io::Error::from),
-        };
-        drop(out);
-        match (written, w.stopped()) {
-            (Ok(()), _) => Ok(w.into_inner()),
-            (Err(_), Some(WriteStop::Cancelled)) => Err(ApiError::unavailable(
-                "timeout",
-                "the computation exceeded the time limit",
-                5,
-            )),
-            (Err(_), Some(WriteStop::Cap)) => Err(over_response_cap(&st, &bound)),
-            (Err(e), None) => {
-                tracing::error!(error = %e, "serialising a plan failed");
-                Err(ApiError::internal())
-            }
-        }
+        write_output(&st, &task, &out, format, &bound, cancel)
     })
     .await?;
     reservation.shrink_to(body.len() as u64);
@@ -532,7 +562,48 @@ pub(super) async fn plan(
         .into_response())
 }
 
-fn over_response_cap(state: &AppState, bound: &SizeBound) -> ApiError {
+/// A task spec as validation takes it: a named scene filled in from the
+/// store, a registered robot brought up to date with it.
+pub(super) async fn prepare(state: &AppState, mut spec: TaskSpec) -> Result<TaskSpec, ApiError> {
+    super::scenes::fill_scene(state, &mut spec).await?;
+    super::robots::sync(state, &spec.robot).await?;
+    Ok(spec)
+}
+
+/// A run's answer in `format`, within the response cap and the cancel flag.
+pub(super) fn write_output(
+    st: &AppState,
+    task: &Task,
+    out: &sim::RunOutput,
+    format: OutputFormat,
+    bound: &SizeBound,
+    cancel: &AtomicBool,
+) -> Result<Vec<u8>, ApiError> {
+    let cap = st.config.max_response_bytes as usize;
+    let mut w = CappedWriter::new(cap, bound.response_bytes as usize, cancel);
+    let written = match format {
+        OutputFormat::Csv => sim::write_csv(&out.report, &out.samples, &mut w),
+        OutputFormat::JsonGeometry => {
+            super::view::write_with_geometry(task, out, &mut w).map_err(std::io::Error::from)
+        }
+        _ => serde_json::to_writer(&mut w, out).map_err(std::io::Error::from),
+    };
+    match (written, w.stopped()) {
+        (Ok(()), _) => Ok(w.into_inner()),
+        (Err(_), Some(WriteStop::Cancelled)) => Err(ApiError::unavailable(
+            "timeout",
+            "the computation exceeded the time limit",
+            5,
+        )),
+        (Err(_), Some(WriteStop::Cap)) => Err(over_response_cap(st, bound)),
+        (Err(e), None) => {
+            tracing::error!(error = %e, "serialising a plan failed");
+            Err(ApiError::internal())
+        }
+    }
+}
+
+pub(super) fn over_response_cap(state: &AppState, bound: &SizeBound) -> ApiError {
     let cap = state.config.max_response_bytes;
     let most = bound.max_samples(cap, state.budget.total_bytes());
     ApiError::invalid(
@@ -549,12 +620,19 @@ fn over_response_cap(state: &AppState, bound: &SizeBound) -> ApiError {
 
 /// Check a run's size bounds against the response cap (422) and reserve its
 /// peak memory from the budget, waiting up to the queue timeout (503 busy).
-async fn reserve(
+pub(super) async fn reserve(
     state: &AppState,
     task: &Task,
     format: OutputFormat,
 ) -> Result<(SizeBound, Reservation), ApiError> {
-    let bound = SizeBound::of(task, format);
+    reserve_bound(state, SizeBound::of(task, format)).await
+}
+
+/// [`reserve`] for a bound already computed.
+pub(super) async fn reserve_bound(
+    state: &AppState,
+    bound: SizeBound,
+) -> Result<(SizeBound, Reservation), ApiError> {
     if bound.response_bytes > state.config.max_response_bytes
         || !state.budget.fits(bound.peak_bytes())
     {
@@ -592,6 +670,7 @@ pub(super) async fn plot(
     let figure: crate::plot::Figure = figure
         .parse()
         .map_err(|e: crate::plot::PlotError| ApiError::not_found(e.to_string()))?;
+    let spec = prepare(&state, spec).await?;
     let task = Task::from_spec_in(&spec, &state.config.limits, &*state.registry)?;
     let (_, mut reservation) = reserve(&state, &task, OutputFormat::Plot).await?;
     let st = state.clone();
@@ -624,6 +703,7 @@ pub(super) async fn clearance(
     JsonBody(req): JsonBody<ClearanceRequest>,
 ) -> Result<Json<ClearanceResponse>, ApiError> {
     let limits = state.config.limits;
+    super::robots::sync(&state, &req.robot).await?;
     let mut robot = (*super::robots::resolve(&state, &req.robot)?).clone();
     task::check_joint_values(&req.q, &robot, "q", false)?;
     if let Some(r) = req.link_radius {

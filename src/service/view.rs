@@ -43,24 +43,19 @@ pub(super) async fn app_js() -> Response {
         .into_response()
 }
 
-/// Whether the query string asks for `include=geometry` (comma-separated
-/// values; any other value is a 422 on field `include`).
-pub(super) fn wants_geometry(query: Option<&str>) -> Result<bool, ApiError> {
+/// Whether `include` (the query parameter, comma-separated values) asks for
+/// `geometry`; any other value is a 422 on field `include`.
+pub(super) fn wants_geometry(include: Option<&str>) -> Result<bool, ApiError> {
     let mut geometry = false;
-    for pair in query.unwrap_or("").split('&') {
-        let Some(("include", values)) = pair.split_once('=') else {
-            continue;
-        };
-        for v in values.replace("%2C", ",").replace("%2c", ",").split(',') {
-            match v {
-                "geometry" => geometry = true,
-                "" => {}
-                other => {
-                    return Err(ApiError::invalid(
-                        "include",
-                        format!("unknown include '{other}' (known: geometry)"),
-                    ))
-                }
+    for v in include.unwrap_or("").split(',') {
+        match v.trim() {
+            "geometry" => geometry = true,
+            "" => {}
+            other => {
+                return Err(ApiError::invalid(
+                    "include",
+                    format!("unknown include '{other}' (known: geometry)"),
+                ))
             }
         }
     }

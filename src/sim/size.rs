@@ -131,6 +131,17 @@ impl SizeBound {
         by_response.min(by_peak)
     }
 
+    /// The bound of an answer already made, of `bytes` (no samples).
+    pub fn of_bytes(bytes: u64) -> Self {
+        Self {
+            samples: 0,
+            response_bytes: bytes,
+            samples_bytes: 0,
+            response_per_sample: 0,
+            memory_per_sample: 0,
+        }
+    }
+
     /// Everything a request holds at its peak: the samples and the response
     /// being written.
     pub fn peak_bytes(&self) -> u64 {

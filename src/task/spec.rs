@@ -34,6 +34,10 @@ pub struct TaskSpec {
     /// Obstacles (world frame).
     #[serde(default)]
     pub obstacles: Vec<ObstacleSpec>,
+    /// The cell: a stored scene's name or a scene inline; its obstacles
+    /// come first, then `obstacles`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scene: Option<super::scene::SceneRef>,
     /// Radius of every link capsule [m]; default: the robot's capsule data.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub link_radius: Option<f64>,

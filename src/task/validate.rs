@@ -429,7 +429,13 @@ impl Task {
             ));
         }
 
-        let world = world_from_specs(&spec.obstacles, limits)?;
+        let world = match &spec.scene {
+            None => world_from_specs(&spec.obstacles, limits)?,
+            Some(scene) => {
+                let all = super::scene::task_obstacles(Some(scene), &spec.obstacles, limits)?;
+                world_from_specs(&all, limits)?
+            }
+        };
 
         Ok(Task {
             name: spec.name.clone().unwrap_or_else(|| "task".into()),

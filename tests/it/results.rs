@@ -49,9 +49,8 @@ fn decode_png(path: &Path) -> (Vec<u8>, u32, u32) {
 #[test]
 fn cli_run_out_writes_csv_report_and_plots() {
     let exe = env!("CARGO_BIN_EXE_nullpath");
-    let dir = std::env::temp_dir().join(format!("nullpath-out-{}", std::process::id()));
-    std::fs::remove_dir_all(&dir).ok();
-    std::fs::create_dir_all(&dir).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().to_path_buf();
     let mut spec: Value = serde_json::from_str(nullpath::task::scenario("study").unwrap()).unwrap();
     spec["timing"]["duration"] = 2.0.into();
     let file = dir.join("short.json");
@@ -178,5 +177,4 @@ fn cli_run_out_writes_csv_report_and_plots() {
             "{figure}.png: only {ink} dark pixels"
         );
     }
-    std::fs::remove_dir_all(&dir).ok();
 }

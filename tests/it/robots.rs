@@ -371,7 +371,8 @@ fn robot_inspect_prints_chain_capsules_fits_and_pairs() {
         assert!(text.contains(needle), "{needle}:\n{text}");
     }
     // A missing mesh names the link and the file, exit status non-zero.
-    let tmp = std::env::temp_dir().join(format!("nullpath-inspect-{}.urdf", std::process::id()));
+    let tmpdir = tempfile::tempdir().unwrap();
+    let tmp = tmpdir.path().join("panda.urdf");
     std::fs::write(
         &tmp,
         std::fs::read_to_string(format!("{dir}/panda.urdf")).unwrap(),
@@ -381,7 +382,6 @@ fn robot_inspect_prints_chain_capsules_fits_and_pairs() {
         .args(["robot", "inspect", tmp.to_str().unwrap()])
         .output()
         .unwrap();
-    std::fs::remove_file(&tmp).ok();
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(

@@ -144,8 +144,8 @@ fn path_leaving_the_workspace_reports_when_tracking_failed() {
 #[test]
 fn start_inside_an_obstacle_is_a_clear_cli_error() {
     let exe = env!("CARGO_BIN_EXE_nullpath");
-    let dir = std::env::temp_dir().join(format!("nullpath-robust-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
     let mut v = study();
     v["obstacles"][0]["center"] = json!([0.45, 0.0, 0.4]);
     v["timing"]["duration"] = json!(1.0);
@@ -165,7 +165,6 @@ fn start_inside_an_obstacle_is_a_clear_cli_error() {
             "{args:?}: {stderr}"
         );
     }
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]

@@ -108,4 +108,6 @@ export const api = {
   scenario: (name: string) => call<Spec>("GET", `/v1/scenarios/${encodeURIComponent(name)}`),
   robot: (name: string) => call<Robot>("GET", `/v1/robots/${encodeURIComponent(name)}`),
   plan: (spec: Spec) => call<Plan>("POST", "/v1/plan?include=geometry", spec),
+  storedPlan: (id: string) => call<{ id: string; name: string; spec: Spec }>("GET", `/v1/plans/${encodeURIComponent(id)}`),
+  storedSamples: (id: string) => call<Plan>("GET", `/v1/plans/${encodeURIComponent(id)}/samples?include=geometry`),
 };

@@ -287,6 +287,32 @@ async function loadScenario(name: string): Promise<void> {
   }
 }
 
+/** Open a stored plan (`/?plan=ID`): its spec in the form, its samples as stored. */
+async function loadStored(id: string): Promise<void> {
+  clearFieldErrors();
+  setStatus(`loading stored plan ${id}…`);
+  document.body.dataset.state = "planning";
+  try {
+    const rec = await api.storedPlan(id);
+    const p = await api.storedSamples(id);
+    const s = rec.spec;
+    // A scene's obstacles come first, then the task's own (as the server builds the world).
+    const scene = (s as { scene?: { obstacles?: Spec["obstacles"] } }).scene;
+    s.obstacles = [...(scene?.obstacles ?? []), ...(s.obstacles ?? [])];
+    delete (s as { scene?: unknown }).scene;
+    spec = s;
+    ($<HTMLTextAreaElement>("spec-text")).value = JSON.stringify(s, null, 2);
+    renderForm(s);
+    tNow = 0;
+    setPlan(p, s);
+    setStatus(`stored plan ${rec.name} (${id}): ${p.samples.length} samples`);
+    document.body.dataset.state = "ready";
+  } catch (e) {
+    document.body.dataset.state = "error";
+    setStatus(e instanceof ApiError ? `${e.status} ${e.code}: ${e.message}` : String(e), true);
+  }
+}
+
 async function useText(): Promise<void> {
   clearFieldErrors();
   try {
@@ -335,8 +361,11 @@ async function init(): Promise<void> {
       o.title = s.description ?? "";
       sel.appendChild(o);
     }
+    const stored = new URLSearchParams(location.search).get("plan");
     const first = list.scenarios.some((s) => s.name === "study") ? "study" : list.scenarios[0]?.name;
-    if (first) {
+    if (stored) {
+      await loadStored(stored);
+    } else if (first) {
       sel.value = first;
       await loadScenario(first);
     }
