@@ -41,7 +41,7 @@ trap cleanup EXIT
 
 PORT=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
 BASE=http://127.0.0.1:$PORT
-NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$PORT" >"$TMP/server.log" 2>&1 &
+NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$PORT" --data-dir "$TMP/data" >"$TMP/server.log" 2>&1 &
 SERVER_PID=$!
 for _ in $(seq 300); do
     curl -s -f --max-time 1 -o /dev/null "$BASE/healthz" && break

@@ -51,7 +51,7 @@ cargo build --release --bin nullpath -q || { fail "cargo build --release"; finis
 start_server() {
     PORT=$(free_port)
     BASE=http://127.0.0.1:$PORT
-    NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$PORT" \
+    NO_COLOR=1 target/release/nullpath serve --addr "127.0.0.1:$PORT" --data-dir "$TMP/data" \
         --body-timeout-s "$TIMEOUT_S" --header-timeout-s "$TIMEOUT_S" \
         --write-timeout-s "$TIMEOUT_S" >>"$LOG" 2>&1 &
     SERVER_PID=$!

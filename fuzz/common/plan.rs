@@ -172,7 +172,7 @@ fn check_order_independence(spec: &TaskSpec, out: &RunOutput, limits: &Limits) {
 
 fn check_api_error(e: &ApiError, status: u16) {
     assert_eq!(e.status.as_u16(), status, "{e:?}");
-    assert!(!e.code.is_empty() && !e.message.is_empty(), "{e:?}");
+    assert!(!e.code.as_str().is_empty() && !e.message.is_empty(), "{e:?}");
     assert!(e.field.as_ref().is_none_or(|f| !f.is_empty()), "{e:?}");
 }
 

@@ -291,11 +291,8 @@ pub(crate) struct ScenarioList {
 /// The error object.
 #[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct ErrorDetail {
-    /// Stable code: malformed_json, invalid_spec, payload_too_large,
-    /// unsupported_media_type, not_found, method_not_allowed, busy, timeout,
-    /// start_in_collision, ik_failed, start_outside_limits, singular,
-    /// non_finite, internal.
-    pub(crate) code: String,
+    /// Stable code (the list is the schema's enum).
+    pub(crate) code: super::ErrorCode,
     /// Human-readable message.
     pub(crate) message: String,
     /// Dotted path of the offending field (`control.dt`), or null.

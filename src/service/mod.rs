@@ -21,7 +21,7 @@ use std::time::Duration;
 use axum::Router;
 use tokio::sync::Semaphore;
 
-pub use error::ApiError;
+pub use error::{ApiError, ErrorCode};
 
 use crate::task::Limits;
 
@@ -187,13 +187,13 @@ impl AppState {
         match e {
             crate::store::StoreError::TooLarge { .. } => ApiError::new(
                 axum::http::StatusCode::INSUFFICIENT_STORAGE,
-                "store_full",
+                ErrorCode::StoreFull,
                 e.to_string(),
             ),
             _ => {
                 tracing::error!(op, error = %e, "store operation failed");
                 ApiError::unavailable(
-                    "store_unavailable",
+                    ErrorCode::StoreUnavailable,
                     "the store (database) is unavailable; retry later",
                     5,
                 )

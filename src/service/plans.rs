@@ -19,6 +19,7 @@ use super::dto::{
 };
 use super::routes::{compute, prepare, reserve_bound, write_output, ApiPath, ApiQuery, JsonBody};
 use super::{ApiError, AppState};
+use crate::service::ErrorCode;
 use crate::sim::{self, OutputFormat, SizeBound};
 use crate::store::{NewPlan, PlanBlob, PlanMeta};
 use crate::task::spec::RobotSpec;
@@ -48,7 +49,7 @@ fn check_id(id: &str) -> Result<(), ApiError> {
     uuid::Uuid::parse_str(id).map(|_| ()).map_err(|_| {
         ApiError::new(
             StatusCode::BAD_REQUEST,
-            "invalid_path",
+            ErrorCode::InvalidPath,
             "a plan id is a UUID (as POST /v1/plans answers it)",
         )
         .field("id")
@@ -58,7 +59,7 @@ fn check_id(id: &str) -> Result<(), ApiError> {
 fn unknown(id: &str) -> ApiError {
     ApiError::new(
         StatusCode::NOT_FOUND,
-        "unknown_plan",
+        ErrorCode::UnknownPlan,
         format!("no stored plan '{id}' (it may have passed the retention limits)"),
     )
 }
@@ -296,7 +297,7 @@ pub(super) async fn list(
     if !(1..=1000).contains(&limit) {
         return Err(ApiError::new(
             StatusCode::BAD_REQUEST,
-            "invalid_query",
+            ErrorCode::InvalidQuery,
             "limit must be in [1, 1000]",
         )
         .field("limit"));
@@ -305,7 +306,7 @@ pub(super) async fn list(
         check_id(c).map_err(|e| {
             ApiError::new(
                 e.status,
-                "invalid_query",
+                ErrorCode::InvalidQuery,
                 "cursor must be a next_cursor of a previous page",
             )
             .field("cursor")

@@ -19,6 +19,7 @@ use crate::control::ClearanceEval;
 use crate::geometry::query::self_pair;
 use crate::math::Pose;
 use crate::robot::{self, Robot};
+use crate::service::ErrorCode;
 use crate::task::spec::{InlineRobotSpec, RobotSpec};
 
 /// The robot routes.
@@ -168,7 +169,7 @@ pub(super) async fn register(
     if !ids.contains(&id) && ids.len() >= capacity {
         return Err(ApiError::new(
             StatusCode::INSUFFICIENT_STORAGE,
-            "registry_full",
+            ErrorCode::RegistryFull,
             crate::robot::RegistryFull { capacity }.to_string(),
         ));
     }
@@ -181,7 +182,7 @@ pub(super) async fn register(
     let robot = registry.insert(id.clone(), robot).map_err(|e| {
         ApiError::new(
             StatusCode::INSUFFICIENT_STORAGE,
-            "registry_full",
+            ErrorCode::RegistryFull,
             e.to_string(),
         )
     })?;
@@ -198,7 +199,7 @@ pub(super) async fn remove(
     if robot::builtin(&id).is_some() {
         return Err(ApiError::new(
             StatusCode::CONFLICT,
-            "builtin_robot",
+            ErrorCode::BuiltinRobot,
             format!("'{id}' is a built-in robot and cannot be deleted"),
         ));
     }

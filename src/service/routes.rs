@@ -18,6 +18,7 @@ use super::dto::*;
 use super::{ApiError, AppState};
 use crate::control::{ClearanceEval, ControlOptions, Controller, GradientMode};
 use crate::geometry::ObstacleId;
+use crate::service::ErrorCode;
 use crate::sim::{self, OutputFormat, SizeBound};
 use crate::task::{self, Task, TaskSpec};
 
@@ -95,7 +96,7 @@ async fn require_token(State(state): State<AppState>, req: Request, next: Next) 
     }
     let mut resp = ApiError::new(
         StatusCode::UNAUTHORIZED,
-        "unauthorized",
+        ErrorCode::Unauthorized,
         "missing or wrong token: send Authorization: Bearer <token>",
     )
     .into_response();
@@ -161,7 +162,7 @@ async fn not_found() -> ApiError {
 async fn method_not_allowed() -> ApiError {
     ApiError::new(
         StatusCode::METHOD_NOT_ALLOWED,
-        "method_not_allowed",
+        ErrorCode::MethodNotAllowed,
         "method not allowed on this route",
     )
 }
@@ -188,7 +189,7 @@ impl<T: DeserializeOwned> FromRequest<AppState> for JsonBody<T> {
         if !is_json {
             return Err(ApiError::new(
                 StatusCode::UNSUPPORTED_MEDIA_TYPE,
-                "unsupported_media_type",
+                ErrorCode::UnsupportedMediaType,
                 "expected Content-Type: application/json",
             ));
         }
@@ -209,7 +210,7 @@ impl<T: DeserializeOwned> FromRequest<AppState> for JsonBody<T> {
         let bytes = read.await.map_err(|_| {
             ApiError::new(
                 StatusCode::REQUEST_TIMEOUT,
-                "body_timeout",
+                ErrorCode::BodyTimeout,
                 format!(
                     "the request body did not arrive within {} s",
                     body_timeout.as_secs_f64()
@@ -233,7 +234,7 @@ impl<T: DeserializeOwned> FromRequest<AppState> for JsonBody<T> {
 fn too_large(limit: usize) -> ApiError {
     ApiError::new(
         StatusCode::PAYLOAD_TOO_LARGE,
-        "payload_too_large",
+        ErrorCode::PayloadTooLarge,
         format!("request body over the size limit of {limit} bytes"),
     )
 }
@@ -259,7 +260,7 @@ impl Encoding {
             "zstd" => Ok(Self::Zstd),
             _ => Err(ApiError::new(
                 StatusCode::UNSUPPORTED_MEDIA_TYPE,
-                "unsupported_media_type",
+                ErrorCode::UnsupportedMediaType,
                 "unsupported Content-Encoding (supported: gzip, zstd, identity; one at a time)",
             )
             .field("Content-Encoding")),
@@ -313,7 +314,7 @@ where
             .map_err(|e| {
                 ApiError::new(
                     StatusCode::BAD_REQUEST,
-                    "invalid_path",
+                    ErrorCode::InvalidPath,
                     format!("invalid path parameter: {}", e.body_text()),
                 )
             })
@@ -355,7 +356,7 @@ where
                     .to_string();
                 ApiError::new(
                     StatusCode::BAD_REQUEST,
-                    "invalid_query",
+                    ErrorCode::InvalidQuery,
                     format!("invalid query string: {text}"),
                 )
                 .field(field)
@@ -398,7 +399,7 @@ pub(super) async fn compute<T: Send + 'static>(
     let permit = waited
         .map_err(|_| {
             reject(state, "busy");
-            ApiError::unavailable("busy", "all workers are busy; retry later", 1)
+            ApiError::unavailable(ErrorCode::Busy, "all workers are busy; retry later", 1)
         })?
         .map_err(|_| ApiError::internal())?;
     let cancel = Arc::new(AtomicBool::new(false));
@@ -425,7 +426,7 @@ pub(super) async fn compute<T: Send + 'static>(
         Err(_) => {
             reject(state, "timeout");
             Err(ApiError::unavailable(
-                "timeout",
+                ErrorCode::Timeout,
                 "the computation exceeded the time limit",
                 5,
             ))
@@ -591,7 +592,7 @@ pub(super) fn write_output(
     match (written, w.stopped()) {
         (Ok(()), _) => Ok(w.into_inner()),
         (Err(_), Some(WriteStop::Cancelled)) => Err(ApiError::unavailable(
-            "timeout",
+            ErrorCode::Timeout,
             "the computation exceeded the time limit",
             5,
         )),
@@ -646,7 +647,7 @@ pub(super) async fn reserve_bound(
         .ok_or_else(|| {
             reject(state, "busy");
             ApiError::unavailable(
-                "busy",
+                ErrorCode::Busy,
                 "the memory budget for requests in flight is spent; retry later",
                 1,
             )

@@ -11,6 +11,7 @@ use axum::{Json, Router};
 use super::dto::{ErrorBody, SceneInfo, SceneList};
 use super::routes::{ApiPath, JsonBody};
 use super::{ApiError, AppState};
+use crate::service::ErrorCode;
 use crate::task::scene::{check_scene, check_scene_name};
 use crate::task::{SceneRef, SceneSpec, TaskSpec};
 
@@ -24,13 +25,13 @@ pub(super) fn router() -> Router<AppState> {
 fn unknown(name: &str) -> ApiError {
     ApiError::new(
         StatusCode::NOT_FOUND,
-        "unknown_scene",
+        ErrorCode::UnknownScene,
         format!("no scene named '{name}' (PUT /v1/scenes/{{name}} stores one)"),
     )
 }
 
 fn name_error(e: crate::task::SpecError) -> ApiError {
-    ApiError::new(StatusCode::BAD_REQUEST, "invalid_path", e.message).field("name")
+    ApiError::new(StatusCode::BAD_REQUEST, ErrorCode::InvalidPath, e.message).field("name")
 }
 
 fn info(name: &str, scene: &SceneSpec, updated_ms: i64) -> SceneInfo {

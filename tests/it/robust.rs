@@ -248,7 +248,7 @@ fn non_finite_values_are_errors_with_time_and_cause() {
                 let msg = e.to_string();
                 assert!(msg.contains("not finite") && msg.contains("t ="), "{msg}");
                 let api = ApiError::from(e);
-                assert_eq!((api.status.as_u16(), api.code), (422, "non_finite"));
+                assert_eq!((api.status.as_u16(), api.code.as_str()), (422, "non_finite"));
             }
             Ok(out) => {
                 assert_finite(&out);

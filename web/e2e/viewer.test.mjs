@@ -109,6 +109,31 @@ test("viewer", { timeout: 240_000 }, async (t) => {
       assert.equal(await page.locator(".field-error").count(), 0);
     });
 
+    await t.test("a stored plan opens from its URL (/?plan=ID)", async () => {
+      const spec = await (await fetch(`${BASE}/v1/scenarios/study`)).json();
+      spec.name = "stored_study";
+      spec.timing.duration = 4;
+      const stored = await fetch(`${BASE}/v1/plans`, {
+        method: "POST",
+        headers: { "Content-Type": "application/json" },
+        body: JSON.stringify(spec),
+      });
+      assert.equal(stored.status, 201);
+      const rec = await stored.json();
+      const resp = await page.goto(`${BASE}${rec.links.viewer}`);
+      assert.equal(resp.status(), 200);
+      await page.waitForFunction(() => ["ready", "error"].includes(document.body.dataset.state ?? ""), null, {
+        timeout: 60_000,
+      });
+      assert.equal(await page.evaluate(() => document.body.dataset.state), "ready");
+      assert.match(await page.locator("#status").innerText(), new RegExp(`stored plan stored_study \\(${rec.id}\\): 401 samples`));
+      assert.equal(await page.locator("#scrub").getAttribute("max"), "400");
+      assert.equal(await minClearance(page), `${(rec.report.clearance.min_m * 1e3).toFixed(2)} mm`);
+      // Back to the study for the screenshot.
+      await page.goto(`${BASE}/`);
+      await page.waitForFunction(() => document.body.dataset.state === "ready", null, { timeout: 60_000 });
+    });
+
     await t.test("screenshot", async () => {
       await page.click("#play"); // pause
       await page.locator("#scrub").fill("250"); // 10 s: the arm between the cylinders
