@@ -1,7 +1,9 @@
 //! Criterion benchmarks of the hot path: FK + Jacobian, one clearance query
 //! per shape pair, one control step per control mode on the study, the
 //! control step on the 2..2000-obstacle scale scenes, the Panda with
-//! self-collision among 20 obstacles, and the whole study run.
+//! self-collision among 20 obstacles, meshes and point clouds (BVH builds,
+//! clearance + gradient against 50,000 triangles and 100,000 points), and
+//! the whole study run.
 //!
 //! `cargo bench --bench step` runs them all (`-- step/` filters by name).
 //! With `NULLPATH_PROFILE_STEPS=N` (and optionally
@@ -13,8 +15,10 @@ use std::time::Duration;
 
 use criterion::Criterion;
 use nullpath::control::{solve_position_ik, ControlMode, Controller, GradientMode};
-use nullpath::geometry::{scale_scene, Obstacle, ObstacleId, ObstacleShape, World};
+use nullpath::geometry::shape::{PointCloud, TriMesh};
+use nullpath::geometry::{Obstacle, ObstacleId, ObstacleShape, World};
 use nullpath::math::{rot_from_rpy, Jac3, Pose, Vec3, VecN};
+use nullpath::scenes::scale_scene;
 use nullpath::sim;
 use nullpath::task::{self, Limits, Start, Task, TaskSpec};
 
@@ -244,6 +248,131 @@ fn panda(c: &mut Criterion) {
     group.finish();
 }
 
+/// A closed UV sphere of about `n` triangles (centre, radius [m]).
+fn uv_sphere(center: Vec3, radius: f64, n: usize) -> TriMesh {
+    let lat = ((n as f64 / 3.2).sqrt() as usize).max(3);
+    let lon = n / (2 * lat);
+    let mut v = vec![center + Vec3::z() * radius, center - Vec3::z() * radius];
+    for i in 1..lat {
+        let th = std::f64::consts::PI * i as f64 / lat as f64;
+        for j in 0..lon {
+            let ph = std::f64::consts::TAU * j as f64 / lon as f64;
+            v.push(center + Vec3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()) * radius);
+        }
+    }
+    let ring = |i: usize, j: usize| (2 + (i - 1) * lon + j % lon) as u32;
+    let mut t = Vec::new();
+    for j in 0..lon {
+        t.push([0, ring(1, j), ring(1, j + 1)]);
+        t.push([1, ring(lat - 1, j + 1), ring(lat - 1, j)]);
+        for i in 1..lat - 1 {
+            t.push([ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)]);
+            t.push([ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)]);
+        }
+    }
+    TriMesh::new(v, t).expect("a valid sphere")
+}
+
+/// `n` points on the surface of the study's left cylinder (radius 5 cm,
+/// 80 cm tall, at (0.3, -0.2, 0.4)) [m].
+fn cylinder_cloud(n: usize) -> Vec<Vec3> {
+    let mut rng = nullpath::math::Lcg::new(7);
+    (0..n)
+        .map(|_| {
+            let th = rng.uniform(0.0, std::f64::consts::TAU);
+            Vec3::new(
+                0.3 + 0.05 * th.cos(),
+                -0.2 + 0.05 * th.sin(),
+                rng.uniform(0.0, 0.8),
+            )
+        })
+        .collect()
+}
+
+/// The study with its left cylinder replaced by `shape`.
+fn study_with(shape: ObstacleShape) -> Task {
+    let mut task = study();
+    let mut obstacles = task.world.obstacles().to_vec();
+    obstacles[0].shape = shape;
+    task.world = World::new(&obstacles).unwrap();
+    task
+}
+
+/// Meshes and clouds: building the BVH of a 50,000-triangle mesh and of a
+/// 100,000-point cloud, and one clearance + analytic gradient per control
+/// step against each (consecutive configurations of the run, 1 ms apart,
+/// so every cache is warm). Also prints the cloud's memory per million
+/// points.
+fn shapes(c: &mut Criterion) {
+    use std::sync::Arc;
+    let mut group = c.benchmark_group("shapes");
+    group.sample_size(10);
+    let center = Vec3::new(0.3, -0.2, 0.4);
+    let mesh = uv_sphere(center, 0.05, 50_000);
+    println!(
+        "mesh: {} triangles, closed {}",
+        mesh.triangles().len(),
+        mesh.is_closed()
+    );
+    let (v, t) = (mesh.vertices().to_vec(), mesh.triangles().to_vec());
+    group.bench_function("bvh_build_mesh_50k_triangles", |b| {
+        b.iter(|| TriMesh::new(black_box(v.clone()), t.clone()).unwrap())
+    });
+    let points = cylinder_cloud(100_000);
+    group.bench_function("bvh_build_cloud_100k_points", |b| {
+        b.iter(|| PointCloud::new(black_box(points.clone()), 0.002, None).unwrap())
+    });
+    let million = PointCloud::new(cylinder_cloud(1_000_000), 0.002, None).unwrap();
+    println!(
+        "cloud memory: {:.1} MB per million points ({} B per point: points, BVH nodes)",
+        million.heap_bytes() as f64 / 1e6,
+        million.heap_bytes() / 1_000_000
+    );
+    drop(million);
+    for (name, shape) in [
+        (
+            "clearance_gradient_mesh_50k_triangles",
+            ObstacleShape::Mesh {
+                mesh: Arc::new(mesh),
+                rotation: nullpath::math::Rot3::identity(),
+                translation: Vec3::zeros(),
+            },
+        ),
+        (
+            "clearance_gradient_cloud_100k_points",
+            ObstacleShape::PointCloud {
+                cloud: Arc::new(PointCloud::new(points.clone(), 0.002, None).unwrap()),
+            },
+        ),
+    ] {
+        let task = study_with(shape);
+        let mut lp = Loop::new(&task, task.control.mode, GradientMode::Analytic);
+        for _ in 0..2000 {
+            lp.advance();
+        }
+        let qs: Vec<Vec<f64>> = (0..2000)
+            .map(|_| {
+                lp.advance();
+                lp.q.clone()
+            })
+            .collect();
+        let mut ctrl = Controller::new(&task.robot, task.control);
+        let mut i = 0;
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                i = (i + 1) % qs.len();
+                ctrl.clearance_gradient(
+                    &task.robot,
+                    &task.world,
+                    black_box(&qs[i]),
+                    GradientMode::Analytic,
+                )
+            })
+        });
+    }
+    group.finish();
+}
+
 fn whole_run(c: &mut Criterion) {
     let task = study();
     let mut group = c.benchmark_group("run");
@@ -291,6 +420,7 @@ fn main() {
     control_step(&mut c);
     scale(&mut c);
     panda(&mut c);
+    shapes(&mut c);
     whole_run(&mut c);
     c.final_summary();
 }

@@ -2,12 +2,13 @@
 //!
 //! # Where things are
 //! - [`robot`]: URDF model, forward kinematics, position Jacobians.
-//! - [`geometry`]: obstacles (parry shapes in a rapier collider set) and
-//!   exact clearance queries.
+//! - [`geometry`]: obstacles behind one shape interface (in a rapier
+//!   collider set) and exact clearance queries.
 //! - [`trajectory`]: the quintic time law and paths.
 //! - [`control`]: the task-priority null-space law and the start IK.
 //! - [`task`]: the JSON task spec and its validation.
 //! - [`sim`]: the stepping loop, samples and reports.
+//! - [`scenes`]: reproducible scale scenes around the study (they run it).
 //! - [`plot`]: figures of a run (SVG and PNG).
 //! - [`service`]: the axum HTTP API.
 
@@ -16,6 +17,7 @@ pub mod geometry;
 pub mod math;
 pub mod plot;
 pub mod robot;
+pub mod scenes;
 pub mod service;
 pub mod sim;
 pub mod task;

@@ -37,10 +37,16 @@ pub(crate) fn plan(data: &[u8]) -> Outcome {
     let Ok(text) = std::str::from_utf8(data) else {
         return Outcome::Malformed;
     };
-    let spec = match TaskSpec::from_json(text) {
+    let mut spec = match TaskSpec::from_json(text) {
         Ok(spec) => spec,
         Err(e) => return check_parse_error(text, &e),
     };
+    // As the server without --scene-dir: a `file` is refused, naming it.
+    if let Err(e) = nullpath::task::inline_files(&mut spec, &nullpath::task::FileAccess::Denied) {
+        assert!(e.field.ends_with(".file"), "file error names {}", e.field);
+        check_api_error(&ApiError::from(e), 422);
+        return Outcome::Invalid;
+    }
     let limits = limits();
     let task = match Task::from_spec(&spec, &limits) {
         Ok(task) => task,

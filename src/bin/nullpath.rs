@@ -97,6 +97,10 @@ enum Command {
         /// variable: arguments are visible to other local users.
         #[arg(long)]
         token: Option<String>,
+        /// The only directory obstacle `file`s of requests are read from
+        /// (relative paths inside it; none: a spec naming a file is a 422).
+        #[arg(long)]
+        scene_dir: Option<PathBuf>,
     },
     /// Run every control mode on one scenario and print a comparison table.
     Compare {
@@ -307,7 +311,16 @@ fn load_spec(scenario: Option<&str>) -> Result<(String, TaskSpec)> {
                 .with_context(|| format!("cannot read scenario file {}", path.display()))?
         }
     };
-    let spec = TaskSpec::from_json(&text).map_err(|e| anyhow::anyhow!("scenario {name}: {e}"))?;
+    let mut spec =
+        TaskSpec::from_json(&text).map_err(|e| anyhow::anyhow!("scenario {name}: {e}"))?;
+    // Obstacle files are read relative to the spec file (embedded: the
+    // working directory).
+    let base = std::path::Path::new(name)
+        .parent()
+        .filter(|p| std::path::Path::new(name).exists() && !p.as_os_str().is_empty())
+        .map_or_else(|| PathBuf::from("."), PathBuf::from);
+    task::inline_files(&mut spec, &task::FileAccess::Local(base))
+        .map_err(|e| anyhow::anyhow!("scenario {name}: {e}"))?;
     Ok((name.to_string(), spec))
 }
 
@@ -684,6 +697,7 @@ fn run_cli() -> Result<()> {
             memory_budget_bytes,
             log_format,
             token,
+            scene_dir,
         } => {
             let filter = || {
                 tracing_subscriber::EnvFilter::try_from_default_env()
@@ -726,6 +740,12 @@ fn run_cli() -> Result<()> {
                 bail!("--queue-timeout-s must be in [0, 1e6) s");
             }
             let mut config = nullpath::service::ServiceConfig::default();
+            if let Some(dir) = &scene_dir {
+                if !dir.is_dir() {
+                    bail!("--scene-dir {} is not a directory", dir.display());
+                }
+            }
+            config.scene_dir = scene_dir;
             if let Some(n) = max_concurrency {
                 config.max_concurrency = n.max(1);
             }
@@ -757,7 +777,7 @@ fn run_cli() -> Result<()> {
         } => {
             let mut task = load(scenario.as_deref())?;
             if let Some(n) = obstacles {
-                let scene = nullpath::geometry::scale_scene(seed, n);
+                let scene = nullpath::scenes::scale_scene(seed, n);
                 task.world = nullpath::geometry::World::new(&scene)?;
             }
             bench(&task, steps)?;

@@ -7,20 +7,19 @@
 //! distance from the capsule to anything inside the node's AABB is not below
 //! the best exact distance found so far, and a leaf gets the exact query
 //! ([`super::World::proximity`]) only when the obstacle's own lower bound
-//! ([`lower_bound_capsule_core`]) does not rule it out.
+//! ([`Placed::lower_bound_capsule`]) does not rule it out.
 //!
-//! Moving obstacles: after their cores change, [`BroadPhase::refit`] updates
-//! the leaf boxes in place and refits the tree (no allocation);
-//! [`BroadPhase::rebuild`] rebuilds it (better tree quality after large
-//! motions).
+//! Moving obstacles: after their geometries move, [`BroadPhase::refit`] updates
+//! the leaf boxes in place and refits the tree (no allocation).
 
 use parry3d_f64::bounding_volume::Aabb;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhLeafCost, BvhNode, TraversalAction};
 
-use super::convert::{from_glam, to_glam};
-use super::exact::{lower_bound_capsule_core, Core, Proximity};
+use super::convert::from_glam;
+use super::exact::Proximity;
+use super::shape::Placed;
 use super::world::{ClosestPair, ObstacleId};
 use crate::math::Vec3;
 
@@ -31,8 +30,6 @@ use crate::math::Vec3;
 /// the embedded 2-obstacle scenarios keep the scan (and its tie order).
 pub const LINEAR_SCAN_MAX: usize = 4;
 
-/// Padding [m] of every leaf box against rounding in its computation.
-const AABB_PAD: f64 = 1e-9;
 /// Margin [m] subtracted from the node bounds against rounding.
 const LB_MARGIN: f64 = 1e-12;
 
@@ -148,40 +145,14 @@ pub(crate) fn beats(d: f64, c: usize, o: ObstacleId, best: &ClosestPair, ranks: 
     d < bd || (d == bd && (c, ranks[o.0]) < (best.capsule, ranks[best.obstacle.0]))
 }
 
-/// World axis-aligned box [m] of a core inflated by its radius, padded.
-fn core_aabb(core: &Core, core_radius: f64) -> Aabb {
-    let (center, half) = match core {
-        Core::Point(c) => (*c, Vec3::zeros()),
-        Core::Segment { a, b } => ((a + b) / 2.0, (b - a).abs() / 2.0),
-        Core::Cylinder {
-            center,
-            axis,
-            radius,
-            half_height,
-        } => {
-            let u = axis.normalize();
-            // Extent of a disc of radius r with normal u along axis i: r sqrt(1 - u_i^2).
-            let half =
-                u.map(|ui| ui.abs() * half_height + radius * (1.0 - ui * ui).max(0.0).sqrt());
-            (*center, half)
-        }
-        Core::Cuboid {
-            center,
-            rotation,
-            half_extents,
-        } => (*center, rotation.abs() * half_extents),
-    };
-    let half = half.add_scalar(core_radius + AABB_PAD);
-    Aabb::new(to_glam(&(center - half)), to_glam(&(center + half)))
-}
-
 /// The corners of a box as nalgebra vectors.
 fn box_corners(aabb: &Aabb) -> (Vec3, Vec3) {
     (from_glam(aabb.mins), from_glam(aabb.maxs))
 }
 
-/// A link capsule prepared for bounding its distance to boxes.
-struct CapsuleBound {
+/// A link capsule prepared for bounding its distance to boxes (also used by
+/// the BVHs inside meshes and point clouds).
+pub(crate) struct CapsuleBound {
     a: [f64; 3],
     d: [f64; 3],
     /// 1 / |d|^2 (0 for a point).
@@ -193,7 +164,8 @@ struct CapsuleBound {
 }
 
 impl CapsuleBound {
-    fn new(a: &Vec3, b: &Vec3, radius: f64) -> Self {
+    /// The capsule with axis a-b [m] and `radius` [m].
+    pub(crate) fn new(a: &Vec3, b: &Vec3, radius: f64) -> Self {
         let d = b - a;
         let len2 = d.norm_squared();
         Self {
@@ -218,7 +190,7 @@ impl CapsuleBound {
     /// width, itself at most the box's diagonal D (translating the segment
     /// across the obstacle separates them): the bound is -(r + D).
     #[inline]
-    fn lower_bound(&self, node: &BvhNode) -> f64 {
+    pub(crate) fn lower_bound(&self, node: &BvhNode) -> f64 {
         let (lo, hi) = (node.mins(), node.maxs());
         let (lo, hi) = ([lo.x, lo.y, lo.z], [hi.x, hi.y, hi.z]);
         let (mut gap2, mut diag2, mut dot) = (0.0, 0.0, 0.0);
@@ -247,9 +219,9 @@ impl CapsuleBound {
 }
 
 impl BroadPhase {
-    /// A BVH over the obstacles' cores (core, core radius) [m].
-    pub fn new(cores: &[(Core, f64)]) -> Self {
-        let aabbs: Vec<Aabb> = cores.iter().map(|(c, r)| core_aabb(c, *r)).collect();
+    /// A BVH over the obstacles' placed geometries.
+    pub(crate) fn new(placed: &[Placed]) -> Self {
+        let aabbs: Vec<Aabb> = placed.iter().map(Placed::aabb).collect();
         Self {
             bvh: Bvh::from_iter(BvhBuildStrategy::Binned, aabbs.iter().copied().enumerate()),
             boxes: aabbs.iter().map(box_corners).collect(),
@@ -257,17 +229,12 @@ impl BroadPhase {
         }
     }
 
-    /// Rebuild the tree from scratch after the cores changed.
-    pub fn rebuild(&mut self, cores: &[(Core, f64)]) {
-        *self = Self::new(cores);
-    }
-
-    /// Update the leaf boxes to the moved cores (same obstacles, same order)
+    /// Update the leaf boxes to the moved geometries (same obstacles, same order)
     /// and refit the tree bottom-up, keeping its topology. No allocation.
-    pub fn refit(&mut self, cores: &[(Core, f64)]) {
-        debug_assert_eq!(cores.len(), self.len());
-        for (i, (c, r)) in cores.iter().enumerate() {
-            let aabb = core_aabb(c, *r);
+    pub(crate) fn refit(&mut self, placed: &[Placed]) {
+        debug_assert_eq!(placed.len(), self.len());
+        for (i, p) in placed.iter().enumerate() {
+            let aabb = p.aabb();
             self.boxes[i] = box_corners(&aabb);
             self.bvh.insert_or_update_partially(aabb, i as u32, 0.0);
         }
@@ -319,14 +286,14 @@ impl BroadPhase {
         &self,
         segments_w: &[(Vec3, Vec3)],
         radii: &[f64],
-        cores: &[(Core, f64)],
+        placed: &[Placed],
         ranks: &[u32],
         mut best: Option<ClosestPair>,
         skip: Option<(usize, ObstacleId)>,
         exact: impl Fn(&Vec3, &Vec3, f64, ObstacleId) -> Proximity,
     ) -> Option<ClosestPair> {
         for (c, ((a, b), &r)) in segments_w.iter().zip(radii).enumerate() {
-            best = self.closest_to_capsule(c, a, b, r, cores, ranks, best, skip, &exact);
+            best = self.closest_to_capsule(c, a, b, r, placed, ranks, best, skip, &exact);
         }
         best
     }
@@ -339,7 +306,7 @@ impl BroadPhase {
         a: &Vec3,
         b: &Vec3,
         r: f64,
-        cores: &[(Core, f64)],
+        placed: &[Placed],
         ranks: &[u32],
         best: Option<ClosestPair>,
         skip: Option<(usize, ObstacleId)>,
@@ -358,8 +325,7 @@ impl BroadPhase {
                 if skip == Some((c, id)) {
                     return None;
                 }
-                let (core, core_radius) = &cores[id.0];
-                if lower_bound_capsule_core(a, b, r, core, *core_radius) > best_so_far {
+                if placed[id.0].lower_bound_capsule(a, b, r) > best_so_far {
                     return None;
                 }
                 let proximity = exact(a, b, r, id);
@@ -401,7 +367,7 @@ impl BroadPhase {
         b: &Vec3,
         r: f64,
         limit: f64,
-        cores: &[(Core, f64)],
+        placed: &[Placed],
         mut f: impl FnMut(ObstacleId),
     ) {
         let bound = CapsuleBound::new(a, b, r);
@@ -410,8 +376,7 @@ impl BroadPhase {
                 return TraversalAction::Prune;
             }
             if let Some(leaf) = node.leaf_data() {
-                let (core, core_radius) = &cores[leaf as usize];
-                if lower_bound_capsule_core(a, b, r, core, *core_radius) < limit {
+                if placed[leaf as usize].lower_bound_capsule(a, b, r) < limit {
                     f(ObstacleId(leaf as usize));
                 }
             }
@@ -429,7 +394,7 @@ impl BroadPhase {
         b: &Vec3,
         r: f64,
         reach: f64,
-        cores: &[(Core, f64)],
+        placed: &[Placed],
     ) {
         entry.ids.clear();
         entry.valid = false;
@@ -447,8 +412,7 @@ impl BroadPhase {
                     overflow = true;
                     return TraversalAction::EarlyExit;
                 }
-                let (core, core_radius) = &cores[leaf as usize];
-                if lower_bound_capsule_core(a, b, r, core, *core_radius) < reach {
+                if placed[leaf as usize].lower_bound_capsule(a, b, r) < reach {
                     entry.ids.push(leaf);
                 }
             }
@@ -475,7 +439,7 @@ impl BroadPhase {
         segments_w: &[(Vec3, Vec3)],
         radii: &[f64],
         limit: f64,
-        cores: &[(Core, f64)],
+        placed: &[Placed],
         cache: &mut ProximityCache,
         mut f: impl FnMut(usize, ObstacleId),
     ) {
@@ -483,16 +447,15 @@ impl BroadPhase {
         for (c, ((a, b), &r)) in segments_w.iter().zip(radii).enumerate() {
             let entry = &mut cache.capsules[c];
             if !entry.covers(a, b, r, limit) {
-                self.fill(entry, a, b, r, limit + CACHE_MARGIN, cores);
+                self.fill(entry, a, b, r, limit + CACHE_MARGIN, placed);
                 if !entry.valid {
                     // Too many to cache (or no finite limit): a direct query.
-                    self.for_each_below(a, b, r, limit, cores, |id| f(c, id));
+                    self.for_each_below(a, b, r, limit, placed, |id| f(c, id));
                     continue;
                 }
             }
             for &leaf in &entry.ids {
-                let (core, core_radius) = &cores[leaf as usize];
-                if lower_bound_capsule_core(a, b, r, core, *core_radius) < limit {
+                if placed[leaf as usize].lower_bound_capsule(a, b, r) < limit {
                     f(c, ObstacleId(leaf as usize));
                 }
             }
@@ -514,7 +477,7 @@ impl BroadPhase {
         &self,
         segments_w: &[(Vec3, Vec3)],
         radii: &[f64],
-        cores: &[(Core, f64)],
+        placed: &[Placed],
         ranks: &[u32],
         mut best: Option<ClosestPair>,
         skip: Option<(usize, ObstacleId)>,
@@ -532,8 +495,7 @@ impl BroadPhase {
                         continue;
                     }
                     let best_d = best.map_or(f64::INFINITY, |p| p.proximity.distance);
-                    let (core, core_radius) = &cores[id.0];
-                    if lower_bound_capsule_core(a, b, r, core, *core_radius) > best_d {
+                    if placed[id.0].lower_bound_capsule(a, b, r) > best_d {
                         continue;
                     }
                     let proximity = exact(a, b, r, id);
@@ -547,9 +509,9 @@ impl BroadPhase {
                 }
                 continue;
             }
-            best = self.closest_to_capsule(c, a, b, r, cores, ranks, best, skip, &exact);
+            best = self.closest_to_capsule(c, a, b, r, placed, ranks, best, skip, &exact);
             let reach = best.map_or(f64::INFINITY, |p| p.proximity.distance) + CACHE_MARGIN;
-            self.fill(entry, a, b, r, reach, cores);
+            self.fill(entry, a, b, r, reach, placed);
         }
         best
     }
@@ -557,9 +519,11 @@ impl BroadPhase {
 
 #[cfg(test)]
 mod tests {
+    use super::super::exact::{lower_bound_capsule_core, Core};
     use super::*;
-    use crate::geometry::{scale_scene, World};
+    use crate::geometry::World;
     use crate::math::Lcg;
+    use crate::scenes::scale_scene;
 
     fn random_segments(rng: &mut Lcg, n: usize) -> Vec<(Vec3, Vec3)> {
         crate::test_support::random_segments(rng, n, [-0.2, -0.7, 0.0], [1.0, 0.7, 1.0], 0.3)
@@ -740,7 +704,10 @@ mod tests {
                 }
             })
             .collect();
-        let mut bp = BroadPhase::new(&cores);
+        let placed_of = |cores: &[(Core, f64)]| -> Vec<Placed> {
+            cores.iter().map(|(c, r)| Placed::Core(*c, *r)).collect()
+        };
+        let mut bp = BroadPhase::new(&placed_of(&cores));
         assert_eq!(bp.len(), 300);
         let radii = vec![0.05; 4];
         let exact_of = |cores: &[(Core, f64)]| {
@@ -775,8 +742,9 @@ mod tests {
                     Core::Cylinder { center, .. } | Core::Cuboid { center, .. } => *center += dv,
                 }
             }
-            bp.refit(&cores);
-            let rebuilt = BroadPhase::new(&cores);
+            let placed = placed_of(&cores);
+            bp.refit(&placed);
+            let rebuilt = BroadPhase::new(&placed);
             let exact = exact_of(&cores);
             let ranks: Vec<u32> = (0..cores.len() as u32).collect();
             for _ in 0..20 {
@@ -789,7 +757,7 @@ mod tests {
                 }
                 for tree in [&bp, &rebuilt] {
                     let got = tree
-                        .closest_pair(&segs, &radii, &cores, &ranks, None, None, &exact)
+                        .closest_pair(&segs, &radii, &placed, &ranks, None, None, &exact)
                         .unwrap();
                     assert_eq!(got.proximity.distance, brute, "step {step}");
                 }
@@ -801,11 +769,13 @@ mod tests {
     fn leaf_boxes_contain_their_obstacles() {
         // Every sampled point inside an obstacle of a scale scene lies in its leaf box.
         let world = World::new(&scale_scene(2, 60)).unwrap();
-        let cores: Vec<(Core, f64)> = world.obstacles().iter().map(|o| o.core()).collect();
         let mut rng = Lcg::new(1);
         let mut inside = 0;
-        for (core, r) in &cores {
-            let aabb = core_aabb(core, *r);
+        for placed in world.obstacles().iter().map(|o| o.shape.placed()) {
+            let aabb = placed.aabb();
+            let Placed::Core(core, r) = &placed else {
+                panic!("a scale scene holds primitives only");
+            };
             let (lo, hi) = (from_glam(aabb.mins), from_glam(aabb.maxs));
             let (mid, half) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
             for _ in 0..2000 {

@@ -1,6 +1,8 @@
-//! The scene and its clearance queries: obstacles as parry shapes in a
-//! rapier collider set, exact link-obstacle distances with witness points
-//! and normals ([`exact`]), and the closest pair with provable pruning.
+//! The scene and its clearance queries: obstacles of every kind behind one
+//! interface ([`shape`]), kept as data in [`World`] (with a rapier collider
+//! set), exact link-obstacle distances with witness points and normals
+//! ([`exact`]), and the queries ([`query`]: closest pair, pairs below a
+//! limit, self pairs) with provable pruning through the broad phase.
 
 pub mod broad_phase;
 mod convert;
@@ -8,17 +10,12 @@ pub mod exact;
 pub mod hull;
 mod motion;
 pub mod query;
-mod scene;
+pub mod shape;
 mod world;
 
 pub use broad_phase::{BroadPhase, ProximityCache};
 pub use exact::Proximity;
 pub use motion::Motion;
 pub use query::{Counterpart, Pair};
-pub use scene::{
-    scale_scene, scale_scene_around, study_start_capsules, study_sweep_capsules, SceneOptions,
-};
-pub use world::{
-    ClosestPair, GeometryError, Obstacle, ObstacleId, ObstacleShape, World, MAX_COORD_M,
-    MAX_SIZE_M, MIN_SIZE_M,
-};
+pub use shape::{GeometryError, ObstacleShape, Outline, MAX_COORD_M, MAX_SIZE_M, MIN_SIZE_M};
+pub use world::{ClosestPair, Obstacle, ObstacleId, World};

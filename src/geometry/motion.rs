@@ -2,7 +2,6 @@
 //! the original course where obstacles were pushed around while the arm
 //! worked.
 
-use super::exact::Core;
 use crate::math::Vec3;
 
 /// How an obstacle moves (a pure translation of its shape).
@@ -64,34 +63,6 @@ impl Motion {
     /// True for [`Motion::Static`].
     pub fn is_static(&self) -> bool {
         matches!(self, Motion::Static)
-    }
-}
-
-/// The core moved by `d` [m].
-pub(crate) fn translated(core: &Core, d: &Vec3) -> Core {
-    match *core {
-        Core::Point(p) => Core::Point(p + d),
-        Core::Segment { a, b } => Core::Segment { a: a + d, b: b + d },
-        Core::Cylinder {
-            center,
-            axis,
-            radius,
-            half_height,
-        } => Core::Cylinder {
-            center: center + d,
-            axis,
-            radius,
-            half_height,
-        },
-        Core::Cuboid {
-            center,
-            rotation,
-            half_extents,
-        } => Core::Cuboid {
-            center: center + d,
-            rotation,
-            half_extents,
-        },
     }
 }
 

@@ -1,8 +1,12 @@
-//! Pairs of the clearance V: link-obstacle pairs (from [`super::World`])
-//! and link-link (self-collision) pairs, with one type for both.
+//! Pairs of the clearance V: link-obstacle pairs (the queries on
+//! [`super::World`]: one pair, the closest pair, the pairs below a limit,
+//! exact with provable pruning) and link-link (self-collision) pairs, with
+//! one type for both.
 
+use super::broad_phase::{beats, ProximityCache, LINEAR_SCAN_MAX};
 use super::exact::{closest_points_segment_segment, Proximity};
-use super::world::{ClosestPair, ObstacleId};
+use super::shape::fallback::proximity_parry;
+use super::world::{ClosestPair, ObstacleId, World};
 use crate::math::Vec3;
 
 /// What is on the other side of a pair from its link capsule.
@@ -153,6 +157,202 @@ pub fn self_pairs_below(
         if p.proximity.distance < limit {
             out.push(p);
         }
+    }
+}
+
+impl World {
+    /// Signed distance, witnesses and normal between a link capsule (axis
+    /// a_w-b_w [m], radius [m]) and one obstacle.
+    ///
+    /// Exact (closed form or a converged 1-D convex minimisation) unless the
+    /// capsule's axis segment touches the obstacle's core; only then the
+    /// penetration depth comes from parry's GJK/EPA.
+    pub fn proximity(&self, a_w: &Vec3, b_w: &Vec3, radius: f64, id: ObstacleId) -> Proximity {
+        self.placed[id.0]
+            .distance_capsule(a_w, b_w, radius)
+            .unwrap_or_else(|| {
+                let collider = &self.colliders[self.handles[id.0]];
+                proximity_parry(a_w, b_w, radius, collider.position(), collider.shape())
+            })
+    }
+
+    /// A cheap lower bound [m] of [`World::proximity`]'s distance.
+    pub fn lower_bound(&self, a_w: &Vec3, b_w: &Vec3, radius: f64, id: ObstacleId) -> f64 {
+        self.placed[id.0].lower_bound_capsule(a_w, b_w, radius)
+    }
+
+    /// The hinted pair evaluated (the warm start of a closest-pair query),
+    /// or None without a hint or for one out of range.
+    fn hint_pair(
+        &self,
+        segments_w: &[(Vec3, Vec3)],
+        radii: &[f64],
+        hint: Option<(usize, ObstacleId)>,
+    ) -> Option<ClosestPair> {
+        let (c, o) = hint.filter(|(c, o)| *c < segments_w.len() && o.0 < self.len())?;
+        let (a, b) = &segments_w[c];
+        Some(ClosestPair {
+            capsule: c,
+            obstacle: o,
+            proximity: self.proximity(a, b, radii[c], o),
+        })
+    }
+
+    /// [`World::closest_pair`] with the caller's [`ProximityCache`] (temporal
+    /// coherence between calls for slowly moving capsules): the same minimum,
+    /// each capsule rescanning only its cached candidates while they are
+    /// provably conclusive. Above [`LINEAR_SCAN_MAX`] obstacles only.
+    pub fn closest_pair_cached(
+        &self,
+        segments_w: &[(Vec3, Vec3)],
+        radii: &[f64],
+        hint: Option<(usize, ObstacleId)>,
+        cache: &mut ProximityCache,
+    ) -> Option<ClosestPair> {
+        if self.len() <= LINEAR_SCAN_MAX {
+            return self.closest_pair(segments_w, radii, hint);
+        }
+        let hint = hint.filter(|(c, o)| *c < segments_w.len() && o.0 < self.len());
+        let best = self.hint_pair(segments_w, radii, hint);
+        let exact = |a: &Vec3, b: &Vec3, r, id| self.proximity(a, b, r, id);
+        self.broad.closest_pair_cached(
+            segments_w,
+            radii,
+            &self.placed,
+            &self.ranks,
+            best,
+            hint,
+            cache,
+            exact,
+        )
+    }
+
+    /// Every pair (capsule i: segment `segments_w[i]`, radius `radii[i]`;
+    /// obstacle) with signed distance below `limit` [m], appended to `out`
+    /// (cleared first), by capsule. Exact; candidates are pruned by lower
+    /// bounds, through the broad phase above [`LINEAR_SCAN_MAX`] obstacles.
+    pub fn pairs_below(
+        &self,
+        segments_w: &[(Vec3, Vec3)],
+        radii: &[f64],
+        limit: f64,
+        out: &mut Vec<ClosestPair>,
+    ) {
+        out.clear();
+        for (c, ((a, b), &r)) in segments_w.iter().zip(radii).enumerate() {
+            let mut check = |id: ObstacleId| {
+                let proximity = self.proximity(a, b, r, id);
+                if proximity.distance < limit {
+                    out.push(ClosestPair {
+                        capsule: c,
+                        obstacle: id,
+                        proximity,
+                    });
+                }
+            };
+            if self.len() > LINEAR_SCAN_MAX {
+                self.broad
+                    .for_each_below(a, b, r, limit, &self.placed, &mut check);
+            } else {
+                for o in 0..self.len() {
+                    let id = ObstacleId(o);
+                    if self.lower_bound(a, b, r, id) < limit {
+                        check(id);
+                    }
+                }
+            }
+        }
+        self.sort_canonically(out);
+    }
+
+    /// Pairs in the canonical order (capsule, then obstacle rank), so that
+    /// sums over them (the soft-min) do not depend on the obstacles' list
+    /// order. In place, no allocation.
+    fn sort_canonically(&self, pairs: &mut [ClosestPair]) {
+        pairs.sort_unstable_by_key(|p| (p.capsule, self.ranks[p.obstacle.0]));
+    }
+
+    /// [`World::pairs_below`] with the caller's [`ProximityCache`] (one per
+    /// kind of query: its lists are relative to `limit`), the same pairs in
+    /// the same order for a scene under [`LINEAR_SCAN_MAX`]; above it,
+    /// every capsule rescans only its cached candidates while they are
+    /// provably complete.
+    pub fn pairs_below_cached(
+        &self,
+        segments_w: &[(Vec3, Vec3)],
+        radii: &[f64],
+        limit: f64,
+        cache: &mut ProximityCache,
+        out: &mut Vec<ClosestPair>,
+    ) {
+        if self.len() <= LINEAR_SCAN_MAX {
+            return self.pairs_below(segments_w, radii, limit, out);
+        }
+        out.clear();
+        self.broad
+            .for_each_below_cached(segments_w, radii, limit, &self.placed, cache, |c, id| {
+                let (a, b) = &segments_w[c];
+                let proximity = self.proximity(a, b, radii[c], id);
+                if proximity.distance < limit {
+                    out.push(ClosestPair {
+                        capsule: c,
+                        obstacle: id,
+                        proximity,
+                    });
+                }
+            });
+        self.sort_canonically(out);
+    }
+
+    /// The closest pair over all capsules (segments `segments_w[i]`, radii
+    /// `radii[i]`) and obstacles, or `None` without obstacles or capsules.
+    ///
+    /// Exact: a pair is skipped only when a lower bound of its distance is
+    /// not below the best exact distance found so far. `hint` (the previous
+    /// closest pair) is evaluated first so the bound prunes early.
+    pub fn closest_pair(
+        &self,
+        segments_w: &[(Vec3, Vec3)],
+        radii: &[f64],
+        hint: Option<(usize, ObstacleId)>,
+    ) -> Option<ClosestPair> {
+        let mut best = self.hint_pair(segments_w, radii, hint);
+        if self.len() > LINEAR_SCAN_MAX {
+            let exact = |a: &Vec3, b: &Vec3, r, id| self.proximity(a, b, r, id);
+            return self.broad.closest_pair(
+                segments_w,
+                radii,
+                &self.placed,
+                &self.ranks,
+                best,
+                hint,
+                exact,
+            );
+        }
+        for (c, (a, b)) in segments_w.iter().enumerate() {
+            for (o, placed) in self.placed.iter().enumerate() {
+                let id = ObstacleId(o);
+                if let Some(best) = &best {
+                    if hint == Some((c, id)) {
+                        continue;
+                    }
+                    if self.broad.box_lower_bound(o, a, b, radii[c]) > best.proximity.distance
+                        || placed.lower_bound_capsule(a, b, radii[c]) > best.proximity.distance
+                    {
+                        continue;
+                    }
+                }
+                let proximity = self.proximity(a, b, radii[c], id);
+                if best.is_none_or(|b| beats(proximity.distance, c, id, &b, &self.ranks)) {
+                    best = Some(ClosestPair {
+                        capsule: c,
+                        obstacle: id,
+                        proximity,
+                    });
+                }
+            }
+        }
+        best
     }
 }
 

@@ -13,7 +13,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::series::split_sharp_turns;
 use super::style::{self, palette, time_colour};
-use crate::geometry::ObstacleShape;
+use crate::geometry::{ObstacleShape, Outline};
 use crate::math::{Pose, Vec3};
 use crate::robot::Robot;
 use crate::sim::RunOutput;
@@ -132,63 +132,21 @@ pub(super) fn convex_hull(mut pts: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     hull
 }
 
-/// Two unit vectors completing `axis` (unit) to an orthonormal basis.
-fn basis(axis: &Vec3) -> (Vec3, Vec3) {
-    let helper = if axis.x.abs() < 0.9 {
-        Vec3::x()
-    } else {
-        Vec3::y()
-    };
-    let u = axis.cross(&helper).normalize();
-    let v = axis.cross(&u);
-    (u, v)
-}
-
 /// Outline of an obstacle's projection.
 pub(super) fn obstacle_outline(shape: &ObstacleShape, view: View) -> Vec<(f64, f64)> {
-    match shape {
-        ObstacleShape::Sphere { center, radius } => circle(view.project(center), *radius),
-        ObstacleShape::Capsule { from, to, radius } => {
-            stadium(view.project(from), view.project(to), *radius)
+    match shape.outline() {
+        Outline::Ball { center, radius } => circle(view.project(&center), radius),
+        Outline::Capsule { from, to, radius } => {
+            stadium(view.project(&from), view.project(&to), radius)
         }
-        ObstacleShape::Cylinder {
-            center,
-            axis,
-            radius,
-            height,
-        } => {
-            let n = axis.norm();
-            let axis = if n > 1e-12 { axis / n } else { Vec3::z() };
-            let (u, v) = basis(&axis);
-            let mut pts = Vec::with_capacity(2 * CIRCLE_POINTS);
-            for end in [-0.5, 0.5] {
-                let c = center + axis * (end * height);
-                for k in 0..CIRCLE_POINTS {
-                    let th = std::f64::consts::TAU * k as f64 / CIRCLE_POINTS as f64;
-                    pts.push(view.project(&(c + (u * th.cos() + v * th.sin()) * *radius)));
-                }
-            }
-            convex_hull(pts)
-        }
-        ObstacleShape::Box {
-            center,
-            half_extents,
-            rotation,
-        } => {
-            let mut pts = Vec::with_capacity(8);
-            for sx in [-1.0, 1.0] {
-                for sy in [-1.0, 1.0] {
-                    for sz in [-1.0, 1.0] {
-                        let local = Vec3::new(
-                            sx * half_extents.x,
-                            sy * half_extents.y,
-                            sz * half_extents.z,
-                        );
-                        pts.push(view.project(&(rotation * local + center)));
-                    }
-                }
-            }
-            convex_hull(pts)
+        Outline::Hull(points)
+        | Outline::Mesh {
+            vertices: points, ..
+        } => convex_hull(points.iter().map(|p| view.project(p)).collect()),
+        // A cloud: the hull of its projected points (each a ball of radius r
+        // at this scale, which the hull's stroke covers for r below a pixel).
+        Outline::Points { points, .. } => {
+            convex_hull(points.iter().map(|p| view.project(p)).collect())
         }
     }
 }

@@ -247,7 +247,10 @@ fn triangle_edges(tris: impl Iterator<Item = [u32; 3]>, offset: u32, out: &mut V
 
 /// Parse mesh bytes (by the file's extension: .obj or .stl) into vertices
 /// and triangles.
-fn mesh_vertices(filename: &str, bytes: &[u8]) -> Result<(Vec<Vec3>, Vec<[u32; 3]>), String> {
+pub(crate) fn mesh_vertices(
+    filename: &str,
+    bytes: &[u8],
+) -> Result<(Vec<Vec3>, Vec<[u32; 3]>), String> {
     let ext = Path::new(filename)
         .extension()
         .and_then(|e| e.to_str())

@@ -54,6 +54,20 @@ pub struct ServiceConfig {
     /// for a worker, held until its body is sent or dropped); a request that
     /// finds it spent waits up to the queue timeout, then gets 503 busy.
     pub memory_budget_bytes: u64,
+    /// The only directory obstacle `file`s are read from (`--scene-dir`;
+    /// relative paths inside it, no `..`, no symbolic link out). `None`:
+    /// a spec naming a file is a 422.
+    pub scene_dir: Option<std::path::PathBuf>,
+}
+
+impl ServiceConfig {
+    /// Where requests' obstacle files may be read from.
+    pub fn file_access(&self) -> crate::task::FileAccess {
+        match &self.scene_dir {
+            Some(dir) => crate::task::FileAccess::Sandbox(dir.clone()),
+            None => crate::task::FileAccess::Denied,
+        }
+    }
 }
 
 /// A bearer token; its `Debug` does not show it.
@@ -100,6 +114,7 @@ impl Default for ServiceConfig {
             write_timeout: Duration::from_secs(10),
             max_response_bytes: 128 << 20,
             memory_budget_bytes: 512 << 20,
+            scene_dir: None,
         }
     }
 }

@@ -480,7 +480,7 @@ pub(super) async fn plan(
     State(state): State<AppState>,
     headers: HeaderMap,
     uri: axum::http::Uri,
-    JsonBody(spec): JsonBody<TaskSpec>,
+    JsonBody(mut spec): JsonBody<TaskSpec>,
 ) -> Result<Response, ApiError> {
     let csv = wants_csv(&headers);
     let geometry = super::view::wants_geometry(uri.query())?;
@@ -492,6 +492,7 @@ pub(super) async fn plan(
         OutputFormat::Json
     };
     // Validation before a worker is awaited: a bad spec is answered at once.
+    task::inline_files(&mut spec, &state.config.file_access())?;
     let task = Task::from_spec_in(&spec, &state.config.limits, &*state.registry)?;
     let (bound, mut reservation) = reserve(&state, &task, format).await?;
     let cap = state.config.max_response_bytes as usize;
@@ -587,11 +588,12 @@ async fn reserve(
 pub(super) async fn plot(
     State(state): State<AppState>,
     ApiPath(figure): ApiPath<String>,
-    JsonBody(spec): JsonBody<TaskSpec>,
+    JsonBody(mut spec): JsonBody<TaskSpec>,
 ) -> Result<Response, ApiError> {
     let figure: crate::plot::Figure = figure
         .parse()
         .map_err(|e: crate::plot::PlotError| ApiError::not_found(e.to_string()))?;
+    task::inline_files(&mut spec, &state.config.file_access())?;
     let task = Task::from_spec_in(&spec, &state.config.limits, &*state.registry)?;
     let (_, mut reservation) = reserve(&state, &task, OutputFormat::Plot).await?;
     let st = state.clone();
@@ -621,7 +623,7 @@ pub(super) async fn plot(
     (status = 422, body = ErrorBody), (status = 503, body = ErrorBody)))]
 pub(super) async fn clearance(
     State(state): State<AppState>,
-    JsonBody(req): JsonBody<ClearanceRequest>,
+    JsonBody(mut req): JsonBody<ClearanceRequest>,
 ) -> Result<Json<ClearanceResponse>, ApiError> {
     let limits = state.config.limits;
     let mut robot = (*super::robots::resolve(&state, &req.robot)?).clone();
@@ -629,6 +631,7 @@ pub(super) async fn clearance(
     if let Some(r) = req.link_radius {
         robot.set_link_radius(task::link_radius(r, "link_radius")?);
     }
+    task::inline_obstacle_files(&mut req.obstacles, &state.config.file_access())?;
     let world = task::world_from_specs(&req.obstacles, &limits)?;
     let resp = compute(&state, move |_| {
         let mut eval = ClearanceEval::new(&robot);

@@ -3,11 +3,13 @@
 
 pub mod domain;
 mod robot;
+mod shapes;
 pub mod spec;
 mod tagged;
 mod validate;
 
 pub use robot::{build_inline, resolve_robot, robot_error, robot_source};
+pub use shapes::{inline_files, inline_obstacle_files, FileAccess};
 pub use spec::{parse_json, TaskSpec};
 pub use validate::{
     check_joint_values, link_radius, world_from_specs, Limits, SpecError, SpecErrorKind, Start,

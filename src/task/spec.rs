@@ -264,9 +264,17 @@ pub enum ObstacleSpec {
         radius: f64,
         /// Full height [m].
         height: f64,
-        /// Axis direction, default vertical [0, 0, 1].
+        /// Axis direction in the cylinder's frame, default [0, 0, 1]; the
+        /// world axis is the orientation applied to it.
         #[serde(default = "z_axis")]
         axis: [f64; 3],
+        /// Orientation quaternion [x, y, z, w] (MoveIt order; normalised), or
+        /// give `rpy`, not both. Default: identity.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        orientation: Option<[f64; 4]>,
+        /// Orientation, URDF roll-pitch-yaw [rad] (or `orientation`, not both).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        rpy: Option<[f64; 3]>,
     },
     /// Sphere.
     Sphere {
@@ -280,6 +288,13 @@ pub enum ObstacleSpec {
         center: [f64; 3],
         /// Radius [m].
         radius: f64,
+        /// Orientation quaternion [x, y, z, w] (MoveIt order; normalised), or
+        /// give `rpy`, not both. Default: identity.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        orientation: Option<[f64; 4]>,
+        /// Orientation, URDF roll-pitch-yaw [rad] (or `orientation`, not both).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        rpy: Option<[f64; 3]>,
     },
     /// Capsule.
     Capsule {
@@ -295,6 +310,17 @@ pub enum ObstacleSpec {
         to: [f64; 3],
         /// Radius [m].
         radius: f64,
+        /// Origin of the frame `from` and `to` are given in [m] (default
+        /// [0, 0, 0]): p_world = orientation * p + center.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        center: Option<[f64; 3]>,
+        /// Orientation quaternion [x, y, z, w] (MoveIt order; normalised), or
+        /// give `rpy`, not both. Default: identity.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        orientation: Option<[f64; 4]>,
+        /// Orientation, URDF roll-pitch-yaw [rad] (or `orientation`, not both).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        rpy: Option<[f64; 3]>,
     },
     /// Oriented box.
     Box {
@@ -308,9 +334,91 @@ pub enum ObstacleSpec {
         center: [f64; 3],
         /// Half extents [m].
         half_extents: [f64; 3],
-        /// Orientation, URDF roll-pitch-yaw [rad].
+        /// Orientation, URDF roll-pitch-yaw [rad] (or `orientation`, not both).
         #[serde(default)]
         rpy: [f64; 3],
+        /// Orientation quaternion [x, y, z, w] (MoveIt order; normalised), or
+        /// give `rpy`, not both. Default: identity.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        orientation: Option<[f64; 4]>,
+    },
+    /// Triangle mesh: `vertices` and `triangles` (counter-clockwise seen
+    /// from outside), or `file` (OBJ or STL), posed by `center` and
+    /// `orientation` / `rpy`. Closed meshes have an inside (signed
+    /// distance), open ones give the unsigned distance.
+    Mesh {
+        /// Name in reports.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        name: Option<String>,
+        /// Motion (default: static).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        motion: Option<MotionSpec>,
+        /// Vertices in the mesh frame [m].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        vertices: Option<Vec<[f64; 3]>>,
+        /// Triangles (vertex indices).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        triangles: Option<Vec<[u32; 3]>>,
+        /// OBJ or STL file instead of `vertices` and `triangles` (CLI:
+        /// relative to the spec file; server: inside `--scene-dir`).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        file: Option<String>,
+        /// Scale applied to the file's or the given vertices (default 1).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        scale: Option<f64>,
+        /// Position of the mesh frame [m] (default [0, 0, 0]).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        center: Option<[f64; 3]>,
+        /// Orientation quaternion [x, y, z, w] (MoveIt order; normalised), or
+        /// give `rpy`, not both. Default: identity.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        orientation: Option<[f64; 4]>,
+        /// Orientation, URDF roll-pitch-yaw [rad] (or `orientation`, not both).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        rpy: Option<[f64; 3]>,
+    },
+    /// Convex hull of a point set (a closed mesh), posed like a mesh.
+    ConvexHull {
+        /// Name in reports.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        name: Option<String>,
+        /// Motion (default: static).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        motion: Option<MotionSpec>,
+        /// The points [m] (at least four, not flat).
+        points: Vec<[f64; 3]>,
+        /// Position of the hull's frame [m] (default [0, 0, 0]).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        center: Option<[f64; 3]>,
+        /// Orientation quaternion [x, y, z, w] (MoveIt order; normalised), or
+        /// give `rpy`, not both. Default: identity.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        orientation: Option<[f64; 4]>,
+        /// Orientation, URDF roll-pitch-yaw [rad] (or `orientation`, not both).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        rpy: Option<[f64; 3]>,
+    },
+    /// Point cloud: a ball of `radius` around every point (world frame),
+    /// `points` or `file` (PLY, PCD or XYZ, ASCII), optionally down-sampled
+    /// to one ball per voxel of edge `voxel_m`.
+    PointCloud {
+        /// Name in reports.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        name: Option<String>,
+        /// Motion (default: static).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        motion: Option<MotionSpec>,
+        /// Points [m].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        points: Option<Vec<[f64; 3]>>,
+        /// PLY, PCD or XYZ file (ASCII) instead of `points`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        file: Option<String>,
+        /// Ball radius around every point [m].
+        radius: f64,
+        /// Voxel edge for down-sampling [m] (default: none).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        voxel_m: Option<f64>,
     },
 }
 
@@ -321,7 +429,10 @@ impl ObstacleSpec {
         let (ObstacleSpec::Cylinder { name, .. }
         | ObstacleSpec::Sphere { name, .. }
         | ObstacleSpec::Capsule { name, .. }
-        | ObstacleSpec::Box { name, .. }) = self;
+        | ObstacleSpec::Box { name, .. }
+        | ObstacleSpec::Mesh { name, .. }
+        | ObstacleSpec::ConvexHull { name, .. }
+        | ObstacleSpec::PointCloud { name, .. }) = self;
         name.get_or_insert_with(|| format!("obstacle{index}"));
     }
 
@@ -331,7 +442,10 @@ impl ObstacleSpec {
             ObstacleSpec::Cylinder { motion, .. }
             | ObstacleSpec::Sphere { motion, .. }
             | ObstacleSpec::Capsule { motion, .. }
-            | ObstacleSpec::Box { motion, .. } => motion.as_ref(),
+            | ObstacleSpec::Box { motion, .. }
+            | ObstacleSpec::Mesh { motion, .. }
+            | ObstacleSpec::ConvexHull { motion, .. }
+            | ObstacleSpec::PointCloud { motion, .. } => motion.as_ref(),
         }
     }
 }
@@ -411,6 +525,10 @@ enum ObstacleSpecDef {
         height: f64,
         #[serde(default = "z_axis")]
         axis: [f64; 3],
+        #[serde(default)]
+        orientation: Option<[f64; 4]>,
+        #[serde(default)]
+        rpy: Option<[f64; 3]>,
     },
     Sphere {
         #[serde(default)]
@@ -419,6 +537,10 @@ enum ObstacleSpecDef {
         motion: Option<MotionSpec>,
         center: [f64; 3],
         radius: f64,
+        #[serde(default)]
+        orientation: Option<[f64; 4]>,
+        #[serde(default)]
+        rpy: Option<[f64; 3]>,
     },
     Capsule {
         #[serde(default)]
@@ -428,6 +550,12 @@ enum ObstacleSpecDef {
         from: [f64; 3],
         to: [f64; 3],
         radius: f64,
+        #[serde(default)]
+        center: Option<[f64; 3]>,
+        #[serde(default)]
+        orientation: Option<[f64; 4]>,
+        #[serde(default)]
+        rpy: Option<[f64; 3]>,
     },
     Box {
         #[serde(default)]
@@ -438,6 +566,54 @@ enum ObstacleSpecDef {
         half_extents: [f64; 3],
         #[serde(default)]
         rpy: [f64; 3],
+        #[serde(default)]
+        orientation: Option<[f64; 4]>,
+    },
+    Mesh {
+        #[serde(default)]
+        name: Option<String>,
+        #[serde(default)]
+        motion: Option<MotionSpec>,
+        #[serde(default)]
+        vertices: Option<Vec<[f64; 3]>>,
+        #[serde(default)]
+        triangles: Option<Vec<[u32; 3]>>,
+        #[serde(default)]
+        file: Option<String>,
+        #[serde(default)]
+        scale: Option<f64>,
+        #[serde(default)]
+        center: Option<[f64; 3]>,
+        #[serde(default)]
+        orientation: Option<[f64; 4]>,
+        #[serde(default)]
+        rpy: Option<[f64; 3]>,
+    },
+    ConvexHull {
+        #[serde(default)]
+        name: Option<String>,
+        #[serde(default)]
+        motion: Option<MotionSpec>,
+        points: Vec<[f64; 3]>,
+        #[serde(default)]
+        center: Option<[f64; 3]>,
+        #[serde(default)]
+        orientation: Option<[f64; 4]>,
+        #[serde(default)]
+        rpy: Option<[f64; 3]>,
+    },
+    PointCloud {
+        #[serde(default)]
+        name: Option<String>,
+        #[serde(default)]
+        motion: Option<MotionSpec>,
+        #[serde(default)]
+        points: Option<Vec<[f64; 3]>>,
+        #[serde(default)]
+        file: Option<String>,
+        radius: f64,
+        #[serde(default)]
+        voxel_m: Option<f64>,
     },
 }
 
@@ -449,7 +625,15 @@ impl<'de> Deserialize<'de> for ObstacleSpec {
         super::tagged::deserialize::<D, ObstacleSpecWire>(
             d,
             "shape",
-            &["cylinder", "sphere", "capsule", "box"],
+            &[
+                "cylinder",
+                "sphere",
+                "capsule",
+                "box",
+                "mesh",
+                "convex_hull",
+                "point_cloud",
+            ],
         )
         .map(|w| w.0)
     }

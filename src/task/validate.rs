@@ -3,7 +3,7 @@
 
 use crate::control::{ControlOptions, IkOptions};
 use crate::geometry::{GeometryError, Motion, Obstacle, ObstacleId, ObstacleShape, World};
-use crate::math::{rot_from_rpy, Vec3};
+use crate::math::{rot_from_rpy, Rot3, Vec3};
 use crate::robot::{self, Robot};
 use crate::trajectory::{Path, PathError, QuinticPeriodic, Trajectory};
 
@@ -109,6 +109,44 @@ pub struct Task {
     pub safety_margin: f64,
     /// Output every this many steps.
     pub sample_every: u64,
+}
+
+/// The rotation of a posed obstacle: `orientation` (a quaternion
+/// [x, y, z, w], normalised) or `rpy` [rad], not both; `None` without
+/// either.
+pub(super) fn pose_rotation(
+    orientation: &Option<[f64; 4]>,
+    rpy: &Option<[f64; 3]>,
+    f: &dyn Fn(&str) -> String,
+) -> Result<Option<Rot3>, SpecError> {
+    match (orientation, rpy) {
+        (Some(_), Some(_)) => Err(SpecError::invalid(
+            f("orientation"),
+            "give orientation or rpy, not both",
+        )),
+        (Some(q), None) => quaternion(q, &f("orientation")).map(Some),
+        (None, Some(rpy)) => {
+            let [r, p, y] =
+                [0, 1, 2].map(|k| in_range(rpy[k], -1e3, 1e3, &f(&format!("rpy[{k}]")), "rad"));
+            Ok(Some(rot_from_rpy(r?, p?, y?)))
+        }
+        (None, None) => Ok(None),
+    }
+}
+
+/// A unit quaternion [x, y, z, w] (MoveIt's order) as a rotation; its norm
+/// must be finite and within [1e-6, 1e6] (it is normalised).
+pub(super) fn quaternion(q: &[f64; 4], field: &str) -> Result<Rot3, SpecError> {
+    let [x, y, z, w] = *q;
+    let norm = (x * x + y * y + z * z + w * w).sqrt();
+    if !q.iter().all(|v| v.is_finite()) || !(1e-6..=1e6).contains(&norm) {
+        return Err(SpecError::invalid(
+            field,
+            "must be a quaternion [x, y, z, w] of finite, non-zero norm",
+        ));
+    }
+    let unit = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(w, x, y, z));
+    Ok(unit.to_rotation_matrix())
 }
 
 fn finite3(v: &[f64; 3], field: &str) -> Result<Vec3, SpecError> {
@@ -529,47 +567,75 @@ fn obstacle_from_spec(i: usize, o: &ObstacleSpec) -> Result<Obstacle, SpecError>
             radius,
             height,
             axis,
+            orientation,
+            rpy,
             ..
-        } => (
-            name,
-            ObstacleShape::Cylinder {
-                center: position(center, &f("center"))?,
-                axis: finite3(axis, &f("axis"))?,
-                radius: size(*radius, &f("radius"))?,
-                height: size(*height, &f("height"))?,
-            },
-        ),
+        } => {
+            let mut axis = finite3(axis, &f("axis"))?;
+            if let Some(r) = pose_rotation(orientation, rpy, &f)? {
+                axis = r * axis;
+            }
+            (
+                name,
+                ObstacleShape::Cylinder {
+                    center: position(center, &f("center"))?,
+                    axis,
+                    radius: size(*radius, &f("radius"))?,
+                    height: size(*height, &f("height"))?,
+                },
+            )
+        }
         ObstacleSpec::Sphere {
             name,
             center,
             radius,
+            orientation,
+            rpy,
             ..
-        } => (
-            name,
-            ObstacleShape::Sphere {
-                center: position(center, &f("center"))?,
-                radius: size(*radius, &f("radius"))?,
-            },
-        ),
+        } => {
+            // A ball looks the same in every orientation; it is checked all the same.
+            pose_rotation(orientation, rpy, &f)?;
+            (
+                name,
+                ObstacleShape::Sphere {
+                    center: position(center, &f("center"))?,
+                    radius: size(*radius, &f("radius"))?,
+                },
+            )
+        }
         ObstacleSpec::Capsule {
             name,
             from,
             to,
             radius,
+            center,
+            orientation,
+            rpy,
             ..
-        } => (
-            name,
-            ObstacleShape::Capsule {
-                from: position(from, &f("from"))?,
-                to: position(to, &f("to"))?,
-                radius: size(*radius, &f("radius"))?,
-            },
-        ),
+        } => {
+            let (mut from, mut to) = (position(from, &f("from"))?, position(to, &f("to"))?);
+            if let Some(r) = pose_rotation(orientation, rpy, &f)? {
+                (from, to) = (r * from, r * to);
+            }
+            if let Some(c) = center {
+                let c = position(c, &f("center"))?;
+                (from, to) = (from + c, to + c);
+            }
+            (
+                name,
+                ObstacleShape::Capsule {
+                    from: position(&from.into(), &f("from"))?,
+                    to: position(&to.into(), &f("to"))?,
+                    radius: size(*radius, &f("radius"))?,
+                },
+            )
+        }
         ObstacleSpec::Box {
             name,
             center,
             half_extents,
             rpy,
+            orientation,
             ..
         } => {
             let rpy = Vec3::new(
@@ -577,6 +643,16 @@ fn obstacle_from_spec(i: usize, o: &ObstacleSpec) -> Result<Obstacle, SpecError>
                 in_range(rpy[1], -1e3, 1e3, &f("rpy[1]"), "rad")?,
                 in_range(rpy[2], -1e3, 1e3, &f("rpy[2]"), "rad")?,
             );
+            let rotation = match orientation {
+                Some(_) if rpy != Vec3::zeros() => {
+                    return Err(SpecError::invalid(
+                        f("orientation"),
+                        "give orientation or rpy, not both",
+                    ));
+                }
+                Some(q) => quaternion(q, &f("orientation"))?,
+                None => rot_from_rpy(rpy.x, rpy.y, rpy.z),
+            };
             (
                 name,
                 ObstacleShape::Box {
@@ -586,10 +662,13 @@ fn obstacle_from_spec(i: usize, o: &ObstacleSpec) -> Result<Obstacle, SpecError>
                         size(half_extents[1], &f("half_extents[1]"))?,
                         size(half_extents[2], &f("half_extents[2]"))?,
                     ),
-                    rotation: rot_from_rpy(rpy.x, rpy.y, rpy.z),
+                    rotation,
                 },
             )
         }
+        ObstacleSpec::Mesh { name, .. }
+        | ObstacleSpec::ConvexHull { name, .. }
+        | ObstacleSpec::PointCloud { name, .. } => (name, super::shapes::shape_from_spec(o, &f)?),
     };
     Ok(Obstacle {
         name: name.clone().unwrap_or_else(|| format!("obstacle{i}")),

@@ -7,8 +7,9 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
 use nullpath::control::{solve_position_ik, ControlMode, Controller, GradientMode};
-use nullpath::geometry::{scale_scene, World};
+use nullpath::geometry::World;
 use nullpath::math::VecN;
+use nullpath::scenes::scale_scene;
 use nullpath::task::{self, Limits, Start, Task, TaskSpec};
 
 struct Counting;

@@ -380,6 +380,8 @@ fn translated(shape: &ObstacleShape, t: &Vec3) -> ObstacleShape {
             *from += t;
             *to += t;
         }
+        ObstacleShape::Mesh { translation, .. } => *translation += t,
+        _ => unreachable!("the strategies draw primitives and meshes"),
     }
     s
 }

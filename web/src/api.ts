@@ -4,7 +4,7 @@ export type V3 = [number, number, number];
 
 export interface Motion { type: string; [k: string]: unknown }
 export interface Obstacle {
-  shape: "cylinder" | "sphere" | "capsule" | "box";
+  shape: "cylinder" | "sphere" | "capsule" | "box" | "mesh" | "convex_hull" | "point_cloud";
   name?: string;
   center?: V3;
   radius?: number;
@@ -14,6 +14,13 @@ export interface Obstacle {
   to?: V3;
   half_extents?: V3;
   rpy?: V3;
+  /** Quaternion [x, y, z, w] (MoveIt order). */
+  orientation?: [number, number, number, number];
+  vertices?: V3[];
+  triangles?: V3[];
+  points?: V3[];
+  scale?: number;
+  file?: string;
   motion?: Motion;
 }
 

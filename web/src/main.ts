@@ -2,7 +2,7 @@
 
 import { api, ApiError, Plan, Spec, V3 } from "./api";
 import { Chart } from "./chart";
-import { View } from "./scene";
+import { View, webglAvailable } from "./scene";
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 const MAX_SAMPLES = 2000;
@@ -13,7 +13,16 @@ let robotRadius = 0.063;
 let playing = true;
 let tNow = 0;
 
-const view = new View($("view"));
+// Without WebGL the 3D view says so in its place; the plots and the report still work.
+const view: Pick<View, "render" | "setPlan" | "show"> = webglAvailable()
+  ? new View($("view"))
+  : (() => {
+      const note = document.createElement("p");
+      note.id = "no-webgl";
+      note.textContent = "This browser has no WebGL: the 3D view is not available (the plots and the report below still work).";
+      $("view").appendChild(note);
+      return { render() {}, setPlan() {}, show() {} };
+    })();
 const errChart = new Chart($<HTMLCanvasElement>("chart-error"), "|e| [mm]", "#1f4fd1");
 const clrChart = new Chart($<HTMLCanvasElement>("chart-clearance"), "clearance [mm]", "#2b8a3e");
 

@@ -5,8 +5,10 @@ import {
   AmbientLight, ArrowHelper, AxesHelper, BoxGeometry, BufferGeometry, CapsuleGeometry, CatmullRomCurve3, Color,
   CylinderGeometry,
   DirectionalLight, Euler, GridHelper, Group, Line, LineBasicMaterial, Mesh, MeshStandardMaterial,
-  Object3D, PerspectiveCamera, Quaternion, Scene, SphereGeometry, TubeGeometry, Vector3, WebGLRenderer,
+  Object3D, PerspectiveCamera, Points, PointsMaterial, Quaternion, Scene, SphereGeometry, TubeGeometry, Vector3,
+  WebGLRenderer, Float32BufferAttribute,
 } from "three";
+import { ConvexGeometry } from "three/examples/jsm/geometries/ConvexGeometry.js";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import type { Obstacle, Sample, V3 } from "./api";
 
@@ -29,7 +31,7 @@ export class View {
   private controls: OrbitControls;
   private links: Mesh[] = [];
   private linkNames: string[] = [];
-  private obstacles: { mesh: Mesh; base: Vector3; name: string }[] = [];
+  private obstacles: { mesh: Object3D; base: Vector3; name: string }[] = [];
   private dynamic = new Group();
   private flange: Mesh;
   private desired: Mesh;
@@ -137,7 +139,7 @@ export class View {
       o.mesh.position.copy(o.base);
       if (off) o.mesh.position.add(vec(off));
       const hot = s.closest !== null && o.name === s.closest.obstacle;
-      (o.mesh.material as MeshStandardMaterial).color.setHex(hot ? OBST_HOT : OBST);
+      ((o.mesh as Mesh).material as MeshStandardMaterial).color.setHex(hot ? OBST_HOT : OBST);
     });
     this.flange.position.copy(vec(s.p));
     this.desired.position.copy(vec(s.p_desired));
@@ -159,14 +161,36 @@ export class View {
   }
 }
 
-function obstacleMesh(o: Obstacle): Mesh | null {
+/// The obstacle's rotation: its quaternion, else its rpy (URDF order), else identity.
+function pose(o: Obstacle): Quaternion {
+  if (o.orientation) {
+    const [x, y, z, w] = o.orientation;
+    return new Quaternion(x, y, z, w).normalize();
+  }
+  const r = o.rpy ?? [0, 0, 0];
+  return new Quaternion().setFromEuler(new Euler(r[0], r[1], r[2], "ZYX"));
+}
+
+/// True when the browser can draw WebGL (else the viewer says so in place of the 3D view).
+export function webglAvailable(): boolean {
+  try {
+    const c = document.createElement("canvas");
+    return !!(c.getContext("webgl2") || c.getContext("webgl"));
+  } catch {
+    return false;
+  }
+}
+
+function obstacleMesh(o: Obstacle): Object3D | null {
   const mat = new MeshStandardMaterial({ color: OBST, transparent: true, opacity: 0.55, roughness: 0.5 });
-  let mesh: Mesh;
+  let mesh: Object3D;
   switch (o.shape) {
     case "cylinder": {
       mesh = new Mesh(new CylinderGeometry(o.radius, o.radius, o.height, 32), mat);
       mesh.position.copy(vec(o.center!));
-      mesh.quaternion.setFromUnitVectors(UP, vec(o.axis ?? [0, 0, 1]).normalize());
+      // The axis is given in the cylinder's frame; the orientation turns it.
+      const axis = vec(o.axis ?? [0, 0, 1]).normalize().applyQuaternion(pose(o));
+      mesh.quaternion.setFromUnitVectors(UP, axis);
       break;
     }
     case "sphere":
@@ -174,7 +198,8 @@ function obstacleMesh(o: Obstacle): Mesh | null {
       mesh.position.copy(vec(o.center!));
       break;
     case "capsule": {
-      const a = vec(o.from!), b = vec(o.to!);
+      const q = pose(o), c = vec(o.center ?? [0, 0, 0]);
+      const a = vec(o.from!).applyQuaternion(q).add(c), b = vec(o.to!).applyQuaternion(q).add(c);
       mesh = new Mesh(new CapsuleGeometry(o.radius, a.distanceTo(b), 6, 24), mat);
       alongSegment(mesh, a, b);
       break;
@@ -183,8 +208,34 @@ function obstacleMesh(o: Obstacle): Mesh | null {
       const h = o.half_extents!;
       mesh = new Mesh(new BoxGeometry(2 * h[0], 2 * h[1], 2 * h[2]), mat);
       mesh.position.copy(vec(o.center!));
-      const r = o.rpy ?? [0, 0, 0];
-      mesh.quaternion.copy(new Quaternion().setFromEuler(new Euler(r[0], r[1], r[2], "ZYX")));
+      mesh.quaternion.copy(pose(o));
+      break;
+    }
+    case "mesh": {
+      if (!o.vertices || !o.triangles) return null; // a file: drawn by the server only
+      const g = new BufferGeometry();
+      const s = o.scale ?? 1;
+      g.setAttribute("position", new Float32BufferAttribute(o.vertices.flat().map((x) => x * s), 3));
+      g.setIndex(o.triangles.flat());
+      g.computeVertexNormals();
+      mat.side = 2; // DoubleSide: open meshes are surfaces
+      mesh = new Mesh(g, mat);
+      mesh.position.copy(vec(o.center ?? [0, 0, 0]));
+      mesh.quaternion.copy(pose(o));
+      break;
+    }
+    case "convex_hull": {
+      if (!o.points || o.points.length < 4) return null;
+      mesh = new Mesh(new ConvexGeometry(o.points.map((p) => vec(p))), mat);
+      mesh.position.copy(vec(o.center ?? [0, 0, 0]));
+      mesh.quaternion.copy(pose(o));
+      break;
+    }
+    case "point_cloud": {
+      if (!o.points) return null;
+      const g = new BufferGeometry();
+      g.setAttribute("position", new Float32BufferAttribute(o.points.flat(), 3));
+      mesh = new Points(g, new PointsMaterial({ color: OBST, size: 2 * (o.radius ?? 0.005), sizeAttenuation: true }));
       break;
     }
     default:

@@ -1,9 +1,11 @@
 //! Reproducible scale scenes: N cylinders, spheres and boxes scattered
 //! around the study path, none within a clearance of the arm's start
 //! configuration. Used by the benchmarks (`benches/step.rs`,
-//! `nullpath bench --obstacles N`) and the broad-phase tests.
+//! `nullpath bench --obstacles N`) and the broad-phase tests. They run the
+//! study task (IK onto its path, its sweep), so they sit above `sim`, not in
+//! `geometry`.
 
-use super::world::{Obstacle, ObstacleId, ObstacleShape, World};
+use crate::geometry::{Obstacle, ObstacleId, ObstacleShape, World};
 use crate::math::{rot_from_rpy, Lcg, Vec3};
 
 /// Where and how a scale scene is drawn.
@@ -111,33 +113,12 @@ pub fn scale_scene(seed: u64, n: usize) -> Vec<Obstacle> {
     out
 }
 
-/// Centre [m] and radius [m] of a ball around the obstacle.
-fn bounding_ball(shape: &ObstacleShape) -> (Vec3, f64) {
-    match shape {
-        ObstacleShape::Cylinder {
-            center,
-            radius,
-            height,
-            ..
-        } => (*center, radius.hypot(height / 2.0)),
-        ObstacleShape::Sphere { center, radius } => (*center, *radius),
-        ObstacleShape::Capsule { from, to, radius } => {
-            ((from + to) / 2.0, (to - from).norm() / 2.0 + radius)
-        }
-        ObstacleShape::Box {
-            center,
-            half_extents,
-            ..
-        } => (*center, half_extents.norm()),
-    }
-}
-
 /// True when the obstacle is at least `margin` [m] from every capsule.
 fn clear_of_sweep(obstacle: &Obstacle, capsules: &[(Vec3, Vec3, f64)], margin: f64) -> bool {
     if margin <= 0.0 {
         return true;
     }
-    let (center, ball) = bounding_ball(&obstacle.shape);
+    let (center, ball) = obstacle.shape.bounding_ball();
     let mut probe = None;
     capsules.iter().all(|(a, b, r)| {
         let mid = (a + b) / 2.0;

@@ -1,0 +1,919 @@
+//! Triangle-mesh obstacles (and convex hulls of point sets, which are
+//! closed meshes): exact capsule-mesh distance over a BVH of the triangles.
+//!
+//! The distance between the link's axis segment and one triangle is closed
+//! form: zero where the segment crosses the triangle, otherwise the least of
+//! the two endpoint-triangle distances (Ericson, *Real-Time Collision
+//! Detection*, 5.1.5) and the three segment-edge distances (5.1.9). The
+//! nearest triangle is found by a depth-first nearest-child-first search of
+//! parry's [`Bvh`], pruned by a lower bound of the distance to each node's
+//! box: the answer is the exact minimum over all triangles.
+//!
+//! Sign. A **closed** mesh (every edge shared by exactly two triangles that
+//! run it in opposite directions, counter-clockwise seen from outside) has an
+//! inside: where the axis segment is inside, the signed distance is minus the
+//! distance from the axis to its nearest surface point, minus the link
+//! radius (the penetration depth by the nearest surface point), and the
+//! normal points from the axis towards that surface point (moving the link
+//! along it reduces the depth). For a ball (a zero-length axis) this is the
+//! exact penetration depth; for a longer axis it is the depth of its
+//! shallowest point, which is less than the depth parry's EPA gives a convex
+//! primitive when the axis is not parallel to the nearest face. Inside or outside is decided by the
+//! angle-weighted pseudo-normal of the nearest feature (face, edge or vertex;
+//! Baerentzen and Aanaes 2005), exact for closed manifold meshes. Where the
+//! axis crosses the surface the distance is minus the link radius and the
+//! normal the crossed face's outward normal (a way out, not a gradient:
+//! the distance is flat there). An
+//! **open** mesh is a surface without an inside: the distance is the
+//! unsigned axis-surface distance minus the link radius (so >= -radius).
+//! A closed mesh wound inside out (negative volume) is turned around.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use parry3d_f64::bounding_volume::Aabb;
+use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhLeafCost};
+use parry3d_f64::shape::SharedShape;
+
+use super::{finite, in_domain, Collider, GeometryError, ObstacleShape, Outline, Placed};
+use crate::geometry::broad_phase::CapsuleBound;
+use crate::geometry::convert::to_glam;
+use crate::geometry::exact::{closest_points_segment_segment, Core, Proximity};
+use crate::math::{Mat3, Rot3, Vec3};
+
+/// Largest number of triangles of one mesh.
+pub const MAX_TRIANGLES: usize = 2_000_000;
+/// Smallest triangle area [m^2] relative to its longest edge squared
+/// (below: degenerate, refused).
+const MIN_SHAPE_RATIO: f64 = 1e-12;
+/// Margin [m] of the lower bounds against rounding.
+const LB_MARGIN: f64 = 1e-12;
+
+/// Why a mesh was refused; `field` is `vertices` or `triangles`, `element`
+/// the offending entry.
+#[derive(Debug, thiserror::Error, PartialEq, Eq, Clone)]
+#[error("{field}[{element}]: {reason}")]
+pub struct MeshError {
+    /// `vertices` or `triangles`.
+    pub field: &'static str,
+    /// Index of the offending entry.
+    pub element: usize,
+    /// What is wrong.
+    pub reason: &'static str,
+}
+
+/// The nearest feature of a triangle: its face, edge k (v_k to v_k+1) or
+/// vertex k.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Feature {
+    /// The interior of the face.
+    Face,
+    /// Edge k from vertex k to vertex (k + 1) % 3.
+    Edge(u8),
+    /// Vertex k.
+    Vertex(u8),
+}
+
+/// A triangle mesh in its own frame [m], with its BVH and pseudo-normals.
+pub struct TriMesh {
+    vertices: Vec<Vec3>,
+    triangles: Vec<[u32; 3]>,
+    closed: bool,
+    bvh: Bvh,
+    /// Outward unit normal of each face.
+    face_normals: Vec<Vec3>,
+    /// Pseudo-normal of each triangle's edges (sum of the two faces').
+    edge_normals: Vec<[Vec3; 3]>,
+    /// Angle-weighted pseudo-normal of each vertex.
+    vertex_normals: Vec<Vec3>,
+    /// Box around every vertex (lower, upper) [m].
+    bounds: (Vec3, Vec3),
+}
+
+impl std::fmt::Debug for TriMesh {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("TriMesh")
+            .field("vertices", &self.vertices.len())
+            .field("triangles", &self.triangles.len())
+            .field("closed", &self.closed)
+            .finish()
+    }
+}
+
+impl PartialEq for TriMesh {
+    fn eq(&self, other: &Self) -> bool {
+        self.vertices == other.vertices && self.triangles == other.triangles
+    }
+}
+
+/// An exact closest pair between a segment and a triangle.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SegTri {
+    /// Squared distance [m^2].
+    pub(crate) dist2: f64,
+    /// Parameter of the point on the segment, a + t (b - a).
+    pub(crate) t: f64,
+    /// The point on the segment [m].
+    pub(crate) p: Vec3,
+    /// The point on the triangle [m].
+    pub(crate) q: Vec3,
+    /// The triangle's feature holding `q`.
+    pub(crate) feature: Feature,
+}
+
+/// Closest point of the triangle (a, b, c) to `p` and its feature
+/// (Ericson, Real-Time Collision Detection 5.1.5).
+pub(crate) fn closest_point_triangle(p: &Vec3, a: &Vec3, b: &Vec3, c: &Vec3) -> (Vec3, Feature) {
+    let (ab, ac, ap) = (b - a, c - a, p - a);
+    let (d1, d2) = (ab.dot(&ap), ac.dot(&ap));
+    if d1 <= 0.0 && d2 <= 0.0 {
+        return (*a, Feature::Vertex(0));
+    }
+    let bp = p - b;
+    let (d3, d4) = (ab.dot(&bp), ac.dot(&bp));
+    if d3 >= 0.0 && d4 <= d3 {
+        return (*b, Feature::Vertex(1));
+    }
+    let vc = d1 * d4 - d3 * d2;
+    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+        let v = d1 / (d1 - d3);
+        return (a + ab * v, Feature::Edge(0));
+    }
+    let cp = p - c;
+    let (d5, d6) = (ab.dot(&cp), ac.dot(&cp));
+    if d6 >= 0.0 && d5 <= d6 {
+        return (*c, Feature::Vertex(2));
+    }
+    let vb = d5 * d2 - d1 * d6;
+    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+        let w = d2 / (d2 - d6);
+        return (a + ac * w, Feature::Edge(2));
+    }
+    let va = d3 * d6 - d5 * d4;
+    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
+        let w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+        return (b + (c - b) * w, Feature::Edge(1));
+    }
+    let denom = 1.0 / (va + vb + vc);
+    let (v, w) = (vb * denom, vc * denom);
+    (a + ab * v + ac * w, Feature::Face)
+}
+
+/// Exact closest points between the segment s0-s1 and the triangle
+/// `tri` [m]: closed form (crossing test, endpoint-face, segment-edge).
+pub(crate) fn closest_segment_triangle(s0: &Vec3, s1: &Vec3, tri: &[Vec3; 3]) -> SegTri {
+    let [v0, v1, v2] = tri;
+    let d = s1 - s0;
+    let n = (v1 - v0).cross(&(v2 - v0));
+    let (da, db) = (n.dot(&(s0 - v0)), n.dot(&(s1 - v0)));
+    if (da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0) {
+        // The segment crosses the plane: does it cross inside the triangle?
+        let t = da / (da - db);
+        let x = s0 + d * t;
+        let inside = (0..3).all(|k| {
+            let (e0, e1) = (&tri[k], &tri[(k + 1) % 3]);
+            (e1 - e0).cross(&(x - e0)).dot(&n) >= 0.0
+        });
+        if inside {
+            return SegTri {
+                dist2: 0.0,
+                t,
+                p: x,
+                q: x,
+                feature: Feature::Face,
+            };
+        }
+    }
+    let mut best = {
+        let (q, feature) = closest_point_triangle(s0, v0, v1, v2);
+        SegTri {
+            dist2: (s0 - q).norm_squared(),
+            t: 0.0,
+            p: *s0,
+            q,
+            feature,
+        }
+    };
+    let (q, feature) = closest_point_triangle(s1, v0, v1, v2);
+    let dist2 = (s1 - q).norm_squared();
+    if dist2 < best.dist2 {
+        best = SegTri {
+            dist2,
+            t: 1.0,
+            p: *s1,
+            q,
+            feature,
+        };
+    }
+    for k in 0..3 {
+        let (e0, e1) = (&tri[k], &tri[(k + 1) % 3]);
+        let (s, u, p, q) = closest_points_segment_segment(s0, s1, e0, e1);
+        let dist2 = (p - q).norm_squared();
+        if dist2 < best.dist2 {
+            let feature = if u <= 0.0 {
+                Feature::Vertex(k as u8)
+            } else if u >= 1.0 {
+                Feature::Vertex(((k + 1) % 3) as u8)
+            } else {
+                Feature::Edge(k as u8)
+            };
+            best = SegTri {
+                dist2,
+                t: s,
+                p,
+                q,
+                feature,
+            };
+        }
+    }
+    best
+}
+
+/// A nearest-triangle candidate, ranked by squared distance.
+struct Nearest(SegTri);
+
+impl BvhLeafCost for Nearest {
+    #[inline]
+    fn cost(&self) -> f64 {
+        self.0.dist2.sqrt()
+    }
+}
+
+impl TriMesh {
+    /// A checked mesh: at least one triangle, finite vertices within
+    /// +-1e6 m, indices in range, no degenerate (zero-area) triangle.
+    ///
+    /// # Errors
+    /// [`MeshError`] naming the offending vertex or triangle.
+    pub fn new(vertices: Vec<Vec3>, mut triangles: Vec<[u32; 3]>) -> Result<Self, MeshError> {
+        let bad = |field, element, reason| {
+            Err(MeshError {
+                field,
+                element,
+                reason,
+            })
+        };
+        if triangles.is_empty() {
+            return bad("triangles", 0, "a mesh needs at least one triangle");
+        }
+        if triangles.len() > MAX_TRIANGLES {
+            return bad("triangles", MAX_TRIANGLES, "more than 2,000,000 triangles");
+        }
+        if let Some(i) = vertices.iter().position(|v| !in_domain(v)) {
+            return bad("vertices", i, "must be finite, within +-1e6 [m]");
+        }
+        for (k, t) in triangles.iter().enumerate() {
+            if t.iter().any(|&i| i as usize >= vertices.len()) {
+                return bad("triangles", k, "vertex index out of range");
+            }
+            let [a, b, c] = t.map(|i| vertices[i as usize]);
+            let longest = (b - a)
+                .norm_squared()
+                .max((c - b).norm_squared())
+                .max((a - c).norm_squared());
+            let area2 = (b - a).cross(&(c - a)).norm();
+            // NaN-safe: a NaN area is refused too.
+            if area2.is_nan() || area2 <= MIN_SHAPE_RATIO * longest {
+                return bad("triangles", k, "degenerate triangle (no area)");
+            }
+        }
+        let closed = is_closed(&triangles);
+        if closed && signed_volume(&vertices, &triangles) < 0.0 {
+            for t in &mut triangles {
+                t.swap(1, 2);
+            }
+        }
+        let face_normals: Vec<Vec3> = triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| vertices[i as usize]);
+                (b - a).cross(&(c - a)).normalize()
+            })
+            .collect();
+        let (edge_normals, vertex_normals) = pseudo_normals(&vertices, &triangles, &face_normals);
+        let aabbs = triangles.iter().map(|t| {
+            let [a, b, c] = t.map(|i| vertices[i as usize]);
+            let lo = a.inf(&b).inf(&c);
+            let hi = a.sup(&b).sup(&c);
+            Aabb::new(to_glam(&lo), to_glam(&hi))
+        });
+        let bvh = Bvh::from_iter(BvhBuildStrategy::Binned, aabbs.enumerate());
+        let lo = vertices
+            .iter()
+            .fold(Vec3::repeat(f64::INFINITY), |m, v| m.inf(v));
+        let hi = vertices
+            .iter()
+            .fold(Vec3::repeat(f64::NEG_INFINITY), |m, v| m.sup(v));
+        Ok(Self {
+            vertices,
+            triangles,
+            closed,
+            bvh,
+            face_normals,
+            edge_normals,
+            vertex_normals,
+            bounds: (lo, hi),
+        })
+    }
+
+    /// The closed convex hull of `points` [m] as a mesh, or `None` when
+    /// the points are fewer than four, not finite or flat.
+    pub fn convex_hull(points: &[Vec3]) -> Option<Self> {
+        let hull = crate::geometry::hull::convex_hull(points)?;
+        Self::new(hull.vertices, hull.triangles).ok()
+    }
+
+    /// Vertices in the mesh frame [m].
+    pub fn vertices(&self) -> &[Vec3] {
+        &self.vertices
+    }
+
+    /// Triangles (vertex indices, counter-clockwise seen from outside when
+    /// closed).
+    pub fn triangles(&self) -> &[[u32; 3]] {
+        &self.triangles
+    }
+
+    /// True when the mesh is closed (it has an inside, distances are signed).
+    pub fn is_closed(&self) -> bool {
+        self.closed
+    }
+
+    fn triangle(&self, k: usize) -> [Vec3; 3] {
+        self.triangles[k].map(|i| self.vertices[i as usize])
+    }
+
+    /// The pseudo-normal of a triangle's feature.
+    fn pseudo_normal(&self, k: usize, feature: Feature) -> Vec3 {
+        match feature {
+            Feature::Face => self.face_normals[k],
+            Feature::Edge(e) => self.edge_normals[k][e as usize],
+            Feature::Vertex(v) => self.vertex_normals[self.triangles[k][v as usize] as usize],
+        }
+    }
+
+    /// The nearest triangle to the segment s0-s1 (mesh frame) and its
+    /// closest points, exact.
+    pub(crate) fn nearest(&self, s0: &Vec3, s1: &Vec3) -> (usize, SegTri) {
+        let bound = CapsuleBound::new(s0, s1, 0.0);
+        let found = self.bvh.find_best(
+            f64::INFINITY,
+            |node, _| bound.lower_bound(node),
+            |leaf, _| {
+                let st = closest_segment_triangle(s0, s1, &self.triangle(leaf as usize));
+                Some(Nearest(st))
+            },
+        );
+        match found {
+            Some((leaf, Nearest(st))) => (leaf as usize, st),
+            // Unreachable: a mesh has at least one triangle.
+            None => (0, closest_segment_triangle(s0, s1, &self.triangle(0))),
+        }
+    }
+
+    /// Signed distance, witnesses and normal to the capsule with axis
+    /// s0-s1 and `radius` [m], in the mesh frame (see the module docs).
+    pub(crate) fn proximity(&self, s0: &Vec3, s1: &Vec3, radius: f64) -> Proximity {
+        let (k, st) = self.nearest(s0, s1);
+        let dist = st.dist2.sqrt();
+        let (signed, normal) = if dist > 0.0 {
+            let out = (st.p - st.q) / dist;
+            let outside = !self.closed || out.dot(&self.pseudo_normal(k, st.feature)) >= 0.0;
+            if outside {
+                (dist, out)
+            } else {
+                (-dist, -out)
+            }
+        } else {
+            (0.0, self.face_normals[k])
+        };
+        Proximity {
+            distance: signed - radius,
+            point_on_link: st.p - normal * radius,
+            point_on_obstacle: st.q,
+            normal,
+            link_param: st.t,
+        }
+    }
+
+    /// Box and rotation of the mesh's bounds as a solid cuboid core placed
+    /// by (rotation, translation) [m].
+    fn bounds_core(&self, rotation: &Mat3, translation: &Vec3) -> (Core, f64) {
+        let (lo, hi) = self.bounds;
+        let half = ((hi - lo) / 2.0).add_scalar(1e-9);
+        let core = Core::Cuboid {
+            center: rotation * ((lo + hi) / 2.0) + translation,
+            rotation: *rotation,
+            half_extents: half,
+        };
+        (core, half.norm() * 2.0)
+    }
+}
+
+/// True when every undirected edge is used by exactly two triangles that
+/// run it in opposite directions.
+fn is_closed(triangles: &[[u32; 3]]) -> bool {
+    let mut directed: HashMap<(u32, u32), u32> = HashMap::with_capacity(triangles.len() * 3);
+    for t in triangles {
+        for k in 0..3 {
+            *directed.entry((t[k], t[(k + 1) % 3])).or_default() += 1;
+        }
+    }
+    directed
+        .iter()
+        .all(|(&(i, j), &n)| n == 1 && directed.get(&(j, i)) == Some(&1))
+}
+
+/// Signed volume [m^3] (positive when counter-clockwise seen from outside).
+fn signed_volume(vertices: &[Vec3], triangles: &[[u32; 3]]) -> f64 {
+    let c = vertices.iter().sum::<Vec3>() / vertices.len().max(1) as f64;
+    triangles
+        .iter()
+        .map(|t| {
+            let [a, b, d] = t.map(|i| vertices[i as usize] - c);
+            a.dot(&b.cross(&d))
+        })
+        .sum::<f64>()
+        / 6.0
+}
+
+/// Edge pseudo-normals (per triangle edge: the sum of the adjacent faces'
+/// normals; an edge of an open boundary keeps its face's) and angle-weighted
+/// vertex pseudo-normals (Baerentzen and Aanaes 2005).
+fn pseudo_normals(
+    vertices: &[Vec3],
+    triangles: &[[u32; 3]],
+    face_normals: &[Vec3],
+) -> (Vec<[Vec3; 3]>, Vec<Vec3>) {
+    let mut by_edge: HashMap<(u32, u32), Vec3> = HashMap::with_capacity(triangles.len() * 3);
+    let mut vertex = vec![Vec3::zeros(); vertices.len()];
+    for (t, n) in triangles.iter().zip(face_normals) {
+        for k in 0..3 {
+            let (i, j) = (t[k], t[(k + 1) % 3]);
+            *by_edge
+                .entry((i.min(j), i.max(j)))
+                .or_insert_with(Vec3::zeros) += n;
+            let p = vertices[i as usize];
+            let (u, w) = (
+                vertices[j as usize] - p,
+                vertices[t[(k + 2) % 3] as usize] - p,
+            );
+            let angle = u.angle(&w);
+            vertex[i as usize] += n * angle;
+        }
+    }
+    let unit = |v: Vec3| v.try_normalize(0.0).unwrap_or(v);
+    let edges = triangles
+        .iter()
+        .map(|t| {
+            [0, 1, 2].map(|k| {
+                let (i, j) = (t[k], t[(k + 1) % 3]);
+                unit(by_edge[&(i.min(j), i.max(j))])
+            })
+        })
+        .collect();
+    (edges, vertex.into_iter().map(unit).collect())
+}
+
+/// Checked mesh obstacle (its pose: rotation mesh -> world, translation [m]).
+pub(super) fn validated(
+    index: usize,
+    mesh: &Arc<TriMesh>,
+    rotation: &Rot3,
+    translation: &Vec3,
+) -> Result<ObstacleShape, GeometryError> {
+    if !in_domain(translation) {
+        return Err(GeometryError::BadVector {
+            index,
+            what: "center",
+        });
+    }
+    if !rotation.matrix().iter().all(|v| v.is_finite()) {
+        return Err(GeometryError::BadVector {
+            index,
+            what: "orientation",
+        });
+    }
+    let far = mesh.bounds.0.amax().max(mesh.bounds.1.amax()) + translation.amax();
+    if !finite(translation) || far > 2.0 * super::MAX_COORD_M {
+        return Err(GeometryError::BadVector {
+            index,
+            what: "center",
+        });
+    }
+    Ok(ObstacleShape::Mesh {
+        mesh: mesh.clone(),
+        rotation: *rotation,
+        translation: *translation,
+    })
+}
+
+/// A mesh placed in the world.
+#[derive(Clone, Debug)]
+pub(crate) struct PlacedMesh {
+    mesh: Arc<TriMesh>,
+    /// Rotation mesh -> world.
+    rotation: Mat3,
+    /// Translation [m].
+    translation: Vec3,
+}
+
+pub(super) fn placed(mesh: &Arc<TriMesh>, rotation: &Rot3, translation: &Vec3) -> Placed {
+    Placed::Mesh(PlacedMesh {
+        mesh: mesh.clone(),
+        rotation: *rotation.matrix(),
+        translation: *translation,
+    })
+}
+
+impl PlacedMesh {
+    /// World box [m] (the rotated bounds' box, padded).
+    pub(crate) fn aabb(&self) -> Aabb {
+        let (core, _) = self.mesh.bounds_core(&self.rotation, &self.translation);
+        let Core::Cuboid {
+            center,
+            rotation,
+            half_extents,
+        } = core
+        else {
+            unreachable!("bounds_core builds a cuboid")
+        };
+        let half = (rotation.abs() * half_extents).add_scalar(1e-9);
+        Aabb::new(to_glam(&(center - half)), to_glam(&(center + half)))
+    }
+
+    /// Exact signed distance to the capsule a_w-b_w (`radius`) [m].
+    pub(crate) fn distance_capsule(&self, a_w: &Vec3, b_w: &Vec3, radius: f64) -> Proximity {
+        let r = &self.rotation;
+        let to_local = |p: &Vec3| r.tr_mul(&(p - self.translation));
+        let p = self.mesh.proximity(&to_local(a_w), &to_local(b_w), radius);
+        Proximity {
+            distance: p.distance,
+            point_on_link: r * p.point_on_link + self.translation,
+            point_on_obstacle: r * p.point_on_obstacle + self.translation,
+            normal: r * p.normal,
+            link_param: p.link_param,
+        }
+    }
+
+    /// Lower bound [m]: the exact distance to the mesh's bounding box, or,
+    /// when the axis enters the box, minus the radius and the box diagonal
+    /// (the deepest a closed mesh inside it can be entered).
+    pub(crate) fn lower_bound_capsule(&self, a_w: &Vec3, b_w: &Vec3, radius: f64) -> f64 {
+        let (core, diagonal) = self.mesh.bounds_core(&self.rotation, &self.translation);
+        let margin = LB_MARGIN + 1e-11 * a_w.amax().max(b_w.amax()).max(self.translation.amax());
+        match crate::geometry::exact::distance_capsule_core(a_w, b_w, radius, &core, 0.0) {
+            Some(p) => p.distance - margin,
+            None => -(radius + diagonal) - margin,
+        }
+    }
+
+    /// Moved by `d` [m].
+    pub(crate) fn translated(&self, d: &Vec3) -> Self {
+        Self {
+            mesh: self.mesh.clone(),
+            rotation: self.rotation,
+            translation: self.translation + d,
+        }
+    }
+}
+
+/// parry's triangle mesh at the obstacle's pose (the rapier collider).
+pub(super) fn collider(mesh: &TriMesh, rotation: &Rot3, translation: &Vec3) -> Collider {
+    let vertices = mesh.vertices.iter().map(to_glam).collect();
+    let shape = SharedShape::trimesh(vertices, mesh.triangles.clone())
+        .unwrap_or_else(|_| SharedShape::cuboid(1e-9, 1e-9, 1e-9));
+    (shape, *rotation, *translation)
+}
+
+/// Kind tag and parameters for the canonical order.
+pub(super) fn bits(
+    mesh: &TriMesh,
+    rotation: &Rot3,
+    translation: &Vec3,
+    put: &mut impl FnMut(u64, &[f64]),
+) {
+    put(4, translation.as_slice());
+    put(4, rotation.matrix().as_slice());
+    for v in &mesh.vertices {
+        put(4, v.as_slice());
+    }
+    for t in &mesh.triangles {
+        put(4, &t.map(f64::from));
+    }
+}
+
+/// Ball around the mesh.
+pub(super) fn bounding_ball(mesh: &TriMesh, rotation: &Rot3, translation: &Vec3) -> (Vec3, f64) {
+    let (lo, hi) = mesh.bounds;
+    (
+        rotation * ((lo + hi) / 2.0) + translation,
+        (hi - lo).norm() / 2.0,
+    )
+}
+
+/// Outline: the triangles in world coordinates.
+pub(super) fn outline(mesh: &TriMesh, rotation: &Rot3, translation: &Vec3) -> Outline {
+    Outline::Mesh {
+        vertices: mesh
+            .vertices
+            .iter()
+            .map(|v| rotation * v + translation)
+            .collect(),
+        triangles: mesh.triangles.clone(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::exact::distance_capsule_core;
+    use crate::math::{rot_from_rpy, Lcg};
+    use approx::assert_relative_eq;
+
+    /// Oracle point-triangle distance, written independently of Ericson's
+    /// regions: the plane projection when it falls inside (barycentric
+    /// signs), else the nearest of the three clamped edge projections.
+    fn oracle_point_triangle(p: &Vec3, t: &[Vec3; 3]) -> Vec3 {
+        let n = (t[1] - t[0]).cross(&(t[2] - t[0]));
+        let x = p - n * (n.dot(&(p - t[0])) / n.norm_squared());
+        let inside = (0..3).all(|k| (t[(k + 1) % 3] - t[k]).cross(&(x - t[k])).dot(&n) >= 0.0);
+        if inside {
+            return x;
+        }
+        (0..3)
+            .map(|k| {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                let u = ((p - a).dot(&(b - a)) / (b - a).norm_squared()).clamp(0.0, 1.0);
+                a + (b - a) * u
+            })
+            .min_by(|a, b| (p - a).norm().total_cmp(&(p - b).norm()))
+            .unwrap()
+    }
+
+    /// Oracle segment-triangle closest points: the squared distance to a
+    /// convex set is convex and C1 along the segment, so bisection on the
+    /// sign of its derivative 2 (p(t) - q(t)) . d finds the minimiser to
+    /// the last bit of t (80 halvings).
+    fn oracle_segment_triangle(s0: &Vec3, s1: &Vec3, t: &[Vec3; 3]) -> (f64, Vec3, Vec3) {
+        let d = s1 - s0;
+        let grad = |u: f64| {
+            let p = s0 + d * u;
+            (p - oracle_point_triangle(&p, t)).dot(&d)
+        };
+        let u = if grad(0.0) >= 0.0 {
+            0.0
+        } else if grad(1.0) <= 0.0 {
+            1.0
+        } else {
+            let (mut lo, mut hi) = (0.0, 1.0);
+            for _ in 0..80 {
+                let mid = 0.5 * (lo + hi);
+                if grad(mid) < 0.0 {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            0.5 * (lo + hi)
+        };
+        let p = s0 + d * u;
+        let q = oracle_point_triangle(&p, t);
+        ((p - q).norm(), p, q)
+    }
+
+    fn vec(rng: &mut Lcg, lo: f64, hi: f64) -> Vec3 {
+        Vec3::new(
+            rng.uniform(lo, hi),
+            rng.uniform(lo, hi),
+            rng.uniform(lo, hi),
+        )
+    }
+
+    /// The box [-h, h] as a closed mesh, counter-clockwise seen from outside.
+    pub(crate) fn box_mesh(h: &Vec3) -> TriMesh {
+        let v: Vec<Vec3> = (0..8)
+            .map(|i| {
+                Vec3::new(
+                    if i & 1 == 0 { -h.x } else { h.x },
+                    if i & 2 == 0 { -h.y } else { h.y },
+                    if i & 4 == 0 { -h.z } else { h.z },
+                )
+            })
+            .collect();
+        let quads = [
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+        ];
+        let t = quads
+            .iter()
+            .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
+            .collect();
+        TriMesh::new(v, t).unwrap()
+    }
+
+    #[test]
+    fn segment_triangle_matches_the_bisection_oracle_to_1e_12() {
+        let mut rng = Lcg::new(11);
+        let (mut worst_d, mut worst_w, mut worst_n, mut cases) = (0.0_f64, 0.0_f64, 0.0_f64, 0);
+        for i in 0..20_000 {
+            let tri = [
+                vec(&mut rng, -1.0, 1.0),
+                vec(&mut rng, -1.0, 1.0),
+                vec(&mut rng, -1.0, 1.0),
+            ];
+            // Short, long and point-like segments.
+            let len = [1e-9, 0.05, 0.5, 2.0][i % 4];
+            let s0 = vec(&mut rng, -1.5, 1.5);
+            let s1 = s0 + vec(&mut rng, -1.0, 1.0).normalize() * len;
+            let got = closest_segment_triangle(&s0, &s1, &tri);
+            let (want, p, q) = oracle_segment_triangle(&s0, &s1, &tri);
+            worst_d = worst_d.max((got.dist2.sqrt() - want).abs());
+            if want > 1e-3 {
+                cases += 1;
+                worst_w = worst_w.max((got.p - p).norm()).max((got.q - q).norm());
+                let n_got = (got.p - got.q) / got.dist2.sqrt();
+                worst_n = worst_n.max((n_got - (p - q) / want).norm());
+            }
+        }
+        println!(
+            "segment-triangle vs oracle: |d| {worst_d:.1e} m, witnesses {worst_w:.1e} m, normals {worst_n:.1e} ({cases} separated cases)"
+        );
+        assert!(cases > 10_000);
+        assert!(worst_d < 1e-12, "{worst_d}");
+        assert!(worst_w < 1e-12, "{worst_w}");
+        assert!(worst_n < 1e-12, "{worst_n}");
+    }
+
+    /// The BVH search returns the brute-force minimum over all triangles.
+    #[test]
+    fn mesh_distance_equals_brute_force_over_triangles() {
+        let mut rng = Lcg::new(5);
+        // A bumpy open sheet of 2 x 40 x 40 triangles.
+        let n = 41;
+        let vertices: Vec<Vec3> = (0..n * n)
+            .map(|k| {
+                let (i, j) = ((k % n) as f64 / 40.0, (k / n) as f64 / 40.0);
+                Vec3::new(i, j, 0.05 * (7.0 * i).sin() * (5.0 * j).cos())
+            })
+            .collect();
+        let mut triangles = Vec::new();
+        for j in 0..n - 1 {
+            for i in 0..n - 1 {
+                let k = (j * n + i) as u32;
+                triangles.push([k, k + 1, k + n as u32 + 1]);
+                triangles.push([k, k + n as u32 + 1, k + n as u32]);
+            }
+        }
+        let mesh = TriMesh::new(vertices, triangles).unwrap();
+        assert!(!mesh.is_closed());
+        for _ in 0..300 {
+            let a = vec(&mut rng, -0.2, 1.2);
+            let b = a + vec(&mut rng, -0.3, 0.3);
+            let got = mesh.proximity(&a, &b, 0.01);
+            let brute = (0..mesh.triangles.len())
+                .map(|k| oracle_segment_triangle(&a, &b, &mesh.triangle(k)).0)
+                .fold(f64::INFINITY, f64::min);
+            // Open mesh: unsigned distance minus the radius.
+            assert!(
+                (got.distance - (brute - 0.01)).abs() < 1e-12,
+                "{} {}",
+                got.distance,
+                brute
+            );
+            if got.distance > 0.0 {
+                let d = (got.point_on_link - got.point_on_obstacle).norm();
+                assert_relative_eq!(d, got.distance, epsilon = 1e-12);
+            }
+        }
+    }
+
+    /// The normal is the gradient of the signed distance under a
+    /// translation of the link (central differences), outside and inside a
+    /// closed mesh.
+    #[test]
+    fn normal_is_the_gradient_of_the_distance() {
+        let mesh = box_mesh(&Vec3::new(0.1, 0.2, 0.3));
+        let mut rng = Lcg::new(8);
+        let h = 1e-6;
+        for _ in 0..200 {
+            let a = vec(&mut rng, -0.5, 0.5);
+            let b = a + vec(&mut rng, -0.1, 0.1);
+            let p = mesh.proximity(&a, &b, 0.02);
+            // Skip near the surface and where the axis crosses it (there
+            // the distance is -radius, flat, and the normal a way out).
+            if p.distance.abs() < 1e-3 || (p.distance + 0.02).abs() < 1e-3 {
+                continue;
+            }
+            for k in 0..3 {
+                let e = Vec3::ith(k, h);
+                let fd = (mesh.proximity(&(a + e), &(b + e), 0.02).distance
+                    - mesh.proximity(&(a - e), &(b - e), 0.02).distance)
+                    / (2.0 * h);
+                assert!((fd - p.normal[k]).abs() < 1e-6, "{fd} vs {}", p.normal[k]);
+            }
+        }
+    }
+
+    /// A box as a closed mesh and as the primitive: the same clearance,
+    /// witnesses and normal to 1e-12 m outside; inside, the penetration of
+    /// a ball (zero-length axis) equals the exact depth min_i (h_i - |x_i|)
+    /// plus the radius.
+    #[test]
+    fn box_mesh_equals_the_box_primitive() {
+        let h = Vec3::new(0.1, 0.2, 0.3);
+        let mesh = Arc::new(box_mesh(&h));
+        assert!(mesh.is_closed());
+        let rotation = rot_from_rpy(0.3, -0.4, 1.1);
+        let center = Vec3::new(0.4, -0.1, 0.25);
+        let placed = PlacedMesh {
+            mesh,
+            rotation: *rotation.matrix(),
+            translation: center,
+        };
+        let core = Core::Cuboid {
+            center,
+            rotation: *rotation.matrix(),
+            half_extents: h,
+        };
+        let mut rng = Lcg::new(2);
+        let (mut outside, mut inside, mut worst) = (0, 0, 0.0_f64);
+        for _ in 0..5000 {
+            let a = center + vec(&mut rng, -0.6, 0.6);
+            let b = a + vec(&mut rng, -0.2, 0.2);
+            let m = placed.distance_capsule(&a, &b, 0.03);
+            let lb = placed.lower_bound_capsule(&a, &b, 0.03);
+            assert!(lb <= m.distance, "lower bound {lb} > {}", m.distance);
+            if let Some(p) = distance_capsule_core(&a, &b, 0.03, &core, 0.0) {
+                outside += 1;
+                worst = worst.max((m.distance - p.distance).abs());
+                assert!((m.normal - p.normal).norm() < 1e-9, "{m:?} {p:?}");
+                assert!((m.point_on_obstacle - p.point_on_obstacle).norm() < 1e-9);
+            }
+            // A ball inside the box.
+            let x = vec(&mut rng, -1.0, 1.0).component_mul(&h) * 0.99;
+            let c = rotation * x + center;
+            let m = placed.distance_capsule(&c, &c, 0.03);
+            let depth = (0..3)
+                .map(|k| h[k] - x[k].abs())
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                (m.distance + depth + 0.03).abs() < 1e-12,
+                "{} vs {}",
+                m.distance,
+                -depth - 0.03
+            );
+            inside += 1;
+        }
+        println!("box mesh vs primitive: {outside} outside cases, max |diff| {worst:.1e} m; {inside} balls inside");
+        assert!(worst < 1e-12, "{worst}");
+        assert!(outside > 1000);
+    }
+
+    #[test]
+    fn bad_meshes_name_the_element() {
+        let v = vec![Vec3::zeros(), Vec3::x(), Vec3::y(), Vec3::z()];
+        let err = |v: Vec<Vec3>, t: Vec<[u32; 3]>| TriMesh::new(v, t).unwrap_err();
+        assert_eq!(err(v.clone(), vec![]).field, "triangles");
+        let e = err(v.clone(), vec![[0, 1, 2], [0, 1, 9]]);
+        assert_eq!((e.field, e.element), ("triangles", 1));
+        let e = err(v.clone(), vec![[0, 1, 1]]);
+        assert_eq!(
+            (e.field, e.element, e.reason),
+            ("triangles", 0, "degenerate triangle (no area)")
+        );
+        let mut nan = v.clone();
+        nan[2].y = f64::NAN;
+        let e = err(nan, vec![[0, 1, 2]]);
+        assert_eq!((e.field, e.element), ("vertices", 2));
+        // Collinear vertices: no area.
+        let line = vec![Vec3::zeros(), Vec3::x(), Vec3::x() * 2.0];
+        assert_eq!(err(line, vec![[0, 1, 2]]).element, 0);
+    }
+
+    #[test]
+    fn inside_out_closed_mesh_is_turned_around() {
+        let good = box_mesh(&Vec3::repeat(0.1));
+        let flipped: Vec<[u32; 3]> = good.triangles.iter().map(|t| [t[0], t[2], t[1]]).collect();
+        let mesh = TriMesh::new(good.vertices.clone(), flipped).unwrap();
+        let p = mesh.proximity(&Vec3::zeros(), &Vec3::zeros(), 0.0);
+        assert_relative_eq!(p.distance, -0.1, epsilon = 1e-15);
+        let q = mesh.proximity(&Vec3::new(0.3, 0.0, 0.0), &Vec3::new(0.3, 0.0, 0.0), 0.0);
+        assert_relative_eq!(q.distance, 0.2, epsilon = 1e-15);
+    }
+
+    #[test]
+    fn convex_hull_of_a_cube_is_the_closed_box() {
+        let mut pts: Vec<Vec3> = box_mesh(&Vec3::repeat(0.5)).vertices.clone();
+        pts.push(Vec3::new(0.1, 0.2, -0.1)); // an interior point
+        let hull = TriMesh::convex_hull(&pts).unwrap();
+        assert!(hull.is_closed());
+        let p = hull.proximity(&Vec3::new(1.0, 0.0, 0.0), &Vec3::new(1.0, 0.3, 0.0), 0.1);
+        assert_relative_eq!(p.distance, 0.4, epsilon = 1e-12);
+        assert_relative_eq!(p.normal, Vec3::x(), epsilon = 1e-12);
+    }
+}
