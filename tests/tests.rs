@@ -239,3 +239,6 @@ mod hostile;
 
 #[path = "it/robots.rs"]
 mod robots;
+
+#[path = "it/shapes.rs"]
+mod shapes;

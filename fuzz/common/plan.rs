@@ -37,10 +37,16 @@ pub(crate) fn plan(data: &[u8]) -> Outcome {
     let Ok(text) = std::str::from_utf8(data) else {
         return Outcome::Malformed;
     };
-    let spec = match TaskSpec::from_json(text) {
+    let mut spec = match TaskSpec::from_json(text) {
         Ok(spec) => spec,
         Err(e) => return check_parse_error(text, &e),
     };
+    // As the server without --scene-dir: a `file` is refused, naming it.
+    if let Err(e) = nullpath::task::inline_files(&mut spec, &nullpath::task::FileAccess::Denied) {
+        assert!(e.field.ends_with(".file"), "file error names {}", e.field);
+        check_api_error(&ApiError::from(e), 422);
+        return Outcome::Invalid;
+    }
     let limits = limits();
     let task = match Task::from_spec(&spec, &limits) {
         Ok(task) => task,
@@ -172,7 +178,10 @@ fn check_order_independence(spec: &TaskSpec, out: &RunOutput, limits: &Limits) {
 
 fn check_api_error(e: &ApiError, status: u16) {
     assert_eq!(e.status.as_u16(), status, "{e:?}");
-    assert!(!e.code.as_str().is_empty() && !e.message.is_empty(), "{e:?}");
+    assert!(
+        !e.code.as_str().is_empty() && !e.message.is_empty(),
+        "{e:?}"
+    );
     assert!(e.field.as_ref().is_none_or(|f| !f.is_empty()), "{e:?}");
 }
 

@@ -63,6 +63,20 @@ pub struct ServiceConfig {
     pub database_url: Option<String>,
     /// Which stored plans are kept.
     pub retention: crate::store::Retention,
+    /// The only directory obstacle `file`s are read from (`--scene-dir`;
+    /// relative paths inside it, no `..`, no symbolic link out). `None`:
+    /// a spec naming a file is a 422.
+    pub scene_dir: Option<std::path::PathBuf>,
+}
+
+impl ServiceConfig {
+    /// Where requests' obstacle files may be read from.
+    pub fn file_access(&self) -> crate::task::FileAccess {
+        match &self.scene_dir {
+            Some(dir) => crate::task::FileAccess::Sandbox(dir.clone()),
+            None => crate::task::FileAccess::Denied,
+        }
+    }
 }
 
 /// A bearer token; its `Debug` does not show it.
@@ -111,6 +125,7 @@ impl Default for ServiceConfig {
             memory_budget_bytes: 512 << 20,
             database_url: None,
             retention: crate::store::Retention::default(),
+            scene_dir: None,
         }
     }
 }

@@ -567,6 +567,9 @@ pub(super) async fn plan(
 /// store, a registered robot brought up to date with it.
 pub(super) async fn prepare(state: &AppState, mut spec: TaskSpec) -> Result<TaskSpec, ApiError> {
     super::scenes::fill_scene(state, &mut spec).await?;
+    // Obstacle files, read inside --scene-dir only (a stored scene's were
+    // read when it was stored).
+    task::inline_files(&mut spec, &state.config.file_access())?;
     super::robots::sync(state, &spec.robot).await?;
     Ok(spec)
 }
@@ -701,7 +704,7 @@ pub(super) async fn plot(
     (status = 422, body = ErrorBody), (status = 503, body = ErrorBody)))]
 pub(super) async fn clearance(
     State(state): State<AppState>,
-    JsonBody(req): JsonBody<ClearanceRequest>,
+    JsonBody(mut req): JsonBody<ClearanceRequest>,
 ) -> Result<Json<ClearanceResponse>, ApiError> {
     let limits = state.config.limits;
     super::robots::sync(&state, &req.robot).await?;
@@ -710,6 +713,7 @@ pub(super) async fn clearance(
     if let Some(r) = req.link_radius {
         robot.set_link_radius(task::link_radius(r, "link_radius")?);
     }
+    task::inline_obstacle_files(&mut req.obstacles, &state.config.file_access())?;
     let world = task::world_from_specs(&req.obstacles, &limits)?;
     let resp = compute(&state, move |_| {
         let mut eval = ClearanceEval::new(&robot);

@@ -114,9 +114,12 @@ pub(super) async fn by_name(
 pub(super) async fn put(
     State(state): State<AppState>,
     ApiPath(name): ApiPath<String>,
-    JsonBody(scene): JsonBody<SceneSpec>,
+    JsonBody(mut scene): JsonBody<SceneSpec>,
 ) -> Result<(StatusCode, Json<SceneInfo>), ApiError> {
     check_scene_name(&name).map_err(name_error)?;
+    // Files are read now (inside --scene-dir only): the stored scene holds
+    // their content.
+    crate::task::inline_obstacle_files(&mut scene.obstacles, &state.config.file_access())?;
     check_scene(&scene, &state.config.limits, "")?;
     let text = serde_json::to_string(&scene).map_err(|_| ApiError::internal())?;
     let created = state

@@ -4,12 +4,14 @@
 pub mod domain;
 mod robot;
 pub mod scene;
+mod shapes;
 pub mod spec;
 mod tagged;
 mod validate;
 
 pub use robot::{build_inline, resolve_robot, robot_error, robot_source};
 pub use scene::{SceneRef, SceneSpec};
+pub use shapes::{inline_files, inline_obstacle_files, FileAccess};
 pub use spec::{parse_json, TaskSpec};
 pub use validate::{
     check_joint_values, link_radius, world_from_specs, Limits, SpecError, SpecErrorKind, Start,
