@@ -12,7 +12,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::Criterion;
-use nullpath::control::{solve_position_ik, ControlMode, Controller, GradientMode};
+use nullpath::control::{solve_task_ik, ControlMode, Controller, GradientMode};
 use nullpath::geometry::{scale_scene, Obstacle, ObstacleId, ObstacleShape, World};
 use nullpath::math::{rot_from_rpy, Jac3, Pose, Vec3, VecN};
 use nullpath::sim;
@@ -35,8 +35,8 @@ fn start_q(task: &Task) -> Vec<f64> {
     match &task.start {
         Start::Exact(q) => q.clone(),
         Start::Seed(seed, ik) => {
-            let target = task.trajectory.desired(task.t_start).position;
-            solve_position_ik(&task.robot, seed, &target, ik).q
+            let target = task.trajectory.desired(task.t_start);
+            solve_task_ik(&task.robot, seed, &task.control_task, &target, ik).q
         }
     }
 }
@@ -60,7 +60,12 @@ impl<'a> Loop<'a> {
         let q0 = start_q(task);
         Self {
             task,
-            controller: Controller::new(&task.robot, options),
+            controller: Controller::with_task(
+                &task.robot,
+                options,
+                task.control_task,
+                task.posture.clone(),
+            ),
             q: q0.clone(),
             q0,
             q_dot: VecN::zeros(task.robot.dof()),
@@ -177,6 +182,11 @@ fn control_step(c: &mut Criterion) {
         format!("{}_numeric_gradient", task.control.mode.name()),
         |b| b.iter(|| lp.advance()),
     );
+    // The 6-D pose task on the study scene (pose_study).
+    let spec = TaskSpec::from_json(task::scenario("pose_study").unwrap()).unwrap();
+    let pose = Task::from_spec(&spec, &Limits::default()).unwrap();
+    let mut lp = Loop::new(&pose, pose.control.mode, GradientMode::Analytic);
+    group.bench_function("pose_6d", |b| b.iter(|| lp.advance()));
     group.finish();
 }
 

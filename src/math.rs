@@ -30,6 +30,31 @@ pub fn rot_from_rpy(roll: f64, pitch: f64, yaw: f64) -> Rot3 {
     Rot3::from_euler_angles(roll, pitch, yaw)
 }
 
+/// The rotation vector (axis times angle [rad], the logarithm) of `r`,
+/// accurate for small angles too: sin(theta) axis from the skew part,
+/// theta = atan2(|sin|, cos) (nalgebra's acos-based angle loses half the
+/// digits near 0); near pi, nalgebra's axis extraction.
+pub fn log_rot(r: &Rot3) -> Vec3 {
+    let m = r.matrix();
+    let v = Vec3::new(
+        m[(2, 1)] - m[(1, 2)],
+        m[(0, 2)] - m[(2, 0)],
+        m[(1, 0)] - m[(0, 1)],
+    ) * 0.5;
+    let sin = v.norm();
+    let cos = ((m.trace() - 1.0) * 0.5).clamp(-1.0, 1.0);
+    let angle = sin.atan2(cos);
+    if cos > -0.9 {
+        if sin < 1e-300 {
+            Vec3::zeros()
+        } else {
+            v * (angle / sin)
+        }
+    } else {
+        r.scaled_axis()
+    }
+}
+
 /// True when every component is finite.
 pub fn all_finite(values: &[f64]) -> bool {
     values.iter().all(|v| v.is_finite())
@@ -68,6 +93,23 @@ impl Lcg {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    #[test]
+    fn log_rot_is_exact_for_small_and_large_angles() {
+        for (angle, axis) in [
+            (1e-9, Vec3::new(1.0, 2.0, -0.5)),
+            (1e-5, Vec3::new(0.0, 1.0, 0.0)),
+            (0.7, Vec3::new(-1.0, 0.2, 0.3)),
+            (3.1, Vec3::new(0.3, -0.4, 1.0)),
+        ] {
+            let w = axis.normalize() * angle;
+            let got = log_rot(&Rot3::from_scaled_axis(w));
+            assert!(
+                (got - w).norm() < 1e-15 + 1e-12 * angle,
+                "{angle}: {got} vs {w}"
+            );
+        }
+    }
 
     #[test]
     fn rpy_matches_urdf_convention() {

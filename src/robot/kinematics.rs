@@ -152,6 +152,16 @@ impl Robot {
         jac
     }
 
+    /// Angular column j [rad/s per rad] of any frame the chain carries
+    /// (world axes): the joint axis for a revolute joint, zero for a
+    /// prismatic one.
+    pub fn angular_column(&self, poses_w: &[Pose], j: usize) -> Vec3 {
+        match self.joints[j].kind {
+            JointKind::Revolute => poses_w[j + 1].rotation * self.joints[j].axis.into_inner(),
+            JointKind::Prismatic => Vec3::zeros(),
+        }
+    }
+
     /// 6 x n Jacobian of the end-effector point (the tip link's origin).
     pub fn ee_jacobian6(&self, poses_w: &[Pose]) -> Jac6 {
         let p = self.ee_position(poses_w);

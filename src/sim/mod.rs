@@ -16,13 +16,13 @@ use serde::Serialize;
 pub use csv::{samples_to_csv, write_csv};
 pub use gradcheck::{gradcheck, GradcheckOptions, GradcheckOutcome, GradcheckReport};
 pub use report::{
-    BelowMargin, ClearanceReport, JointReport, LimitViolation, LinkMin, PairName, Report, Sample,
-    SmoothnessReport, StartReport, TimingReport, TrackingReport,
+    BelowMargin, ClearanceReport, JointReport, LimitViolation, LinkMin, OrientationTracking,
+    PairName, Report, Sample, SmoothnessReport, StartReport, TimingReport, TrackingReport,
 };
 pub use report::{TrackingFailure, MAX_BELOW_MARGIN_INTERVALS, TRACKING_FAILURE_M};
 pub use size::{OutputFormat, SizeBound};
 
-use crate::control::{solve_position_ik, ClearanceEval, Controller, ControllerError};
+use crate::control::{solve_task_ik, ClearanceEval, Controller, ControllerError};
 use crate::math::VecN;
 use crate::task::{Start, Task};
 
@@ -137,11 +137,11 @@ pub fn run_with(
     let dt = task.control.dt;
 
     // Start: exact or IK onto p_d(t_start).
-    let target = task.trajectory.desired(task.t_start).position;
+    let target = task.trajectory.desired(task.t_start);
     let (mut q, start_report) = match &task.start {
         Start::Exact(q) => (q.clone(), StartReport::exact(q)),
         Start::Seed(seed, ik) => {
-            let r = solve_position_ik(robot, seed, &target, ik);
+            let r = solve_task_ik(robot, seed, &task.control_task, &target, ik);
             if !r.converged {
                 return Err(SimError::IkFailed {
                     residual_m: r.residual_m,
@@ -182,7 +182,8 @@ pub fn run_with(
         }
     }
 
-    let mut controller = Controller::new(robot, task.control);
+    let mut controller =
+        Controller::with_task(robot, task.control, task.control_task, task.posture.clone());
     let mut q_dot = VecN::zeros(n);
     let mut acc = report::Accumulator::new(task, start_report);
     let capacity = (task.steps / task.sample_every + 1) as usize;

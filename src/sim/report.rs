@@ -71,6 +71,20 @@ pub struct Sample {
     pub closest: Option<PairName>,
     /// Smallest clearance of each link capsule [m], in `report.links` order.
     pub link_clearance: Vec<Option<f64>>,
+    /// Tool orientation as a unit quaternion [x, y, z, w] (world), for tasks
+    /// with orientation rows (absent for `position`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rotation: Option<[f64; 4]>,
+    /// Desired tool orientation, unit quaternion [x, y, z, w] (world).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rotation_desired: Option<[f64; 4]>,
+    /// Orientation error |log(R_d R^T)| [rad] (for `position_axis`: the
+    /// angle between the tool z axis and the desired one).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub orientation_error_rad: Option<f64>,
+    /// Weighted task error norm sqrt(|e_p|^2 + L^2 |e_o|^2) [m].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub task_error_m: Option<f64>,
 }
 
 /// How the start configuration was obtained.
@@ -124,6 +138,24 @@ pub struct TrackingReport {
     /// Loss of tracking: when |e| first exceeded [`TRACKING_FAILURE_M`]
     /// (null while it stays within).
     pub failure: Option<TrackingFailure>,
+    /// Orientation tracking, for tasks with orientation rows.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub orientation: Option<OrientationTracking>,
+}
+
+/// Orientation tracking figures over every control step.
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
+pub struct OrientationTracking {
+    /// Task kind (`pose`, `position_axis`, `orientation`).
+    pub task: &'static str,
+    /// Largest orientation error [rad].
+    pub max_error_rad: f64,
+    /// Run time of the largest orientation error [s].
+    pub max_error_t_s: f64,
+    /// Mean orientation error [rad].
+    pub mean_error_rad: f64,
+    /// Largest weighted task error norm [m].
+    pub max_task_error_m: f64,
 }
 
 /// |e| above which the tracking counts as lost [m].
@@ -286,6 +318,9 @@ pub struct Report {
     pub smoothness: SmoothnessReport,
     /// Timing.
     pub timing: TimingReport,
+    /// Third level: the posture objective's figures (with `posture`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub posture: Option<crate::control::PostureReport>,
 }
 
 fn arr(v: &crate::math::Vec3) -> [f64; 3] {
@@ -325,6 +360,12 @@ pub(crate) struct Accumulator<'a> {
     qp_relaxed: u64,
     pos_violation: Vec<Option<LimitViolation>>,
     vel_violation: Vec<Option<LimitViolation>>,
+    /// Orientation error: max (value, t), sum; weighted task error max.
+    rot_max: (f64, f64),
+    rot_sum: f64,
+    task_err_max: f64,
+    /// Posture distance |q - q_ref|: first, last, sum, max.
+    posture: (f64, f64, f64, f64),
 }
 
 fn note_violation(slot: &mut Option<LimitViolation>, t: f64, excess: f64) {
@@ -372,10 +413,36 @@ impl<'a> Accumulator<'a> {
             qp_relaxed: 0,
             pos_violation: vec![None; n],
             vel_violation: vec![None; n],
+            rot_max: (0.0, 0.0),
+            rot_sum: 0.0,
+            task_err_max: 0.0,
+            posture: (f64::NAN, 0.0, 0.0, 0.0),
         }
     }
 
     pub(crate) fn step(&mut self, t: f64, q: &[f64], q_dot: &VecN, out: &StepOutput) {
+        if let Some(eo) = out.orientation_error {
+            let r = eo.norm();
+            self.rot_sum += r;
+            if r > self.rot_max.0 {
+                self.rot_max = (r, t);
+            }
+            self.task_err_max = self.task_err_max.max(out.task_error_m);
+        }
+        if let Some(p) = &self.task.posture {
+            let d = q
+                .iter()
+                .zip(&p.reference)
+                .map(|(a, b)| (a - b).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            if self.posture.0.is_nan() {
+                self.posture.0 = d;
+            }
+            self.posture.1 = d;
+            self.posture.2 += d;
+            self.posture.3 = self.posture.3.max(d);
+        }
         let e = out.error.norm();
         self.count += 1;
         self.err_sum += e;
@@ -483,8 +550,14 @@ impl<'a> Accumulator<'a> {
         }
         let robot = &self.task.robot;
         let mut jac = crate::math::Jac3::zeros(robot.dof());
-        robot.ee_jacobian_into(&eval.poses_w, &mut jac);
+        // The tool point's velocity (the tip origin for the default tool).
+        robot.point_jacobian_into(&eval.poses_w, robot.dof(), &out.position, &mut jac);
         let p_dot = jac * q_dot;
+        let quat = |r: &crate::math::Rot3| {
+            let u = nalgebra::UnitQuaternion::from_rotation_matrix(r);
+            [u.i, u.j, u.k, u.w]
+        };
+        let oriented = out.orientation_error.is_some();
         Sample {
             t,
             q: q.to_vec(),
@@ -500,6 +573,10 @@ impl<'a> Accumulator<'a> {
             clearance: out.closest.map(|c| c.proximity.distance),
             closest: out.closest.map(|c| self.pair_name(c.capsule, c.other)),
             link_clearance: per.iter().map(|m| m.map(|(d, _)| d)).collect(),
+            rotation: oriented.then(|| quat(&out.rotation)),
+            rotation_desired: oriented.then(|| quat(&desired.rotation)),
+            orientation_error_rad: out.orientation_error.map(|e| e.norm()),
+            task_error_m: oriented.then_some(out.task_error_m),
         }
     }
 
@@ -552,6 +629,15 @@ impl<'a> Accumulator<'a> {
                 failure: self.failure.clone(),
                 mean_error_m: self.err_sum / count,
                 rms_error_m: (self.err_sq_sum / count).sqrt(),
+                orientation: task.control_task.kind.has_orientation().then(|| {
+                    OrientationTracking {
+                        task: task.control_task.kind.name(),
+                        max_error_rad: self.rot_max.0,
+                        max_error_t_s: self.rot_max.1,
+                        mean_error_rad: self.rot_sum / count,
+                        max_task_error_m: self.task_err_max,
+                    }
+                }),
             },
             clearance: ClearanceReport {
                 min_m: self.min.map(|m| m.0),
@@ -581,6 +667,15 @@ impl<'a> Accumulator<'a> {
                 compute_s,
                 us_per_step: compute_s * 1e6 / task.steps.max(1) as f64,
             },
+            posture: task
+                .posture
+                .as_ref()
+                .map(|_| crate::control::PostureReport {
+                    initial_rad: self.posture.0,
+                    final_rad: self.posture.1,
+                    mean_rad: self.posture.2 / count,
+                    max_rad: self.posture.3,
+                }),
         }
     }
 }

@@ -71,8 +71,11 @@ impl SizeBound {
         let names = 6 * (link_name + obstacle_name);
         // t, q, q_dot, 6 vectors of 3, error_m, manipulability, clearance,
         // link_clearance: numbers; then the keys and punctuation.
-        let numbers = 1 + 2 * n + 18 + 3 + links;
-        let json_sample = numbers * NUMBER + 260 + names;
+        // Tasks with orientation rows: two quaternions, the orientation and
+        // the task error, and their keys.
+        let oriented = task.control_task.kind.has_orientation();
+        let numbers = 1 + 2 * n + 18 + 3 + links + if oriented { 10 } else { 0 };
+        let json_sample = numbers * NUMBER + 260 + names + if oriented { 90 } else { 0 };
         let per_sample = match format {
             OutputFormat::Json => json_sample,
             OutputFormat::JsonGeometry => {

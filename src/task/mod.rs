@@ -5,6 +5,7 @@ pub mod domain;
 mod robot;
 pub mod spec;
 mod tagged;
+pub mod tool;
 mod validate;
 
 pub use robot::{build_inline, resolve_robot, robot_error, robot_source};
@@ -28,6 +29,10 @@ pub const SCENARIOS: &[(&str, &str)] = &[
     (
         "panda_table_pick",
         include_str!("../../assets/scenarios/panda_table_pick.json"),
+    ),
+    (
+        "pose_study",
+        include_str!("../../assets/scenarios/pose_study.json"),
     ),
 ];
 

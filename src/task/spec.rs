@@ -49,6 +49,13 @@ pub struct TaskSpec {
     /// Output sampling.
     #[serde(default)]
     pub output: OutputSpec,
+    /// The tool task (kind, tool frame, orientation); default: the tip
+    /// origin's position.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub task: Option<super::tool::ControlTaskSpec>,
+    /// Third-level posture objective (null space of task and clearance).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub posture: Option<super::tool::PostureSpec>,
 }
 
 fn default_true() -> bool {

@@ -109,6 +109,10 @@ pub struct Task {
     pub safety_margin: f64,
     /// Output every this many steps.
     pub sample_every: u64,
+    /// The tool task the controller tracks.
+    pub control_task: crate::control::ControlTask,
+    /// Third-level posture objective.
+    pub posture: Option<crate::control::Posture>,
 }
 
 fn finite3(v: &[f64; 3], field: &str) -> Result<Vec3, SpecError> {
@@ -430,12 +434,23 @@ impl Task {
         }
 
         let world = world_from_specs(&spec.obstacles, limits)?;
+        let (control_task, orientation) =
+            super::tool::control_task(&spec.task.clone().unwrap_or_default(), c.dt)?;
+        let posture = spec
+            .posture
+            .as_ref()
+            .map(|p| super::tool::posture(p, &robot, c.dt))
+            .transpose()?;
 
         Ok(Task {
             name: spec.name.clone().unwrap_or_else(|| "task".into()),
             robot,
             start,
-            trajectory: Trajectory { path, law },
+            trajectory: Trajectory {
+                path,
+                law,
+                orientation,
+            },
             t_start: timing.t_start,
             duration: timing.duration,
             steps,
@@ -443,6 +458,8 @@ impl Task {
             world,
             safety_margin,
             sample_every,
+            control_task,
+            posture,
         })
     }
 
