@@ -3,10 +3,13 @@
 
 mod orientation;
 mod path;
+pub mod retime;
+mod spline;
 mod time_law;
 
 pub use orientation::{OrientationError, OrientationPath};
 pub use path::{Path, PathError};
+pub use spline::{CubicSpline, SplineError};
 pub use time_law::QuinticPeriodic;
 
 use crate::math::{Rot3, Vec3};

@@ -1,0 +1,552 @@
+//! Time-optimal retiming of a joint path under joint velocity and
+//! acceleration limits: TOPP-RA (Pham & Pham 2018, "A new approach to
+//! time-optimal path parameterization based on reachability analysis").
+//!
+//! The waypoints q_0..q_N are joined by a natural cubic spline q(s) (C2) in
+//! the joint-space chord length s [rad]. On a grid s_0 < .. < s_K (the knots,
+//! subdivided to at least [`RetimeOptions::min_grid`] intervals) the
+//! unknowns are x_k = s_dot^2 and u_k = s_ddot, with x_{k+1} = x_k + 2 D_k u_k
+//! (constant s_ddot per interval) and, at every grid point and joint j,
+//! |q'_j| sqrt(x) <= v_j and |q'_j u + q''_j x| <= a_j. A backward pass
+//! computes the controllable sets [lo_k, hi_k] from x_K = 0 (each one an
+//! exact two-variable LP: the feasible x of a pair of line envelopes); a
+//! greedy forward pass from x_0 = 0 takes the largest admissible u_k.
+//! Constraints hold at the grid points; between them the output is checked
+//! on its own samples (finite differences) and, where it exceeds a limit,
+//! the limits are tightened by the excess and the path retimed again.
+
+use crate::math::VecN;
+
+use super::spline::{CubicSpline, SplineError};
+
+/// Relative excess over a limit that the sample check tolerates (rounding
+/// of the finite differences; the acceptance slack is 1e-6).
+pub const CHECK_SLACK: f64 = 1e-9;
+
+/// Options of the retimer.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RetimeOptions {
+    /// At least this many grid intervals.
+    pub min_grid: usize,
+    /// Output sample interval [s].
+    pub sample_dt: f64,
+    /// Tightening rounds at most (each after a failed sample check).
+    pub max_rounds: usize,
+}
+
+impl Default for RetimeOptions {
+    fn default() -> Self {
+        Self {
+            min_grid: 200,
+            sample_dt: 1e-3,
+            max_rounds: 8,
+        }
+    }
+}
+
+/// Errors of the retimer; each names what is wrong.
+#[derive(Debug, thiserror::Error, PartialEq)]
+#[non_exhaustive]
+pub enum RetimeError {
+    /// Fewer than two waypoints.
+    #[error("a joint path needs at least two waypoints, got {got}")]
+    TooFewWaypoints {
+        /// Waypoints given.
+        got: usize,
+    },
+    /// A waypoint equals the previous one.
+    #[error("waypoint {index} coincides with the previous one")]
+    CoincidentWaypoints {
+        /// Index of the waypoint.
+        index: usize,
+    },
+    /// A waypoint has the wrong length or a non-finite value.
+    #[error("waypoint {index} is not finite or has the wrong length")]
+    BadWaypoint {
+        /// Index of the waypoint.
+        index: usize,
+    },
+    /// A limit is not finite and > 0, or the limit vectors have the wrong length.
+    #[error("{kind} limit of joint {joint} must be finite and > 0")]
+    BadLimit {
+        /// `velocity` or `acceleration`.
+        kind: &'static str,
+        /// Joint index.
+        joint: usize,
+    },
+    /// No admissible parameterization (a path through a point where the
+    /// acceleration limits leave no speed).
+    #[error("no admissible time parameterization at grid point {index}")]
+    Infeasible {
+        /// Grid index.
+        index: usize,
+    },
+}
+
+/// Which limit binds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, utoipa::ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum LimitKind {
+    /// Joint velocity limit.
+    Velocity,
+    /// Joint acceleration limit.
+    Acceleration,
+}
+
+/// A binding constraint: joint, kind and the share of the grid points where
+/// it is active (within 1e-6 relative).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, utoipa::ToSchema)]
+pub struct Binding {
+    /// Joint index.
+    pub joint: usize,
+    /// Velocity or acceleration.
+    pub kind: LimitKind,
+    /// Fraction of the grid points where it binds, in [0, 1].
+    pub fraction: f64,
+}
+
+/// One output sample of a retimed path.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, utoipa::ToSchema)]
+pub struct RetimedSample {
+    /// Time [s].
+    pub t: f64,
+    /// Joint values [rad].
+    pub q: Vec<f64>,
+    /// Joint velocities [rad/s].
+    pub q_dot: Vec<f64>,
+    /// Joint accelerations [rad/s^2].
+    pub q_ddot: Vec<f64>,
+}
+
+/// A retimed joint path.
+#[derive(Clone, Debug)]
+pub struct Retimed {
+    spline: CubicSpline,
+    grid_s: Vec<f64>,
+    grid_t: Vec<f64>,
+    sdot: Vec<f64>,
+    /// s_ddot per grid interval.
+    sddot: Vec<f64>,
+    /// Duration [s].
+    pub duration_s: f64,
+    /// Binding constraints, most frequent first.
+    pub binding: Vec<Binding>,
+    /// Largest |q_dot_j| / v_j over the output samples (finite differences).
+    pub max_velocity_ratio: f64,
+    /// Largest |q_ddot_j| / a_j over the output samples (finite differences).
+    pub max_acceleration_ratio: f64,
+    /// Tightening rounds used (0: the first solution passed the check).
+    pub rounds: usize,
+    /// Output samples every `sample_dt`, the last at `duration_s`.
+    pub samples: Vec<RetimedSample>,
+}
+
+/// Retime the joint path through `path_q` (waypoints [rad]) to the shortest
+/// duration within `vel_max` [rad/s] and `acc_max` [rad/s^2] per joint,
+/// at rest at both ends.
+pub fn topp_ra(
+    path_q: &[VecN],
+    vel_max: &[f64],
+    acc_max: &[f64],
+    options: &RetimeOptions,
+) -> Result<Retimed, RetimeError> {
+    let n_way = path_q.len();
+    if n_way < 2 {
+        return Err(RetimeError::TooFewWaypoints { got: n_way });
+    }
+    let n = path_q[0].len();
+    for (kind, lim) in [("velocity", vel_max), ("acceleration", acc_max)] {
+        for j in 0..n {
+            if lim.get(j).is_none_or(|v| !(v.is_finite() && *v > 0.0)) {
+                return Err(RetimeError::BadLimit { kind, joint: j });
+            }
+        }
+        if lim.len() != n {
+            return Err(RetimeError::BadLimit { kind, joint: n });
+        }
+    }
+    let mut s = Vec::with_capacity(n_way);
+    let mut acc = 0.0;
+    for (i, q) in path_q.iter().enumerate() {
+        if q.len() != n || !q.iter().all(|v| v.is_finite()) {
+            return Err(RetimeError::BadWaypoint { index: i });
+        }
+        if i > 0 {
+            let d = (q - &path_q[i - 1]).norm();
+            if d.is_nan() || d <= 1e-12 {
+                return Err(RetimeError::CoincidentWaypoints { index: i });
+            }
+            acc += d;
+        }
+        s.push(acc);
+    }
+    let values: Vec<&[f64]> = path_q.iter().map(|q| q.as_slice()).collect();
+    let spline = CubicSpline::natural(&s, &values).map_err(|e| match e {
+        SplineError::NotIncreasing { index } => RetimeError::CoincidentWaypoints { index },
+        SplineError::TooFewKnots { got } => RetimeError::TooFewWaypoints { got },
+        _ => RetimeError::BadWaypoint { index: 0 },
+    })?;
+    // Grid: the knots, each interval split evenly to reach min_grid.
+    let per = options.min_grid.div_ceil(n_way - 1).max(1);
+    let mut grid = Vec::with_capacity((n_way - 1) * per + 1);
+    for w in s.windows(2) {
+        for k in 0..per {
+            grid.push(w[0] + (w[1] - w[0]) * k as f64 / per as f64);
+        }
+    }
+    grid.push(acc);
+    let (mut dq, mut ddq) = (vec![0.0; grid.len() * n], vec![0.0; grid.len() * n]);
+    let mut y = vec![0.0; n];
+    for (k, &sk) in grid.iter().enumerate() {
+        spline.eval_into(
+            sk,
+            &mut y,
+            &mut dq[k * n..(k + 1) * n],
+            &mut ddq[k * n..(k + 1) * n],
+        );
+    }
+    let mut v_lim = vel_max.to_vec();
+    let mut a_lim = acc_max.to_vec();
+    let mut rounds = 0;
+    loop {
+        let (sdot, sddot, grid_t, binding) = solve_grid(&grid, &dq, &ddq, n, &v_lim, &a_lim)?;
+        let duration_s = *grid_t.last().unwrap_or(&0.0);
+        let mut out = Retimed {
+            spline: spline.clone(),
+            grid_s: grid.clone(),
+            grid_t,
+            sdot,
+            sddot,
+            duration_s,
+            binding,
+            max_velocity_ratio: 0.0,
+            max_acceleration_ratio: 0.0,
+            rounds,
+            samples: Vec::new(),
+        };
+        out.samples = out.sample_every(options.sample_dt);
+        let (rv, ra) = sample_ratios(&out.samples, vel_max, acc_max);
+        out.max_velocity_ratio = rv;
+        out.max_acceleration_ratio = ra;
+        // Rounding of the differences themselves is ~1e-10 relative: below
+        // CHECK_SLACK an excess is not one.
+        if (rv <= 1.0 + CHECK_SLACK && ra <= 1.0 + CHECK_SLACK) || rounds >= options.max_rounds {
+            return Ok(out);
+        }
+        // Tighten by the excess (and a little more) and retime.
+        for v in v_lim.iter_mut() {
+            *v /= rv.max(1.0) * (1.0 + 1e-9);
+        }
+        for a in a_lim.iter_mut() {
+            *a /= ra.max(1.0) * (1.0 + 1e-9);
+        }
+        rounds += 1;
+    }
+}
+
+/// Largest |q_dot_j| / v_j and |q_ddot_j| / a_j over the samples, by
+/// central finite differences of q (one-sided differences are not used:
+/// the end samples are at rest by construction and enter through their
+/// neighbours' differences).
+pub fn sample_ratios(samples: &[RetimedSample], vel_max: &[f64], acc_max: &[f64]) -> (f64, f64) {
+    let (mut rv, mut ra): (f64, f64) = (0.0, 0.0);
+    for w in samples.windows(3) {
+        let (a, b, c) = (&w[0], &w[1], &w[2]);
+        let (h0, h1) = (b.t - a.t, c.t - b.t);
+        if h0 <= 0.0 || h1 <= 0.0 {
+            continue;
+        }
+        for j in 0..vel_max.len() {
+            // Non-uniform central differences (the last step is shorter).
+            let v = (c.q[j] - a.q[j]) / (h0 + h1);
+            let acc = 2.0 * ((c.q[j] - b.q[j]) / h1 - (b.q[j] - a.q[j]) / h0) / (h0 + h1);
+            rv = rv.max(v.abs() / vel_max[j]);
+            ra = ra.max(acc.abs() / acc_max[j]);
+        }
+    }
+    (rv, ra)
+}
+
+/// Bounds u >= alpha + beta x (lower) and u <= gamma + delta x (upper) at
+/// one grid point, plus x <= x_max.
+struct Lines {
+    lower: Vec<(f64, f64)>,
+    upper: Vec<(f64, f64)>,
+    x_max: f64,
+}
+
+impl Lines {
+    fn at(k: usize, dq: &[f64], ddq: &[f64], n: usize, v: &[f64], a: &[f64]) -> Self {
+        let mut lines = Lines {
+            lower: Vec::with_capacity(n + 1),
+            upper: Vec::with_capacity(n + 1),
+            x_max: f64::INFINITY,
+        };
+        for j in 0..n {
+            let (d1, d2) = (dq[k * n + j], ddq[k * n + j]);
+            if d1.abs() > 1e-12 {
+                lines.x_max = lines.x_max.min((v[j] / d1).powi(2));
+                // -a <= d1 u + d2 x <= a.
+                let (lo, hi) = ((-a[j]) / d1, a[j] / d1);
+                let (lo, hi) = if d1 > 0.0 { (lo, hi) } else { (hi, lo) };
+                lines.lower.push((lo, -d2 / d1));
+                lines.upper.push((hi, -d2 / d1));
+            } else if d2.abs() > 0.0 {
+                lines.x_max = lines.x_max.min(a[j] / d2.abs());
+            }
+        }
+        lines
+    }
+
+    /// The interval of x in [0, x_max] admitting a u between the envelopes
+    /// (None if empty).
+    fn feasible_x(&self) -> Option<(f64, f64)> {
+        let (mut lo, mut hi) = (0.0f64, self.x_max);
+        for &(al, be) in &self.lower {
+            for &(ga, de) in &self.upper {
+                // al + be x <= ga + de x  <=>  (be - de) x <= ga - al.
+                let (c, r) = (be - de, ga - al);
+                let slack = 1e-12 * (ga.abs() + al.abs()).max(1.0);
+                if c > 0.0 {
+                    hi = hi.min((r + slack) / c);
+                } else if c < 0.0 {
+                    lo = lo.max((r + slack) / c);
+                } else if r < -slack {
+                    return None;
+                }
+            }
+        }
+        (lo <= hi).then_some((lo, hi))
+    }
+
+    fn u_max(&self, x: f64) -> f64 {
+        self.upper
+            .iter()
+            .map(|(g, d)| g + d * x)
+            .fold(f64::INFINITY, f64::min)
+    }
+}
+
+type GridSolution = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<Binding>);
+
+/// TOPP-RA on the grid: backward controllable sets, greedy forward pass,
+/// times and binding constraints.
+fn solve_grid(
+    grid: &[f64],
+    dq: &[f64],
+    ddq: &[f64],
+    n: usize,
+    v: &[f64],
+    a: &[f64],
+) -> Result<GridSolution, RetimeError> {
+    let last = grid.len() - 1;
+    let lines: Vec<Lines> = (0..=last).map(|k| Lines::at(k, dq, ddq, n, v, a)).collect();
+    // Backward: K_last = {0}; K_k = {x: exists u, x + 2 D u in K_{k+1}}.
+    let mut lo = vec![0.0; grid.len()];
+    let mut hi = vec![0.0; grid.len()];
+    for k in (0..last).rev() {
+        let d2 = 2.0 * (grid[k + 1] - grid[k]);
+        let mut l = Lines {
+            lower: lines[k].lower.clone(),
+            upper: lines[k].upper.clone(),
+            x_max: lines[k].x_max,
+        };
+        l.lower.push((lo[k + 1] / d2, -1.0 / d2));
+        l.upper.push((hi[k + 1] / d2, -1.0 / d2));
+        let (a_k, b_k) = l.feasible_x().ok_or(RetimeError::Infeasible { index: k })?;
+        lo[k] = a_k;
+        hi[k] = b_k;
+    }
+    if lo[0] > 0.0 {
+        return Err(RetimeError::Infeasible { index: 0 });
+    }
+    // Forward: the largest admissible u at each step.
+    let mut x = vec![0.0; grid.len()];
+    let mut u = vec![0.0; last];
+    for k in 0..last {
+        let d2 = 2.0 * (grid[k + 1] - grid[k]);
+        let u_next = (hi[k + 1] - x[k]) / d2;
+        let uk = lines[k].u_max(x[k]).min(u_next);
+        let x_next = (x[k] + d2 * uk).clamp(lo[k + 1], hi[k + 1]).max(0.0);
+        x[k + 1] = x_next;
+        u[k] = (x_next - x[k]) / d2;
+    }
+    x[last] = 0.0;
+    u[last - 1] = (x[last] - x[last - 1]) / (2.0 * (grid[last] - grid[last - 1]));
+    let sdot: Vec<f64> = x.iter().map(|v| v.max(0.0).sqrt()).collect();
+    let mut t = vec![0.0; grid.len()];
+    for k in 0..last {
+        let den = sdot[k] + sdot[k + 1];
+        if den <= 0.0 {
+            return Err(RetimeError::Infeasible { index: k });
+        }
+        t[k + 1] = t[k] + 2.0 * (grid[k + 1] - grid[k]) / den;
+    }
+    // Binding constraints at each grid point (the interval's u on its left).
+    let mut counts = vec![[0usize; 2]; n];
+    for k in 0..=last {
+        let uk = u[k.min(last - 1)];
+        for j in 0..n {
+            let (d1, d2) = (dq[k * n + j], ddq[k * n + j]);
+            if (d1.abs() * sdot[k]) >= v[j] * (1.0 - 1e-6) {
+                counts[j][0] += 1;
+            }
+            if (d1 * uk + d2 * x[k]).abs() >= a[j] * (1.0 - 1e-6) {
+                counts[j][1] += 1;
+            }
+        }
+    }
+    let total = grid.len() as f64;
+    let mut binding: Vec<Binding> = counts
+        .iter()
+        .enumerate()
+        .flat_map(|(j, c)| {
+            [(LimitKind::Velocity, c[0]), (LimitKind::Acceleration, c[1])]
+                .into_iter()
+                .filter(|(_, count)| *count > 0)
+                .map(move |(kind, count)| Binding {
+                    joint: j,
+                    kind,
+                    fraction: count as f64 / total,
+                })
+        })
+        .collect();
+    binding.sort_by(|p, q| q.fraction.total_cmp(&p.fraction));
+    Ok((sdot, u, t, binding))
+}
+
+impl Retimed {
+    /// (q, q_dot, q_ddot) at time `t` [s] (clamped to [0, duration]).
+    pub fn eval(&self, t: f64) -> RetimedSample {
+        let t = t.clamp(0.0, self.duration_s);
+        let last = self.grid_t.len() - 2;
+        let k = self
+            .grid_t
+            .partition_point(|x| *x <= t)
+            .saturating_sub(1)
+            .min(last);
+        let tau = t - self.grid_t[k];
+        let u = self.sddot[k];
+        let s = (self.grid_s[k] + self.sdot[k] * tau + 0.5 * u * tau * tau)
+            .clamp(self.grid_s[k], self.grid_s[k + 1]);
+        let sd = (self.sdot[k] + u * tau).max(0.0);
+        let n = self.spline.dim();
+        let (mut q, mut d1, mut d2) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        self.spline.eval_into(s, &mut q, &mut d1, &mut d2);
+        let q_dot = d1.iter().map(|v| v * sd).collect();
+        let q_ddot = d1
+            .iter()
+            .zip(&d2)
+            .map(|(a, b)| b * sd * sd + a * u)
+            .collect();
+        RetimedSample {
+            t,
+            q,
+            q_dot,
+            q_ddot,
+        }
+    }
+
+    /// Samples every `dt` [s] from 0, the last at the duration (the last
+    /// step between dt/2 and 3 dt/2, so that differences stay well scaled).
+    pub fn sample_every(&self, dt: f64) -> Vec<RetimedSample> {
+        let regular = ((self.duration_s / dt - 0.5).floor().max(0.0)) as usize;
+        (0..=regular)
+            .map(|i| i as f64 * dt)
+            .chain(std::iter::once(self.duration_s))
+            .map(|t| self.eval(t))
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A straight joint path with limits on one joint: the classical
+    /// trapezoid (or triangle) in closed form.
+    #[test]
+    fn straight_path_gives_the_trapezoid() {
+        let path = vec![
+            VecN::from_vec(vec![0.0, 0.0]),
+            VecN::from_vec(vec![2.0, 0.0]),
+        ];
+        let r = topp_ra(&path, &[1.0, 1.0], &[2.0, 2.0], &RetimeOptions::default()).unwrap();
+        // Accelerate 0.5 s over 0.25 rad, cruise 1.5 rad at 1 rad/s, brake.
+        assert!(
+            (r.duration_s - 2.5).abs() < 1e-9,
+            "{} after {} rounds, ratios {} {}",
+            r.duration_s,
+            r.rounds,
+            r.max_velocity_ratio,
+            r.max_acceleration_ratio
+        );
+        assert!(r.max_velocity_ratio <= 1.0 + 1e-6 && r.max_acceleration_ratio <= 1.0 + 1e-6);
+        assert_eq!(r.rounds, 0);
+        assert!(r
+            .binding
+            .iter()
+            .any(|b| b.joint == 0 && b.kind == LimitKind::Velocity));
+        // Triangle when the cruise speed is never reached.
+        let r = topp_ra(&path, &[10.0, 10.0], &[2.0, 2.0], &RetimeOptions::default()).unwrap();
+        assert!((r.duration_s - 2.0).abs() < 1e-9, "{}", r.duration_s);
+    }
+
+    /// A curved 7-joint path: every output sample within the limits.
+    #[test]
+    fn curved_path_stays_within_the_limits() {
+        let path: Vec<VecN> = (0..40)
+            .map(|i| {
+                let x = i as f64 * 0.1;
+                VecN::from_iterator(7, (0..7).map(|j| (x * (1.0 + 0.3 * j as f64)).sin()))
+            })
+            .collect();
+        let v = [2.0, 2.0, 2.0, 2.0, 3.0, 3.0, 3.0];
+        let a = [5.0, 4.0, 6.0, 5.0, 8.0, 8.0, 10.0];
+        let r = topp_ra(&path, &v, &a, &RetimeOptions::default()).unwrap();
+        let (rv, ra) = sample_ratios(&r.samples, &v, &a);
+        assert!(rv <= 1.0 + 1e-6 && ra <= 1.0 + 1e-6, "{rv} {ra}");
+        assert!(
+            rv > 0.9 || ra > 0.9,
+            "time-optimal: some limit binds ({rv}, {ra})"
+        );
+        // Rest at both ends, and the path is followed.
+        let first = &r.samples[0];
+        let end = r.samples.last().unwrap();
+        assert!(first.q_dot.iter().all(|v| v.abs() < 1e-12));
+        assert!(end.q_dot.iter().all(|v| v.abs() < 1e-9));
+        for (a, b) in end.q.iter().zip(path[39].iter()) {
+            assert!((a - b).abs() < 1e-12);
+        }
+        // Analytic derivatives against finite differences of the output.
+        let h = 1e-6;
+        for k in 1..50 {
+            let t = r.duration_s * k as f64 / 50.0;
+            let (p, m, c) = (r.eval(t + h), r.eval(t - h), r.eval(t));
+            for j in 0..7 {
+                assert!(((p.q[j] - m.q[j]) / (2.0 * h) - c.q_dot[j]).abs() < 1e-6);
+            }
+        }
+    }
+
+    #[test]
+    fn bad_input_names_what_is_wrong() {
+        let p = vec![VecN::from_vec(vec![0.0]), VecN::from_vec(vec![0.0])];
+        assert_eq!(
+            topp_ra(&p, &[1.0], &[1.0], &RetimeOptions::default()).unwrap_err(),
+            RetimeError::CoincidentWaypoints { index: 1 }
+        );
+        let p = vec![VecN::from_vec(vec![0.0]), VecN::from_vec(vec![1.0])];
+        assert_eq!(
+            topp_ra(&p, &[0.0], &[1.0], &RetimeOptions::default()).unwrap_err(),
+            RetimeError::BadLimit {
+                kind: "velocity",
+                joint: 0
+            }
+        );
+        assert_eq!(
+            topp_ra(&p[..1], &[1.0], &[1.0], &RetimeOptions::default()).unwrap_err(),
+            RetimeError::TooFewWaypoints { got: 1 }
+        );
+    }
+}
