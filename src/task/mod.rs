@@ -7,6 +7,7 @@ pub mod scene;
 mod shapes;
 pub mod spec;
 mod tagged;
+pub mod tool;
 mod validate;
 
 pub use robot::{build_inline, resolve_robot, robot_error, robot_source};
@@ -32,6 +33,10 @@ pub const SCENARIOS: &[(&str, &str)] = &[
     (
         "panda_table_pick",
         include_str!("../../assets/scenarios/panda_table_pick.json"),
+    ),
+    (
+        "pose_study",
+        include_str!("../../assets/scenarios/pose_study.json"),
     ),
 ];
 

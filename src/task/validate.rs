@@ -109,6 +109,10 @@ pub struct Task {
     pub safety_margin: f64,
     /// Output every this many steps.
     pub sample_every: u64,
+    /// The tool task the controller tracks.
+    pub control_task: crate::control::ControlTask,
+    /// Third-level posture objective.
+    pub posture: Option<crate::control::Posture>,
 }
 
 /// The rotation of a posed obstacle: `orientation` (a quaternion
@@ -474,12 +478,23 @@ impl Task {
                 world_from_specs(&all, limits)?
             }
         };
+        let (control_task, orientation) =
+            super::tool::control_task(&spec.task.clone().unwrap_or_default(), c.dt)?;
+        let posture = spec
+            .posture
+            .as_ref()
+            .map(|p| super::tool::posture(p, &robot, c.dt))
+            .transpose()?;
 
         Ok(Task {
             name: spec.name.clone().unwrap_or_else(|| "task".into()),
             robot,
             start,
-            trajectory: Trajectory { path, law },
+            trajectory: Trajectory {
+                path,
+                law,
+                orientation,
+            },
             t_start: timing.t_start,
             duration: timing.duration,
             steps,
@@ -487,6 +502,8 @@ impl Task {
             world,
             safety_margin,
             sample_every,
+            control_task,
+            posture,
         })
     }
 
