@@ -178,6 +178,45 @@ impl CapsuleBound {
         }
     }
 
+    /// A tighter lower bound [m] of the distance from the capsule to any
+    /// point inside the node's box, for the BVHs of triangles and points:
+    /// with p the segment's point closest to the box centre c and n the
+    /// unit vector from c to p, every segment point y has n.(y - c) >= |p - c|
+    /// (p is a projection onto a convex set), and every box point x has
+    /// n.(x - c) <= sum_i h_i |n_i| (the box's support), so
+    /// |y - x| >= |p - c| - sum_i h_i |n_i|. Also at least the gap between
+    /// the boxes. Below 0 it returns minus the radius and the box diagonal
+    /// (enough for unsigned and ball distances).
+    #[inline]
+    pub(crate) fn lower_bound_support(&self, node: &BvhNode) -> f64 {
+        let (lo, hi) = (node.mins(), node.maxs());
+        let (lo, hi) = ([lo.x, lo.y, lo.z], [hi.x, hi.y, hi.z]);
+        let (mut gap2, mut diag2, mut dot) = (0.0, 0.0, 0.0);
+        let (mut rel, mut half) = ([0.0; 3], [0.0; 3]);
+        for i in 0..3 {
+            let gap = (lo[i] - self.hi[i]).max(self.lo[i] - hi[i]).max(0.0);
+            gap2 += gap * gap;
+            half[i] = 0.5 * (hi[i] - lo[i]);
+            diag2 += 4.0 * half[i] * half[i];
+            rel[i] = 0.5 * (lo[i] + hi[i]) - self.a[i];
+            dot += rel[i] * self.d[i];
+        }
+        let t = (dot * self.inv_len2).clamp(0.0, 1.0);
+        let w = [0, 1, 2].map(|i| t * self.d[i] - rel[i]);
+        let dist = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
+        let support = if dist > 0.0 {
+            (0..3).map(|i| half[i] * w[i].abs()).sum::<f64>() / dist
+        } else {
+            f64::INFINITY
+        };
+        let g = gap2.sqrt().max(dist - support);
+        if g > 0.0 {
+            g - self.radius - LB_MARGIN
+        } else {
+            -(self.radius + diag2.sqrt()) - LB_MARGIN
+        }
+    }
+
     /// Lower bound [m] of the signed distance from the capsule to any
     /// obstacle inside the node's box.
     ///

@@ -28,7 +28,6 @@
 //! unsigned axis-surface distance minus the link radius (so >= -radius).
 //! A closed mesh wound inside out (negative volume) is turned around.
 
-use std::collections::HashMap;
 use std::sync::Arc;
 
 use parry3d_f64::bounding_volume::Aabb;
@@ -88,6 +87,44 @@ pub struct TriMesh {
     vertex_normals: Vec<Vec3>,
     /// Box around every vertex (lower, upper) [m].
     bounds: (Vec3, Vec3),
+    /// Warm starts: the nearest triangle last found for a segment whose
+    /// midpoint fell in the same 2 cm cell (a direct-mapped table).
+    hints: HintTable,
+}
+
+/// Cell edge [m] of the warm-start table.
+const HINT_CELL_M: f64 = 0.02;
+
+/// A direct-mapped table of warm starts (an index per cell of the segment
+/// midpoint). Only an initial upper bound for the exact search: a stale or
+/// racing entry costs time, never exactness (the search still returns the
+/// minimum; an exact tie with the hinted entry keeps the hinted one).
+pub(crate) struct HintTable(Box<[std::sync::atomic::AtomicU32]>);
+
+impl HintTable {
+    pub(crate) fn new() -> Self {
+        Self(
+            (0..1024)
+                .map(|_| std::sync::atomic::AtomicU32::new(u32::MAX))
+                .collect(),
+        )
+    }
+
+    fn slot(&self, s0: &Vec3, s1: &Vec3) -> usize {
+        let mid = (s0 + s1) / (2.0 * HINT_CELL_M);
+        let h = mid.iter().fold(0u64, |h, x| {
+            (h ^ (x.floor() as i64 as u64)).wrapping_mul(0x9e37_79b9_7f4a_7c15)
+        });
+        (h >> 54) as usize & (self.0.len() - 1)
+    }
+
+    pub(crate) fn get(&self, s0: &Vec3, s1: &Vec3) -> u32 {
+        self.0[self.slot(s0, s1)].load(std::sync::atomic::Ordering::Relaxed)
+    }
+
+    pub(crate) fn set(&self, s0: &Vec3, s1: &Vec3, value: u32) {
+        self.0[self.slot(s0, s1)].store(value, std::sync::atomic::Ordering::Relaxed);
+    }
 }
 
 impl std::fmt::Debug for TriMesh {
@@ -313,6 +350,7 @@ impl TriMesh {
             edge_normals,
             vertex_normals,
             bounds: (lo, hi),
+            hints: HintTable::new(),
         })
     }
 
@@ -356,19 +394,35 @@ impl TriMesh {
     /// closest points, exact.
     pub(crate) fn nearest(&self, s0: &Vec3, s1: &Vec3) -> (usize, SegTri) {
         let bound = CapsuleBound::new(s0, s1, 0.0);
+        // Warm start: the triangle found last time near here bounds the search.
+        let hint = self.hints.get(s0, s1) as usize;
+        let start = (hint < self.triangles.len())
+            .then(|| (hint, closest_segment_triangle(s0, s1, &self.triangle(hint))));
+        let max = start.map_or(f64::INFINITY, |(_, st)| st.dist2.sqrt());
         let found = self.bvh.find_best(
-            f64::INFINITY,
-            |node, _| bound.lower_bound(node),
-            |leaf, _| {
-                let st = closest_segment_triangle(s0, s1, &self.triangle(leaf as usize));
-                Some(Nearest(st))
+            max,
+            |node, _| bound.lower_bound_support(node),
+            |leaf, best| {
+                let k = leaf as usize;
+                let tri = self.triangle(k);
+                // The distance to the triangle is at least that to its plane
+                // when the segment does not cross it.
+                let n = &self.face_normals[k];
+                let (da, db) = (n.dot(&(s0 - tri[0])), n.dot(&(s1 - tri[0])));
+                if da * db > 0.0 && da.abs().min(db.abs()) - LB_MARGIN >= best {
+                    return None;
+                }
+                Some(Nearest(closest_segment_triangle(s0, s1, &tri)))
             },
         );
-        match found {
-            Some((leaf, Nearest(st))) => (leaf as usize, st),
+        let (k, st) = match (found, start) {
+            (Some((leaf, Nearest(st))), _) => (leaf as usize, st),
+            (None, Some(hinted)) => hinted,
             // Unreachable: a mesh has at least one triangle.
-            None => (0, closest_segment_triangle(s0, s1, &self.triangle(0))),
-        }
+            (None, None) => (0, closest_segment_triangle(s0, s1, &self.triangle(0))),
+        };
+        self.hints.set(s0, s1, k as u32);
+        (k, st)
     }
 
     /// Signed distance, witnesses and normal to the capsule with axis
@@ -411,17 +465,20 @@ impl TriMesh {
 }
 
 /// True when every undirected edge is used by exactly two triangles that
-/// run it in opposite directions.
+/// run it in opposite directions (sorted directed edges, no hashing).
 fn is_closed(triangles: &[[u32; 3]]) -> bool {
-    let mut directed: HashMap<(u32, u32), u32> = HashMap::with_capacity(triangles.len() * 3);
-    for t in triangles {
-        for k in 0..3 {
-            *directed.entry((t[k], t[(k + 1) % 3])).or_default() += 1;
-        }
-    }
-    directed
+    let key = |i: u32, j: u32| (u64::from(i) << 32) | u64::from(j);
+    let mut directed: Vec<u64> = triangles
         .iter()
-        .all(|(&(i, j), &n)| n == 1 && directed.get(&(j, i)) == Some(&1))
+        .flat_map(|t| (0..3).map(move |k| key(t[k], t[(k + 1) % 3])))
+        .collect();
+    directed.sort_unstable();
+    directed.windows(2).all(|w| w[0] != w[1])
+        && directed.iter().all(|&d| {
+            directed
+                .binary_search(&key((d & 0xffff_ffff) as u32, (d >> 32) as u32))
+                .is_ok()
+        })
 }
 
 /// Signed volume [m^3] (positive when counter-clockwise seen from outside).
@@ -445,33 +502,38 @@ fn pseudo_normals(
     triangles: &[[u32; 3]],
     face_normals: &[Vec3],
 ) -> (Vec<[Vec3; 3]>, Vec<Vec3>) {
-    let mut by_edge: HashMap<(u32, u32), Vec3> = HashMap::with_capacity(triangles.len() * 3);
+    // Undirected edge keys with their (triangle, edge) slot, sorted: each
+    // run of equal keys is one edge.
+    let mut slots: Vec<(u64, u32)> = Vec::with_capacity(triangles.len() * 3);
     let mut vertex = vec![Vec3::zeros(); vertices.len()];
-    for (t, n) in triangles.iter().zip(face_normals) {
+    for (f, (t, n)) in triangles.iter().zip(face_normals).enumerate() {
         for k in 0..3 {
             let (i, j) = (t[k], t[(k + 1) % 3]);
-            *by_edge
-                .entry((i.min(j), i.max(j)))
-                .or_insert_with(Vec3::zeros) += n;
+            slots.push((
+                (u64::from(i.min(j)) << 32) | u64::from(i.max(j)),
+                (f * 3 + k) as u32,
+            ));
             let p = vertices[i as usize];
             let (u, w) = (
                 vertices[j as usize] - p,
                 vertices[t[(k + 2) % 3] as usize] - p,
             );
-            let angle = u.angle(&w);
-            vertex[i as usize] += n * angle;
+            vertex[i as usize] += n * u.angle(&w);
         }
     }
+    slots.sort_unstable();
     let unit = |v: Vec3| v.try_normalize(0.0).unwrap_or(v);
-    let edges = triangles
-        .iter()
-        .map(|t| {
-            [0, 1, 2].map(|k| {
-                let (i, j) = (t[k], t[(k + 1) % 3]);
-                unit(by_edge[&(i.min(j), i.max(j))])
-            })
-        })
-        .collect();
+    let mut edges = vec![[Vec3::zeros(); 3]; triangles.len()];
+    for run in slots.chunk_by(|a, b| a.0 == b.0) {
+        let sum: Vec3 = run
+            .iter()
+            .map(|(_, s)| face_normals[(*s / 3) as usize])
+            .sum();
+        let n = unit(sum);
+        for (_, s) in run {
+            edges[(*s / 3) as usize][(*s % 3) as usize] = n;
+        }
+    }
     (edges, vertex.into_iter().map(unit).collect())
 }
 
@@ -915,5 +977,81 @@ mod tests {
         let p = hull.proximity(&Vec3::new(1.0, 0.0, 0.0), &Vec3::new(1.0, 0.3, 0.0), 0.1);
         assert_relative_eq!(p.distance, 0.4, epsilon = 1e-12);
         assert_relative_eq!(p.normal, Vec3::x(), epsilon = 1e-12);
+    }
+}
+
+#[cfg(test)]
+mod timing {
+    use super::*;
+
+    /// Prints the build time, the time of one warm capsule-mesh query on a
+    /// 49,600-triangle sphere and how many nodes and leaves a cold search
+    /// visits (figures; the assertion is exactness against brute force).
+    #[test]
+    fn nearest_triangle_search_figures() {
+        let (lat, lon) = (125usize, 200usize);
+        let mut v = vec![Vec3::z() * 0.05, -Vec3::z() * 0.05];
+        for i in 1..lat {
+            let th = std::f64::consts::PI * i as f64 / lat as f64;
+            for j in 0..lon {
+                let ph = std::f64::consts::TAU * j as f64 / lon as f64;
+                v.push(Vec3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()) * 0.05);
+            }
+        }
+        let ring = |i: usize, j: usize| (2 + (i - 1) * lon + j % lon) as u32;
+        let mut t = Vec::new();
+        for j in 0..lon {
+            t.push([0, ring(1, j), ring(1, j + 1)]);
+            t.push([1, ring(lat - 1, j + 1), ring(lat - 1, j)]);
+            for i in 1..lat - 1 {
+                t.push([ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)]);
+                t.push([ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)]);
+            }
+        }
+        let started = std::time::Instant::now();
+        let mesh = TriMesh::new(v, t).unwrap();
+        let build = started.elapsed();
+        let (a, b) = (Vec3::new(0.12, -0.1, 0.02), Vec3::new(0.11, 0.2, 0.05));
+        let leaves = std::cell::Cell::new(0usize);
+        let bound = CapsuleBound::new(&a, &b, 0.0);
+        let nodes = std::cell::Cell::new(0usize);
+        let _ = mesh.bvh.find_best(
+            f64::INFINITY,
+            |node, _| {
+                nodes.set(nodes.get() + 1);
+                bound.lower_bound_support(node)
+            },
+            |leaf, _| {
+                leaves.set(leaves.get() + 1);
+                Some(Nearest(closest_segment_triangle(
+                    &a,
+                    &b,
+                    &mesh.triangle(leaf as usize),
+                )))
+            },
+        );
+        let started = std::time::Instant::now();
+        let mut d = 0.0;
+        for k in 0..1000 {
+            let e = Vec3::new(0.0, 0.0, 1e-5 * k as f64);
+            d += mesh.proximity(&(a + e), &(b + e), 0.0).distance;
+        }
+        let per = started.elapsed().as_secs_f64() * 1e3;
+        let brute = (0..mesh.triangles.len())
+            .map(|k| {
+                closest_segment_triangle(&a, &b, &mesh.triangle(k))
+                    .dist2
+                    .sqrt()
+            })
+            .fold(f64::INFINITY, f64::min);
+        println!(
+            "sphere mesh {} triangles: build {:.1} ms, one query {per:.2} us, leaves evaluated (cold) {}, nodes {}; d {:.6} brute {brute:.6}",
+            mesh.triangles.len(),
+            build.as_secs_f64() * 1e3,
+            leaves.get(),
+            nodes.get(),
+            d / 1000.0
+        );
+        assert!((mesh.proximity(&a, &b, 0.0).distance - brute).abs() < 1e-12);
     }
 }

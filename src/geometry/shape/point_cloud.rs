@@ -55,6 +55,8 @@ pub struct PointCloud {
     radius: f64,
     bvh: Bvh,
     bounds: (Vec3, Vec3),
+    /// Warm starts (the nearest point last found near here).
+    hints: super::mesh::HintTable,
 }
 
 impl std::fmt::Debug for PointCloud {
@@ -131,6 +133,7 @@ impl PointCloud {
             radius,
             bvh,
             bounds: (lo.add_scalar(-big), hi.add_scalar(big)),
+            hints: super::mesh::HintTable::new(),
         })
     }
 
@@ -154,41 +157,43 @@ impl PointCloud {
     }
 
     /// Exact signed distance, witnesses and normal to the capsule a-b
-    /// (`radius`) [m], offset by `shift` [m] (the cloud's motion).
+    /// (`radius`) [m], in the cloud's frame.
     fn proximity(&self, a: &Vec3, b: &Vec3, radius: f64) -> Proximity {
-        let bound = CapsuleBound::new(a, b, radius);
-        let found = self.bvh.find_best(
-            f64::INFINITY,
-            |node, _| bound.lower_bound(node),
-            |leaf, _| {
-                let c = self.points[leaf as usize];
-                let rc = self.radius_of(leaf as usize);
-                let (t, _, p, q) = closest_points_segment_segment(a, b, &c, &c);
-                let dist = (p - q).norm();
-                let normal = if dist > 0.0 {
-                    (p - q) / dist
-                } else {
-                    Vec3::z()
-                };
-                Some(Nearest(Proximity {
-                    distance: dist - radius - rc,
-                    point_on_link: p - normal * radius,
-                    point_on_obstacle: q + normal * rc,
-                    normal,
-                    link_param: t,
-                }))
-            },
-        );
-        found.map_or(
+        let ball = |i: usize| {
+            let c = self.points[i];
+            let rc = self.radius_of(i);
+            let (t, _, p, q) = closest_points_segment_segment(a, b, &c, &c);
+            let dist = (p - q).norm();
+            let normal = if dist > 0.0 {
+                (p - q) / dist
+            } else {
+                Vec3::z()
+            };
             Proximity {
-                distance: f64::INFINITY,
-                point_on_link: *a,
-                point_on_obstacle: *a,
-                normal: Vec3::z(),
-                link_param: 0.0,
-            },
-            |(_, Nearest(p))| p,
-        )
+                distance: dist - radius - rc,
+                point_on_link: p - normal * radius,
+                point_on_obstacle: q + normal * rc,
+                normal,
+                link_param: t,
+            }
+        };
+        let bound = CapsuleBound::new(a, b, radius);
+        let hint = self.hints.get(a, b) as usize;
+        let start = (hint < self.points.len()).then(|| (hint, ball(hint)));
+        let max = start.map_or(f64::INFINITY, |(_, p)| p.distance);
+        let found = self.bvh.find_best(
+            max,
+            |node, _| bound.lower_bound_support(node),
+            |leaf, _| Some(Nearest(ball(leaf as usize))),
+        );
+        let (i, p) = match (found, start) {
+            (Some((leaf, Nearest(p))), _) => (leaf as usize, p),
+            (None, Some(hinted)) => hinted,
+            // Unreachable: a cloud has at least one point.
+            (None, None) => (0, ball(0)),
+        };
+        self.hints.set(a, b, i as u32);
+        p
     }
 }
 
