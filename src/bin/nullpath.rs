@@ -126,6 +126,25 @@ enum Command {
         #[arg(long, default_value_t = 1)]
         seed: u64,
     },
+    /// Time-optimal retiming (TOPP-RA) of a joint path within the joint
+    /// velocity and acceleration limits: prints the duration, the binding
+    /// constraints and the limit check of the output samples.
+    Retime {
+        /// A joint-path file `{"robot"?, "waypoints": [[..]..],
+        /// "velocity_limits"?, "acceleration_limits"?}`, or a scenario (file
+        /// or embedded name): the joint path of its run's first full stroke
+        /// is retimed.
+        input: String,
+        /// Output sample interval [s].
+        #[arg(long, default_value_t = 1e-3)]
+        sample_dt: f64,
+        /// Waypoints taken from a scenario's stroke (evenly in time).
+        #[arg(long, default_value_t = 200)]
+        waypoints: usize,
+        /// Print JSON (figures and the samples) instead.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 #[derive(Subcommand)]
@@ -326,6 +345,118 @@ struct CompareRow {
     joint_limits_crossed: usize,
     qp_relaxed_steps: u64,
     us_per_step: f64,
+}
+
+/// `nullpath retime`: a joint-path file or a scenario's run, retimed.
+fn retime(input: &str, sample_dt: f64, waypoints_wanted: usize, json: bool) -> Result<()> {
+    use nullpath::trajectory::retime::{topp_ra, RetimeOptions};
+    let file: Option<serde_json::Value> = std::fs::read_to_string(input)
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok())
+        .filter(|v: &serde_json::Value| v.get("waypoints").is_some());
+    let floats = |v: &serde_json::Value, what: &str| -> Result<Vec<f64>> {
+        v.as_array()
+            .with_context(|| format!("{what}: an array of numbers"))?
+            .iter()
+            .map(|x| x.as_f64().with_context(|| format!("{what}: numbers")))
+            .collect()
+    };
+    let (robot, waypoints) = match &file {
+        Some(v) => {
+            let name = v.get("robot").and_then(|r| r.as_str()).unwrap_or("xarm7");
+            let robot = nullpath::robot::embedded(name)
+                .with_context(|| format!("robot: {name} is not built in"))?;
+            let points = v["waypoints"]
+                .as_array()
+                .context("waypoints: an array of joint vectors")?
+                .iter()
+                .enumerate()
+                .map(|(i, p)| floats(p, &format!("waypoints[{i}]")).map(VecN::from_vec))
+                .collect::<Result<Vec<_>>>()?;
+            (robot, points)
+        }
+        None => {
+            // The run's first full stroke (turn to turn of the time law),
+            // `waypoints` samples evenly spaced in time.
+            let task = load(Some(input))?;
+            let out = sim::run(&task)?;
+            let half = task.trajectory.law.half_period();
+            let first_turn = (task.t_start / half).ceil() * half - task.t_start;
+            let stroke: Vec<&sim::Sample> = out
+                .samples
+                .iter()
+                .filter(|s| s.t >= first_turn - 1e-9 && s.t <= first_turn + half + 1e-9)
+                .collect();
+            if stroke.len() < 2 {
+                bail!("the run is shorter than one stroke of the time law");
+            }
+            let every = (stroke.len() / waypoints_wanted.max(2)).max(1);
+            let mut path: Vec<VecN> = Vec::with_capacity(waypoints_wanted + 1);
+            for (i, s) in stroke.iter().enumerate() {
+                let p = VecN::from_vec(s.q.clone());
+                let keep = i % every == 0 || i + 1 == stroke.len();
+                if keep && path.last().is_none_or(|l| (&p - l).norm() > 1e-9) {
+                    path.push(p);
+                }
+            }
+            (task.robot, path)
+        }
+    };
+    let pick = |key: &str, default: Vec<f64>| -> Result<Vec<f64>> {
+        match file.as_ref().and_then(|v| v.get(key)) {
+            Some(v) => floats(v, key),
+            None => Ok(default),
+        }
+    };
+    let vel = pick(
+        "velocity_limits",
+        robot.joints.iter().map(|j| j.velocity_limit).collect(),
+    )?;
+    let acc = pick(
+        "acceleration_limits",
+        nullpath::robot::limits::acceleration_limits(&robot, None),
+    )?;
+    let options = RetimeOptions {
+        sample_dt,
+        ..RetimeOptions::default()
+    };
+    let started = Instant::now();
+    let r = topp_ra(&waypoints, &vel, &acc, &options)?;
+    let ms = started.elapsed().as_secs_f64() * 1e3;
+    if json {
+        let body = serde_json::json!({
+            "waypoints": waypoints.len(),
+            "path_q": waypoints.iter().map(|w| w.as_slice().to_vec()).collect::<Vec<_>>(),
+            "duration_s": r.duration_s,
+            "binding": r.binding,
+            "max_velocity_ratio": r.max_velocity_ratio,
+            "max_acceleration_ratio": r.max_acceleration_ratio,
+            "rounds": r.rounds,
+            "velocity_limits": vel,
+            "acceleration_limits": acc,
+            "compute_ms": ms,
+            "samples": r.samples,
+        });
+        println!("{body}");
+    } else {
+        println!(
+            "{} waypoints retimed in {ms:.2} ms: duration {:.6} s; max |q_dot|/v_max {:.9}, max |q_ddot|/a_max {:.9} (finite differences of the samples every {sample_dt} s; {} tightening rounds)",
+            waypoints.len(),
+            r.duration_s,
+            r.max_velocity_ratio,
+            r.max_acceleration_ratio,
+            r.rounds
+        );
+        for b in r.binding.iter().take(6) {
+            println!(
+                "  binding: joint {} {:?} at {:.1} % of the grid",
+                robot.joints[b.joint].name,
+                b.kind,
+                100.0 * b.fraction
+            );
+        }
+    }
+    Ok(())
 }
 
 fn compare(scenario: Option<&str>, json: bool) -> Result<()> {
@@ -748,6 +879,12 @@ fn run_cli() -> Result<()> {
             runtime.block_on(nullpath::service::serve(addr, config))?;
         }
         Command::Compare { scenario, json } => compare(scenario.as_deref(), json)?,
+        Command::Retime {
+            input,
+            sample_dt,
+            json,
+            waypoints,
+        } => retime(&input, sample_dt, waypoints, json)?,
         Command::Robot { command } => robot_inspect(command)?,
         Command::Bench {
             scenario,

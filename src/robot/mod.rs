@@ -7,6 +7,7 @@
 pub mod catalog;
 pub mod collision;
 mod kinematics;
+pub mod limits;
 mod model;
 pub mod srdf;
 mod urdf;

@@ -28,6 +28,10 @@ pub const CHECK_SLACK: f64 = 1e-9;
 pub struct RetimeOptions {
     /// At least this many grid intervals.
     pub min_grid: usize,
+    /// At least this many grid intervals per waypoint interval (the
+    /// constraints hold at the grid points; a finer grid leaves less
+    /// between them for the sample check to tighten).
+    pub subdivisions: usize,
     /// Output sample interval [s].
     pub sample_dt: f64,
     /// Tightening rounds at most (each after a failed sample check).
@@ -37,7 +41,8 @@ pub struct RetimeOptions {
 impl Default for RetimeOptions {
     fn default() -> Self {
         Self {
-            min_grid: 200,
+            min_grid: 3200,
+            subdivisions: 2,
             sample_dt: 1e-3,
             max_rounds: 8,
         }
@@ -187,7 +192,11 @@ pub fn topp_ra(
         _ => RetimeError::BadWaypoint { index: 0 },
     })?;
     // Grid: the knots, each interval split evenly to reach min_grid.
-    let per = options.min_grid.div_ceil(n_way - 1).max(1);
+    let per = options
+        .min_grid
+        .div_ceil(n_way - 1)
+        .max(options.subdivisions)
+        .max(1);
     let mut grid = Vec::with_capacity((n_way - 1) * per + 1);
     for w in s.windows(2) {
         for k in 0..per {
@@ -276,26 +285,41 @@ struct Lines {
 }
 
 impl Lines {
-    fn at(k: usize, dq: &[f64], ddq: &[f64], n: usize, v: &[f64], a: &[f64]) -> Self {
+    /// The rows of interval k: the limits at grid point k with (x_k, u_k)
+    /// and, TOPP-RA's first-order interpolation, those at k + 1 with
+    /// x_{k+1} = x_k + 2 D_k u_k (so the acceleration holds at both ends).
+    #[allow(clippy::too_many_arguments)]
+    fn at(k: usize, grid: &[f64], dq: &[f64], ddq: &[f64], n: usize, v: &[f64], a: &[f64]) -> Self {
         let mut lines = Lines {
-            lower: Vec::with_capacity(n + 1),
-            upper: Vec::with_capacity(n + 1),
+            lower: Vec::with_capacity(2 * n + 1),
+            upper: Vec::with_capacity(2 * n + 1),
             x_max: f64::INFINITY,
         };
         for j in 0..n {
             let (d1, d2) = (dq[k * n + j], ddq[k * n + j]);
             if d1.abs() > 1e-12 {
                 lines.x_max = lines.x_max.min((v[j] / d1).powi(2));
-                // -a <= d1 u + d2 x <= a.
-                let (lo, hi) = ((-a[j]) / d1, a[j] / d1);
-                let (lo, hi) = if d1 > 0.0 { (lo, hi) } else { (hi, lo) };
-                lines.lower.push((lo, -d2 / d1));
-                lines.upper.push((hi, -d2 / d1));
-            } else if d2.abs() > 0.0 {
-                lines.x_max = lines.x_max.min(a[j] / d2.abs());
+            }
+            lines.push_row(d1, d2, a[j]);
+            if k + 1 < grid.len() {
+                let d2_next = ddq[(k + 1) * n + j];
+                let d1_next = dq[(k + 1) * n + j] + 2.0 * (grid[k + 1] - grid[k]) * d2_next;
+                lines.push_row(d1_next, d2_next, a[j]);
             }
         }
         lines
+    }
+
+    /// -a <= d1 u + d2 x <= a as bounds on u (or on x when d1 = 0).
+    fn push_row(&mut self, d1: f64, d2: f64, a: f64) {
+        if d1.abs() > 1e-12 {
+            let (lo, hi) = (-a / d1, a / d1);
+            let (lo, hi) = if d1 > 0.0 { (lo, hi) } else { (hi, lo) };
+            self.lower.push((lo, -d2 / d1));
+            self.upper.push((hi, -d2 / d1));
+        } else if d2.abs() > 0.0 {
+            self.x_max = self.x_max.min(a / d2.abs());
+        }
     }
 
     /// The interval of x in [0, x_max] admitting a u between the envelopes
@@ -340,20 +364,22 @@ fn solve_grid(
     a: &[f64],
 ) -> Result<GridSolution, RetimeError> {
     let last = grid.len() - 1;
-    let lines: Vec<Lines> = (0..=last).map(|k| Lines::at(k, dq, ddq, n, v, a)).collect();
+    let mut lines: Vec<Lines> = (0..=last)
+        .map(|k| Lines::at(k, grid, dq, ddq, n, v, a))
+        .collect();
     // Backward: K_last = {0}; K_k = {x: exists u, x + 2 D u in K_{k+1}}.
     let mut lo = vec![0.0; grid.len()];
     let mut hi = vec![0.0; grid.len()];
     for k in (0..last).rev() {
         let d2 = 2.0 * (grid[k + 1] - grid[k]);
-        let mut l = Lines {
-            lower: lines[k].lower.clone(),
-            upper: lines[k].upper.clone(),
-            x_max: lines[k].x_max,
-        };
+        // The next set's bounds as two more rows, removed again after.
+        let l = &mut lines[k];
         l.lower.push((lo[k + 1] / d2, -1.0 / d2));
         l.upper.push((hi[k + 1] / d2, -1.0 / d2));
-        let (a_k, b_k) = l.feasible_x().ok_or(RetimeError::Infeasible { index: k })?;
+        let feasible = l.feasible_x();
+        l.lower.pop();
+        l.upper.pop();
+        let (a_k, b_k) = feasible.ok_or(RetimeError::Infeasible { index: k })?;
         lo[k] = a_k;
         hi[k] = b_k;
     }
@@ -489,7 +515,8 @@ mod tests {
             .any(|b| b.joint == 0 && b.kind == LimitKind::Velocity));
         // Triangle when the cruise speed is never reached.
         let r = topp_ra(&path, &[10.0, 10.0], &[2.0, 2.0], &RetimeOptions::default()).unwrap();
-        assert!((r.duration_s - 2.0).abs() < 1e-9, "{}", r.duration_s);
+        // (the switch from +a to -a falls between grid points to rounding)
+        assert!((r.duration_s - 2.0).abs() < 1e-8, "{}", r.duration_s);
     }
 
     /// A curved 7-joint path: every output sample within the limits.
