@@ -613,8 +613,8 @@ fn bench(task: &Task, steps: u64) -> Result<()> {
     let q0 = match &task.start {
         task::Start::Exact(q) => q.clone(),
         task::Start::Seed(seed, ik) => {
-            let target = task.trajectory.desired(task.t_start).position;
-            nullpath::control::solve_position_ik(robot, seed, &target, ik).q
+            let target = task.trajectory.desired(task.t_start);
+            nullpath::control::solve_task_ik(robot, seed, &task.control_task, &target, ik).q
         }
     };
     println!(
@@ -626,7 +626,8 @@ fn bench(task: &Task, steps: u64) -> Result<()> {
     for gradient in [GradientMode::Analytic, GradientMode::Numeric] {
         let mut options = task.control;
         options.gradient = gradient;
-        let mut ctrl = Controller::new(robot, options);
+        let mut ctrl =
+            Controller::with_task(robot, options, task.control_task, task.posture.clone());
         let mut q = q0.clone();
         let mut q_dot = VecN::zeros(robot.dof());
         let n = if gradient == GradientMode::Numeric {
