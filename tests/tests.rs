@@ -242,3 +242,5 @@ mod robots;
 
 #[path = "it/shapes.rs"]
 mod shapes;
+#[path = "it/pose.rs"]
+mod pose;
