@@ -6,6 +6,8 @@
 //!   exact clearance queries.
 //! - [`trajectory`]: the quintic time law and paths.
 //! - [`control`]: the task-priority null-space law and the start IK.
+//! - [`plan`]: goal-directed planning with certified motions (RRT-Connect,
+//!   simplification, timing).
 //! - [`task`]: the JSON task spec and its validation.
 //! - [`sim`]: the stepping loop, samples and reports.
 //! - [`plot`]: figures of a run (SVG and PNG).
@@ -14,6 +16,7 @@
 pub mod control;
 pub mod geometry;
 pub mod math;
+pub mod plan;
 pub mod plot;
 pub mod robot;
 pub mod service;

@@ -1,0 +1,409 @@
+//! Goal-directed planning with certified clearance: a joint-space search
+//! (bidirectional RRT-Connect, [`rrt_connect`]) and a simplification
+//! ([`simplify`]) whose every edge the [`MotionValidator`] certifies for
+//! the continuous motion, then rest-to-rest timing ([`retime`]) that stays
+//! on the certified segments. Goals given as a position or pose are turned
+//! into a collision-free configuration by [`goal`].
+
+pub mod goal;
+pub mod retime;
+pub mod rrt_connect;
+pub mod simplify;
+pub mod validator;
+
+use std::time::Instant;
+
+use serde::{Deserialize, Serialize};
+
+use crate::control::ClearanceEval;
+use crate::geometry::{Counterpart, World};
+use crate::robot::Robot;
+
+pub use retime::{TimedPath, TimedState, TimingLimits};
+pub use rrt_connect::{rrt_connect, RrtOptions, SearchFailure, SearchResult};
+pub use simplify::{path_length, simplify, SimplifyOptions};
+pub use validator::{MotionValidator, ValidatorOptions};
+
+/// Planner settings (the task spec's `planner`), every one with a default
+/// that solves the MotionBenchMaker development set.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
+#[serde(deny_unknown_fields, default)]
+pub struct PlannerOptions {
+    /// Longest RRT-Connect extension towards a sample [rad] (joint-space L2).
+    pub range: f64,
+    /// Probability of sampling the other tree's root, in [0, 1].
+    pub goal_bias: f64,
+    /// Seed of the sampler: the same seed gives the same path.
+    pub seed: u64,
+    /// Time limit of the search [s]; past it the result is "no solution
+    /// within the time limit" (not an error).
+    pub time_limit_s: f64,
+    /// Random shortcut attempts of the simplification (0 = vertex
+    /// reduction only).
+    pub simplify_attempts: usize,
+    /// Time limit of the simplification [s].
+    pub simplify_time_limit_s: f64,
+    /// Clearance floor [m]: states must exceed it and certified motions
+    /// keep every pair above it.
+    pub clearance_m: f64,
+    /// Acceleration limit of every joint for the timing [rad/s^2].
+    pub acceleration_limit: f64,
+    /// Velocity limit for joints whose model gives none [rad/s].
+    pub default_velocity_limit: f64,
+    /// Output sample interval of the timed trajectory [s].
+    pub sample_dt: f64,
+}
+
+impl Default for PlannerOptions {
+    fn default() -> Self {
+        let rrt = RrtOptions::default();
+        let simplify = SimplifyOptions::default();
+        Self {
+            range: rrt.range,
+            goal_bias: rrt.goal_bias,
+            seed: rrt.seed,
+            time_limit_s: rrt.time_limit_s,
+            simplify_attempts: simplify.shortcut_attempts,
+            simplify_time_limit_s: simplify.time_limit_s,
+            clearance_m: 0.0,
+            acceleration_limit: 5.0,
+            default_velocity_limit: 1.0,
+            sample_dt: 0.01,
+        }
+    }
+}
+
+impl PlannerOptions {
+    fn rrt(&self) -> RrtOptions {
+        RrtOptions {
+            range: self.range,
+            goal_bias: self.goal_bias,
+            seed: self.seed,
+            time_limit_s: self.time_limit_s,
+            ..RrtOptions::default()
+        }
+    }
+
+    fn validator(&self) -> ValidatorOptions {
+        ValidatorOptions {
+            clearance_m: self.clearance_m,
+            ..ValidatorOptions::default()
+        }
+    }
+
+    /// The joint limits the timing uses for `robot`.
+    pub fn timing_limits(&self, robot: &Robot) -> TimingLimits {
+        TimingLimits {
+            velocity: robot
+                .joints
+                .iter()
+                .map(|j| {
+                    if j.velocity_limit.is_finite() && j.velocity_limit > 0.0 {
+                        j.velocity_limit
+                    } else {
+                        self.default_velocity_limit
+                    }
+                })
+                .collect(),
+            acceleration: vec![self.acceleration_limit; robot.dof()],
+        }
+    }
+}
+
+/// Why a start or goal configuration cannot be planned from or to.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum PlanError {
+    /// A joint value outside its position limits.
+    #[error("{which}: joint {joint} = {value} is outside [{min}, {max}]")]
+    JointLimit {
+        /// `start` or `goal`.
+        which: &'static str,
+        /// Joint name.
+        joint: String,
+        /// Its value [rad or m].
+        value: f64,
+        /// Lower limit.
+        min: f64,
+        /// Upper limit.
+        max: f64,
+    },
+    /// The configuration is in collision (at or below the clearance floor).
+    #[error("{which} is in collision: link {link} and {} {other} at {distance_m:.4} m",
+        if *self_collision { "link" } else { "obstacle" })]
+    InCollision {
+        /// `start` or `goal`.
+        which: &'static str,
+        /// Link name.
+        link: String,
+        /// Obstacle name, or the other link's.
+        other: String,
+        /// True when `other` is a link.
+        self_collision: bool,
+        /// Signed distance [m] (negative = penetration depth).
+        distance_m: f64,
+    },
+    /// A configuration has the wrong number of values.
+    #[error("{which} has {got} values, the robot has {expected} joints")]
+    WrongLength {
+        /// `start` or `goal`.
+        which: &'static str,
+        /// Values given.
+        got: usize,
+        /// Joints of the robot.
+        expected: usize,
+    },
+}
+
+impl PlanError {
+    /// `start` or `goal`: the input the error concerns.
+    pub fn which(&self) -> &'static str {
+        match self {
+            PlanError::JointLimit { which, .. }
+            | PlanError::InCollision { which, .. }
+            | PlanError::WrongLength { which, .. } => which,
+        }
+    }
+}
+
+/// The closest pair of a planned motion, by name.
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
+pub struct PlanClearance {
+    /// Smallest exact clearance over the checked states [m].
+    pub min_m: f64,
+    /// Link of the closest pair.
+    pub link: String,
+    /// Obstacle (or other link) of the closest pair.
+    pub obstacle: String,
+    /// True for a link-link pair.
+    pub self_collision: bool,
+}
+
+/// Wall-clock times of a plan [us].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, utoipa::ToSchema)]
+pub struct PlanTiming {
+    /// The search (RRT-Connect) [us].
+    pub planning_us: f64,
+    /// The simplification [us].
+    pub simplification_us: f64,
+    /// Search plus simplification [us] (timing and report excluded).
+    pub total_us: f64,
+}
+
+/// One sample of the timed trajectory.
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
+pub struct PlanSample {
+    /// Time [s].
+    pub t: f64,
+    /// Joint positions [rad].
+    pub q: Vec<f64>,
+    /// Joint velocities [rad/s].
+    pub q_dot: Vec<f64>,
+}
+
+/// The outcome of a planning problem whose start and goal are valid.
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
+pub struct PlanOutcome {
+    /// True when a certified path was found.
+    pub solved: bool,
+    /// Why not, when not solved (`no solution within the time limit`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub failure: Option<String>,
+    /// The certified joint-space path after simplification [rad].
+    pub waypoints: Vec<Vec<f64>>,
+    /// The search's path before simplification [rad].
+    pub raw_waypoints: Vec<Vec<f64>>,
+    /// Times [us].
+    pub timing: PlanTiming,
+    /// Joint-space L2 length before simplification [rad].
+    pub raw_length_rad: f64,
+    /// Joint-space L2 length after simplification [rad].
+    pub length_rad: f64,
+    /// True when every segment of `waypoints` is certified free (checked
+    /// once more after the simplification).
+    pub certified: bool,
+    /// Closest pair over the waypoints and the timed samples.
+    pub clearance: Option<PlanClearance>,
+    /// Duration of the timed trajectory [s].
+    pub duration_s: f64,
+    /// The timed trajectory, every `sample_dt`.
+    pub samples: Vec<PlanSample>,
+    /// Clearance evaluations the search and simplification made.
+    pub evaluations: u64,
+    /// Nodes of both trees.
+    pub nodes: usize,
+}
+
+/// Check a configuration for planning: length, limits, collision.
+pub fn check_state(
+    robot: &Robot,
+    world: &World,
+    q: &[f64],
+    which: &'static str,
+    clearance_m: f64,
+) -> Result<(), PlanError> {
+    if q.len() != robot.dof() {
+        return Err(PlanError::WrongLength {
+            which,
+            got: q.len(),
+            expected: robot.dof(),
+        });
+    }
+    for (v, j) in q.iter().zip(&robot.joints) {
+        if !(v.is_finite() && *v >= j.lower && *v <= j.upper) {
+            return Err(PlanError::JointLimit {
+                which,
+                joint: j.name.clone(),
+                value: *v,
+                min: j.lower,
+                max: j.upper,
+            });
+        }
+    }
+    let mut eval = ClearanceEval::new(robot);
+    eval.update(robot, q);
+    if let Some(p) = eval.closest(world, None) {
+        if p.proximity.distance <= clearance_m {
+            let (other, self_collision) = pair_other(robot, world, p.other);
+            return Err(PlanError::InCollision {
+                which,
+                link: robot.capsules[p.capsule].link.clone(),
+                other,
+                self_collision,
+                distance_m: p.proximity.distance,
+            });
+        }
+    }
+    Ok(())
+}
+
+fn pair_other(robot: &Robot, world: &World, other: Counterpart) -> (String, bool) {
+    match other {
+        Counterpart::Obstacle(o) => (world.name(o).to_string(), false),
+        Counterpart::Link(c) => (robot.capsules[c].link.clone(), true),
+    }
+}
+
+/// Plan from `start` to `goal` [rad]: search, simplification, timing and a
+/// clearance report. Errors only for invalid inputs; a search that runs out
+/// of time is an outcome with `solved: false`.
+pub fn solve(
+    robot: &Robot,
+    world: &World,
+    start: &[f64],
+    goal: &[f64],
+    options: &PlannerOptions,
+) -> Result<PlanOutcome, PlanError> {
+    check_state(robot, world, start, "start", options.clearance_m)?;
+    check_state(robot, world, goal, "goal", options.clearance_m)?;
+    let mut validator = MotionValidator::new(robot, world, options.validator());
+    let began = Instant::now();
+    let search = rrt_connect(start, goal, &mut validator, &options.rrt());
+    let planning_us = began.elapsed().as_secs_f64() * 1e6;
+    let raw = match search.path {
+        Ok(p) => p,
+        Err(failure) => {
+            return Ok(PlanOutcome {
+                solved: false,
+                failure: Some(
+                    match failure {
+                        SearchFailure::TimeLimit => "no solution within the time limit",
+                        SearchFailure::NodeLimit => "no solution within the node limit",
+                    }
+                    .into(),
+                ),
+                waypoints: Vec::new(),
+                raw_waypoints: Vec::new(),
+                timing: PlanTiming {
+                    planning_us,
+                    simplification_us: 0.0,
+                    total_us: planning_us,
+                },
+                raw_length_rad: 0.0,
+                length_rad: 0.0,
+                certified: false,
+                clearance: None,
+                duration_s: 0.0,
+                samples: Vec::new(),
+                evaluations: validator.evaluations(),
+                nodes: search.nodes,
+            })
+        }
+    };
+    let simplify_began = Instant::now();
+    let simplified = simplify(
+        &raw,
+        &mut validator,
+        &SimplifyOptions {
+            shortcut_attempts: options.simplify_attempts,
+            time_limit_s: options.simplify_time_limit_s,
+            seed: options.seed,
+        },
+    );
+    let simplification_us = simplify_began.elapsed().as_secs_f64() * 1e6;
+    let total_us = began.elapsed().as_secs_f64() * 1e6;
+    let evaluations = validator.evaluations();
+    let certified = simplified
+        .windows(2)
+        .all(|w| validator.check_motion(&w[0], &w[1]));
+    let timed = TimedPath::new(&simplified, &options.timing_limits(robot));
+    let states = timed.sample(options.sample_dt);
+    let clearance = closest_over(
+        robot,
+        world,
+        simplified.iter().chain(states.iter().map(|s| &s.q)),
+    );
+    Ok(PlanOutcome {
+        solved: true,
+        failure: None,
+        raw_length_rad: path_length(&raw),
+        length_rad: path_length(&simplified),
+        raw_waypoints: raw,
+        waypoints: simplified,
+        timing: PlanTiming {
+            planning_us,
+            simplification_us,
+            total_us,
+        },
+        certified,
+        clearance,
+        duration_s: timed.duration(),
+        samples: states
+            .into_iter()
+            .map(|s| PlanSample {
+                t: s.t,
+                q: s.q,
+                q_dot: s.q_dot,
+            })
+            .collect(),
+        evaluations,
+        nodes: search.nodes,
+    })
+}
+
+/// The closest pair over configurations.
+fn closest_over<'q>(
+    robot: &Robot,
+    world: &World,
+    configurations: impl Iterator<Item = &'q Vec<f64>>,
+) -> Option<PlanClearance> {
+    let mut eval = ClearanceEval::new(robot);
+    let mut best: Option<crate::geometry::Pair> = None;
+    for q in configurations {
+        eval.update(robot, q);
+        if let Some(p) = eval.closest(world, None) {
+            if best.is_none_or(|b| p.proximity.distance < b.proximity.distance) {
+                best = Some(p);
+            }
+        }
+    }
+    best.map(|p| {
+        let (obstacle, self_collision) = pair_other(robot, world, p.other);
+        PlanClearance {
+            min_m: p.proximity.distance,
+            link: robot.capsules[p.capsule].link.clone(),
+            obstacle,
+            self_collision,
+        }
+    })
+}

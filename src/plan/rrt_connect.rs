@@ -1,0 +1,272 @@
+//! Bidirectional RRT-Connect (Kuffner & LaValle 2000) in joint space, every
+//! edge certified by the [`MotionValidator`]: an extension advances from
+//! the nearest node towards the sample by conservative advancement and
+//! keeps the certified prefix, so no edge is ever checked at a resolution.
+
+use std::time::Instant;
+
+use super::validator::MotionValidator;
+use crate::math::Lcg;
+
+/// Settings of the RRT-Connect search.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RrtOptions {
+    /// Longest extension towards a sample [rad] (joint-space L2).
+    pub range: f64,
+    /// Probability of sampling the other tree's root (0..1).
+    pub goal_bias: f64,
+    /// Seed of the sampler (the search is deterministic for a seed).
+    pub seed: u64,
+    /// Wall-clock limit of the search [s].
+    pub time_limit_s: f64,
+    /// Node cap per tree (memory bound).
+    pub max_nodes: usize,
+}
+
+impl Default for RrtOptions {
+    fn default() -> Self {
+        Self {
+            range: 1.5,
+            goal_bias: 0.05,
+            seed: 1,
+            time_limit_s: 1.0,
+            max_nodes: 100_000,
+        }
+    }
+}
+
+/// Why the search ended without a path.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum SearchFailure {
+    /// The time limit passed.
+    TimeLimit,
+    /// A tree reached `max_nodes`.
+    NodeLimit,
+}
+
+/// Outcome of a search: the certified waypoints from start to goal, or why not.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SearchResult {
+    /// Waypoints [rad] (start first, goal last), or the failure.
+    pub path: Result<Vec<Vec<f64>>, SearchFailure>,
+    /// Nodes in both trees.
+    pub nodes: usize,
+    /// Samples drawn.
+    pub iterations: usize,
+}
+
+struct Tree {
+    n: usize,
+    q: Vec<f64>,
+    parent: Vec<usize>,
+}
+
+impl Tree {
+    fn new(root: &[f64]) -> Self {
+        Self {
+            n: root.len(),
+            q: root.to_vec(),
+            parent: vec![usize::MAX],
+        }
+    }
+
+    fn len(&self) -> usize {
+        self.parent.len()
+    }
+
+    fn node(&self, i: usize) -> &[f64] {
+        &self.q[i * self.n..(i + 1) * self.n]
+    }
+
+    fn push(&mut self, q: &[f64], parent: usize) -> usize {
+        self.q.extend_from_slice(q);
+        self.parent.push(parent);
+        self.parent.len() - 1
+    }
+
+    /// Nearest node by joint-space L2 (linear scan).
+    fn nearest(&self, q: &[f64]) -> usize {
+        let mut best = (f64::INFINITY, 0);
+        for i in 0..self.len() {
+            let d: f64 = self
+                .node(i)
+                .iter()
+                .zip(q)
+                .map(|(a, b)| (a - b) * (a - b))
+                .sum();
+            if d < best.0 {
+                best = (d, i);
+            }
+        }
+        best.1
+    }
+
+    /// Root-to-node path.
+    fn path_to(&self, mut i: usize) -> Vec<Vec<f64>> {
+        let mut out = Vec::new();
+        while i != usize::MAX {
+            out.push(self.node(i).to_vec());
+            i = self.parent[i];
+        }
+        out.reverse();
+        out
+    }
+}
+
+fn distance(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// What an extension did.
+enum Extend {
+    /// Reached the target (node index).
+    Reached(usize),
+    /// Advanced part of the way (node index).
+    Advanced(usize),
+    /// No progress.
+    Trapped,
+}
+
+/// Advance `tree` from its node nearest to `target` towards it, at most
+/// `range` [rad] (no limit with `f64::INFINITY`), keeping the certified
+/// prefix as a new node.
+fn extend(
+    tree: &mut Tree,
+    target: &[f64],
+    range: f64,
+    validator: &mut MotionValidator<'_>,
+    scratch: &mut Vec<f64>,
+) -> Extend {
+    let near = tree.nearest(target);
+    let from = tree.node(near).to_vec();
+    let d = distance(&from, target);
+    if d == 0.0 {
+        return Extend::Reached(near);
+    }
+    let scale = (range / d).min(1.0);
+    scratch.clear();
+    scratch.extend(from.iter().zip(target).map(|(a, b)| a + scale * (b - a)));
+    let Some(s) = validator.advance(&from, scratch) else {
+        return Extend::Trapped;
+    };
+    if s * scale * d < 1e-6 {
+        return Extend::Trapped;
+    }
+    if s == 1.0 && scale == 1.0 {
+        let i = tree.push(target, near);
+        return Extend::Reached(i);
+    }
+    let q: Vec<f64> = from
+        .iter()
+        .zip(scratch.iter())
+        .map(|(a, b)| if s == 1.0 { *b } else { a + s * (b - a) })
+        .collect();
+    Extend::Advanced(tree.push(&q, near))
+}
+
+/// RRT-Connect from `start` to `goal` (both valid states: the caller
+/// checks them). Every edge of the returned path is certified.
+pub fn rrt_connect(
+    start: &[f64],
+    goal: &[f64],
+    validator: &mut MotionValidator<'_>,
+    options: &RrtOptions,
+) -> SearchResult {
+    let began = Instant::now();
+    // The direct motion first: it is free in some problems.
+    if validator.check_motion(start, goal) {
+        return SearchResult {
+            path: Ok(vec![start.to_vec(), goal.to_vec()]),
+            nodes: 2,
+            iterations: 0,
+        };
+    }
+    let robot = validator.robot();
+    let bounds: Vec<(f64, f64)> = robot
+        .joints
+        .iter()
+        .map(|j| {
+            (
+                j.lower.max(-std::f64::consts::PI),
+                j.upper.min(std::f64::consts::PI),
+            )
+        })
+        .collect();
+    let mut rng = Lcg::new(options.seed);
+    let mut trees = [Tree::new(start), Tree::new(goal)];
+    let mut sample = vec![0.0; start.len()];
+    let mut scratch = Vec::with_capacity(start.len());
+    let mut iterations = 0usize;
+    loop {
+        if iterations % 16 == 0 && began.elapsed().as_secs_f64() > options.time_limit_s {
+            return SearchResult {
+                path: Err(SearchFailure::TimeLimit),
+                nodes: trees[0].len() + trees[1].len(),
+                iterations,
+            };
+        }
+        if trees[0].len() >= options.max_nodes || trees[1].len() >= options.max_nodes {
+            return SearchResult {
+                path: Err(SearchFailure::NodeLimit),
+                nodes: trees[0].len() + trees[1].len(),
+                iterations,
+            };
+        }
+        // Alternate which tree grows towards the sample.
+        let a = iterations % 2;
+        let b = 1 - a;
+        iterations += 1;
+        if rng.uniform(0.0, 1.0) < options.goal_bias {
+            sample.copy_from_slice(trees[b].node(0));
+        } else {
+            for (s, (lo, hi)) in sample.iter_mut().zip(&bounds) {
+                *s = rng.uniform(*lo, *hi);
+            }
+        }
+        let new = match extend(
+            &mut trees[a],
+            &sample,
+            options.range,
+            validator,
+            &mut scratch,
+        ) {
+            Extend::Trapped => continue,
+            Extend::Reached(i) | Extend::Advanced(i) => i,
+        };
+        let q_new = trees[a].node(new).to_vec();
+        // Connect: the other tree advances towards the new node until it
+        // reaches it or is blocked (one conservative advancement per step).
+        loop {
+            match extend(
+                &mut trees[b],
+                &q_new,
+                f64::INFINITY,
+                validator,
+                &mut scratch,
+            ) {
+                Extend::Reached(j) => {
+                    let mut pa = trees[a].path_to(new);
+                    let mut pb = trees[b].path_to(j);
+                    pb.pop(); // the meeting node is the last of pa
+                    pb.reverse();
+                    pa.extend(pb);
+                    if a == 1 {
+                        pa.reverse();
+                    }
+                    return SearchResult {
+                        path: Ok(pa),
+                        nodes: trees[0].len() + trees[1].len(),
+                        iterations,
+                    };
+                }
+                Extend::Advanced(_) => continue,
+                Extend::Trapped => break,
+            }
+        }
+    }
+}

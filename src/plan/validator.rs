@@ -1,0 +1,599 @@
+//! The certified motion validator: a joint-space segment is accepted only
+//! when the exact clearance at a finite set of its states, together with a
+//! bound on how far any point of a link can move, proves the whole
+//! continuous motion free (conservative advancement; Schwarzer, Saha &
+//! Latombe 2005, "Adaptive dynamic collision checking for single and
+//! multiple articulated robots in complex environments").
+//!
+//! # The displacement bound
+//! Along q(s) = q0 + s (q1 - q0), s in [0, 1], a point p fixed on the
+//! frame of capsule c moves with velocity sum_j dq_j J_j(p), where
+//! |J_j(p)| is p's distance from joint j's axis (revolute) or 1
+//! (prismatic). So over any sub-interval of length h no point of the capsule
+//! moves farther than h B_c with B_c = sum_j r_cj |dq_j| when r_cj bounds
+//! that distance for every configuration. [`MotionValidator`] computes r_cj
+//! once, at construction, from the model (valid for all q):
+//! - j is the capsule frame's own joint: the exact largest distance of the
+//!   capsule from that axis (both are fixed in the frame): the larger of
+//!   its axis endpoints' distances plus the radius (distance to a line is
+//!   convex, so the endpoints bound the segment);
+//! - j an earlier joint: distance to a line is 1-Lipschitz, so
+//!   dist(p, L_j) <= dist(o_{j+2}, L_j) + |o_{j+3} - o_{j+2}| + ... +
+//!   |p - o_f|, with o_i the origin of frame i. Each term is a constant of
+//!   the model (dist(o_{j+2}, L_j) and each |o_{i+1} - o_i| are fixed in one
+//!   frame; a prismatic joint between adds the largest |q| of its range);
+//! - j prismatic: 1 [m/m]; joints after the capsule's frame: 0.
+//!
+//! A link-obstacle pair at clearance d at s is then free on
+//! [s - h, s + h] while h B_c < d - floor, a link-link pair while
+//! h (B_a + B_b) < d - floor. The checked states' covering intervals must
+//! meet for a motion to be certified.
+
+use crate::geometry::{ObstacleId, World};
+use crate::math::{Pose, Vec3};
+use crate::robot::{JointKind, Robot};
+
+/// Options of the motion validator.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ValidatorOptions {
+    /// Clearance floor [m]: a state is valid when its clearance exceeds it,
+    /// a certified motion keeps every pair's clearance above it.
+    pub clearance_m: f64,
+    /// Largest number of clearance evaluations per motion; a motion that
+    /// needs more is refused (refusing is always sound).
+    pub max_checks_per_motion: usize,
+    /// [`MotionValidator::advance`] stops when the clearance margin above
+    /// the floor drops below this [m].
+    pub advance_stop_m: f64,
+}
+
+impl Default for ValidatorOptions {
+    fn default() -> Self {
+        Self {
+            clearance_m: 0.0,
+            max_checks_per_motion: 20_000,
+            advance_stop_m: 1e-3,
+        }
+    }
+}
+
+/// Shrink factor of a covering radius, so that covered motions keep the
+/// clearance strictly above the floor.
+const COVER_SHRINK: f64 = 1.0 - 1e-9;
+
+/// Certifies joint-space motions with the exact clearance (obstacles and
+/// the robot's checked self pairs) and the displacement bound (module docs).
+#[derive(Clone, Debug)]
+pub struct MotionValidator<'a> {
+    robot: &'a Robot,
+    world: &'a World,
+    options: ValidatorOptions,
+    /// r_cj [m/rad or m/m], capsule-major (`reach[c * n + j]`).
+    reach: Vec<f64>,
+    /// Self pairs checked (capsule indices).
+    self_pairs: Vec<(usize, usize)>,
+    radii: Vec<f64>,
+    poses_w: Vec<Pose>,
+    segments_w: Vec<(Vec3, Vec3)>,
+    /// Scratch: B_c of the current motion.
+    bound: Vec<f64>,
+    /// Scratch: interpolated configuration.
+    q: Vec<f64>,
+    /// Scratch: |q1 - q0| per joint.
+    dq_abs: Vec<f64>,
+    /// Clearance evaluations so far.
+    evaluations: u64,
+}
+
+/// Largest distance [m] of a capsule of `robot` from joint `j`'s axis for
+/// any configuration (or 1 for a prismatic joint): r_cj of the module docs.
+fn reach_bound(robot: &Robot, frame: usize, a: &Vec3, b: &Vec3, radius: f64, j: usize) -> f64 {
+    if j + 1 > frame {
+        return 0.0;
+    }
+    let joint = &robot.joints[j];
+    if joint.kind == JointKind::Prismatic {
+        return 1.0;
+    }
+    let axis = joint.axis.into_inner();
+    let dist_line = |p: &Vec3| (p - axis * p.dot(&axis)).norm();
+    if j + 1 == frame {
+        return dist_line(a).max(dist_line(b)) + radius;
+    }
+    let range = |i: usize| {
+        let ji = &robot.joints[i];
+        match ji.kind {
+            JointKind::Revolute => 0.0,
+            JointKind::Prismatic => ji.lower.abs().max(ji.upper.abs()),
+        }
+    };
+    // Frame j + 1 holds joint j + 1's origin (frame j + 2's origin when it
+    // is revolute) at a fixed distance from L_j.
+    let mut r = dist_line(&robot.joints[j + 1].pose_prev_joint.translation.vector) + range(j + 1);
+    for i in j + 2..frame {
+        r += robot.joints[i].pose_prev_joint.translation.vector.norm() + range(i);
+    }
+    r + a.norm().max(b.norm()) + radius
+}
+
+/// A lower bound [m] of the distance of two capsules: that of their
+/// bounding spheres.
+fn lower_bound_capsules(s1: &(Vec3, Vec3), r1: f64, s2: &(Vec3, Vec3), r2: f64) -> f64 {
+    let (c1, c2) = ((s1.0 + s1.1) * 0.5, (s2.0 + s2.1) * 0.5);
+    (c1 - c2).norm() - 0.5 * ((s1.1 - s1.0).norm() + (s2.1 - s2.0).norm()) - r1 - r2
+}
+
+impl<'a> MotionValidator<'a> {
+    /// A validator of `robot` (its capsules and `self_pairs`) in `world`.
+    pub fn new(robot: &'a Robot, world: &'a World, options: ValidatorOptions) -> Self {
+        let n = robot.dof();
+        let mut reach = Vec::with_capacity(robot.capsules.len() * n);
+        for c in &robot.capsules {
+            for j in 0..n {
+                reach.push(reach_bound(
+                    robot, c.frame, &c.a_frame, &c.b_frame, c.radius, j,
+                ));
+            }
+        }
+        Self {
+            robot,
+            world,
+            options,
+            reach,
+            self_pairs: robot.self_pairs.clone(),
+            radii: robot.capsules.iter().map(|c| c.radius).collect(),
+            poses_w: vec![Pose::identity(); n + 1],
+            segments_w: vec![(Vec3::zeros(), Vec3::zeros()); robot.capsules.len()],
+            bound: vec![0.0; robot.capsules.len()],
+            q: vec![0.0; n],
+            dq_abs: vec![0.0; n],
+            evaluations: 0,
+        }
+    }
+
+    /// The robot.
+    pub fn robot(&self) -> &Robot {
+        self.robot
+    }
+
+    /// The options.
+    pub fn options(&self) -> &ValidatorOptions {
+        &self.options
+    }
+
+    /// r_cj [m/rad, or m/m for a prismatic joint]: the bound on capsule c's
+    /// distance from joint j's axis (module docs).
+    pub fn reach(&self, capsule: usize, joint: usize) -> f64 {
+        self.reach[capsule * self.robot.dof() + joint]
+    }
+
+    /// sum_j r_cj |dq_j| [m]: no point of capsule c moves farther along the
+    /// joint-space segment q -> q + dq.
+    pub fn displacement_bound(&self, capsule: usize, dq: &[f64]) -> f64 {
+        let n = self.robot.dof();
+        let r = &self.reach[capsule * n..(capsule + 1) * n];
+        r.iter().zip(dq).map(|(r, d)| r * d.abs()).sum()
+    }
+
+    /// Clearance evaluations made so far (each one: forward kinematics and
+    /// the exact pair distances not pruned).
+    pub fn evaluations(&self) -> u64 {
+        self.evaluations
+    }
+
+    fn update(&mut self, q: &[f64]) {
+        self.robot.forward_kinematics_into(q, &mut self.poses_w);
+        for (seg, cap) in self.segments_w.iter_mut().zip(&self.robot.capsules) {
+            let pose = &self.poses_w[cap.frame];
+            seg.0 = pose.rotation * cap.a_frame + pose.translation.vector;
+            seg.1 = pose.rotation * cap.b_frame + pose.translation.vector;
+        }
+    }
+
+    /// Exact smallest clearance [m] at q over the link-obstacle and checked
+    /// link-link pairs (+inf without any pair).
+    pub fn clearance(&mut self, q: &[f64]) -> f64 {
+        self.update(q);
+        self.evaluations += 1;
+        let mut best = f64::INFINITY;
+        for (c, (a, b)) in self.segments_w.iter().enumerate() {
+            let r = self.radii[c];
+            for o in 0..self.world.len() {
+                let id = ObstacleId(o);
+                if self.world.lower_bound(a, b, r, id) >= best {
+                    continue;
+                }
+                best = best.min(self.world.proximity(a, b, r, id).distance);
+            }
+        }
+        for &(i, j) in &self.self_pairs {
+            let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
+            if lower_bound_capsules(si, self.radii[i], sj, self.radii[j]) >= best {
+                continue;
+            }
+            let p = crate::geometry::query::proximity_capsule_capsule(
+                &si.0,
+                &si.1,
+                self.radii[i],
+                &sj.0,
+                &sj.1,
+                self.radii[j],
+            );
+            best = best.min(p.distance);
+        }
+        best
+    }
+
+    /// True when q is within the joint limits and its clearance exceeds the
+    /// floor.
+    pub fn is_state_valid(&mut self, q: &[f64]) -> bool {
+        self.robot.within_limits(q) && self.clearance(q) > self.options.clearance_m
+    }
+
+    /// Set B_c for the motion with per-joint displacement `dq_abs`.
+    fn set_motion(&mut self, q0: &[f64], q1: &[f64]) {
+        for ((d, a), b) in self.dq_abs.iter_mut().zip(q0).zip(q1) {
+            *d = (b - a).abs();
+        }
+        let n = self.robot.dof();
+        for (c, bound) in self.bound.iter_mut().enumerate() {
+            *bound = self.reach[c * n..(c + 1) * n]
+                .iter()
+                .zip(&self.dq_abs)
+                .map(|(r, d)| r * d)
+                .sum();
+        }
+    }
+
+    /// Covering radius h in s units at the configuration `q` of the current
+    /// motion: every pair stays above the floor on [s - h, s + h]; capped
+    /// at `cap` (pairs that cannot lower it below `cap` are pruned by their
+    /// lower bounds). None when q is not valid (a pair at or below the floor).
+    fn cover(&mut self, q: &[f64], cap: f64) -> Option<f64> {
+        self.update(q);
+        self.evaluations += 1;
+        let floor = self.options.clearance_m;
+        let mut h = cap;
+        for (c, (a, b)) in self.segments_w.iter().enumerate() {
+            let (r, bound) = (self.radii[c], self.bound[c]);
+            for o in 0..self.world.len() {
+                let id = ObstacleId(o);
+                // The pair cannot lower h when d >= floor + h B.
+                let need = floor + h * bound;
+                if self.world.lower_bound(a, b, r, id) >= need && need > floor {
+                    continue;
+                }
+                let d = self.world.proximity(a, b, r, id).distance;
+                if d <= floor {
+                    return None;
+                }
+                if bound > 0.0 {
+                    h = h.min((d - floor) / bound * COVER_SHRINK);
+                }
+            }
+        }
+        for &(i, j) in &self.self_pairs {
+            let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
+            let bound = self.bound[i] + self.bound[j];
+            let need = floor + h * bound;
+            if lower_bound_capsules(si, self.radii[i], sj, self.radii[j]) >= need && need > floor {
+                continue;
+            }
+            let d = crate::geometry::query::proximity_capsule_capsule(
+                &si.0,
+                &si.1,
+                self.radii[i],
+                &sj.0,
+                &sj.1,
+                self.radii[j],
+            )
+            .distance;
+            if d <= floor {
+                return None;
+            }
+            if bound > 0.0 {
+                h = h.min((d - floor) / bound * COVER_SHRINK);
+            }
+        }
+        Some(h)
+    }
+
+    fn lerp(&mut self, q0: &[f64], q1: &[f64], s: f64) {
+        for ((q, a), b) in self.q.iter_mut().zip(q0).zip(q1) {
+            *q = a + s * (b - a);
+        }
+        if s == 1.0 {
+            self.q.copy_from_slice(q1);
+        }
+    }
+
+    /// True when the whole motion q0 -> q1 (straight in joint space) is
+    /// certified free: both ends valid, and covering intervals of checked
+    /// states, chosen by bisection (which finds a blocked motion early),
+    /// meet everywhere between them.
+    pub fn check_motion(&mut self, q0: &[f64], q1: &[f64]) -> bool {
+        if !(self.robot.within_limits(q0) && self.robot.within_limits(q1)) {
+            return false;
+        }
+        self.set_motion(q0, q1);
+        let Some(h0) = self.cover(q0, 1.0) else {
+            return false;
+        };
+        if h0 >= 1.0 {
+            return true;
+        }
+        let Some(h1) = self.cover(q1, 1.0) else {
+            return false;
+        };
+        let mut checks = 2usize;
+        // Intervals (s_a, h_a, s_b, h_b) whose inside is not yet covered.
+        let mut queue = std::collections::VecDeque::new();
+        queue.push_back((0.0, h0, 1.0, h1));
+        while let Some((sa, ha, sb, hb)) = queue.pop_front() {
+            if sa + ha >= sb - hb {
+                continue;
+            }
+            checks += 1;
+            if checks > self.options.max_checks_per_motion {
+                return false;
+            }
+            let sm = 0.5 * (sa + sb);
+            self.lerp(q0, q1, sm);
+            let q = std::mem::take(&mut self.q);
+            let cover = self.cover(&q, 0.5 * (sb - sa));
+            self.q = q;
+            let Some(hm) = cover else {
+                return false;
+            };
+            queue.push_back((sa, ha, sm, hm));
+            queue.push_back((sm, hm, sb, hb));
+        }
+        true
+    }
+
+    /// Conservative advancement from q0 towards q1: the largest s in [0, 1]
+    /// reached by steps of certified covering radii, stopping where the
+    /// clearance margin above the floor falls below
+    /// [`ValidatorOptions::advance_stop_m`]. The motion q0 -> q(s) is
+    /// certified free. None when q0 itself is not valid.
+    pub fn advance(&mut self, q0: &[f64], q1: &[f64]) -> Option<f64> {
+        self.set_motion(q0, q1);
+        let stop = self.options.advance_stop_m;
+        let total: f64 = self.bound.iter().cloned().fold(0.0, f64::max);
+        let mut s = 0.0;
+        let mut checks = 0usize;
+        loop {
+            self.lerp(q0, q1, s);
+            let q = std::mem::take(&mut self.q);
+            let cover = self.cover(&q, 1.0 - s);
+            self.q = q;
+            checks += 1;
+            let h = match cover {
+                Some(h) => h,
+                None if s == 0.0 => return None,
+                // Unreachable: s was covered by the previous step.
+                None => return Some(s),
+            };
+            if s + h >= 1.0 {
+                return Some(1.0);
+            }
+            // h B_max below the stop distance: the margin is nearly used up.
+            if h * total < stop || checks >= self.options.max_checks_per_motion {
+                return Some(s);
+            }
+            s += h;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{Obstacle, ObstacleShape};
+    use crate::math::Lcg;
+    use crate::robot::builtin;
+
+    fn random_q(robot: &Robot, rng: &mut Lcg) -> Vec<f64> {
+        robot
+            .joints
+            .iter()
+            .map(|j| rng.uniform(j.lower.max(-3.0), j.upper.min(3.0)))
+            .collect()
+    }
+
+    fn world_points(robot: &Robot, q: &[f64], local: &[(usize, Vec3)]) -> Vec<Vec3> {
+        let poses = robot.forward_kinematics(q).unwrap();
+        local
+            .iter()
+            .map(|(f, p)| poses[*f].rotation * p + poses[*f].translation.vector)
+            .collect()
+    }
+
+    /// Points of capsule c in its frame: along the axis and on the surface.
+    fn capsule_points(robot: &Robot, c: usize, rng: &mut Lcg) -> Vec<(usize, Vec3)> {
+        let cap = &robot.capsules[c];
+        (0..60)
+            .map(|k| {
+                let t = if k < 2 {
+                    k as f64
+                } else {
+                    rng.uniform(0.0, 1.0)
+                };
+                let on_axis = cap.a_frame + (cap.b_frame - cap.a_frame) * t;
+                let dir = Vec3::new(
+                    rng.uniform(-1.0, 1.0),
+                    rng.uniform(-1.0, 1.0),
+                    rng.uniform(-1.0, 1.0),
+                );
+                let off = if dir.norm() > 1e-9 {
+                    dir.normalize() * cap.radius
+                } else {
+                    Vec3::zeros()
+                };
+                (cap.frame, on_axis + off)
+            })
+            .collect()
+    }
+
+    /// Brute force: over random segments, no sampled point of any capsule
+    /// moves farther from its start position (nor travels a longer polyline)
+    /// than the bound.
+    fn bound_holds(robot: &Robot, seed: u64, segments: usize, max_step: f64) -> f64 {
+        let world = World::new(&[]).unwrap();
+        let v = MotionValidator::new(robot, &world, ValidatorOptions::default());
+        let mut rng = Lcg::new(seed);
+        let mut tightest = 0.0_f64;
+        for _ in 0..segments {
+            let q0 = random_q(robot, &mut rng);
+            let q1: Vec<f64> = q0
+                .iter()
+                .zip(&robot.joints)
+                .map(|(q, j)| (q + rng.uniform(-max_step, max_step)).clamp(j.lower, j.upper))
+                .collect();
+            let dq: Vec<f64> = q1.iter().zip(&q0).map(|(a, b)| a - b).collect();
+            for c in 0..robot.capsules.len() {
+                let pts = capsule_points(robot, c, &mut rng);
+                let bound = v.displacement_bound(c, &dq);
+                let start = world_points(robot, &q0, &pts);
+                let mut prev = start.clone();
+                let mut travelled = vec![0.0; pts.len()];
+                let steps = 200;
+                for k in 1..=steps {
+                    let s = k as f64 / steps as f64;
+                    let q: Vec<f64> = q0.iter().zip(&dq).map(|(a, d)| a + s * d).collect();
+                    let now = world_points(robot, &q, &pts);
+                    for i in 0..pts.len() {
+                        travelled[i] += (now[i] - prev[i]).norm();
+                        let moved = (now[i] - start[i]).norm();
+                        assert!(
+                            moved <= bound + 1e-12,
+                            "capsule {c} point moved {moved} m > bound {bound} m"
+                        );
+                    }
+                    prev = now;
+                }
+                let longest = travelled.iter().cloned().fold(0.0, f64::max);
+                assert!(longest <= bound + 1e-12, "travelled {longest} > {bound}");
+                if bound > 0.0 {
+                    tightest = tightest.max(longest / bound);
+                }
+            }
+        }
+        tightest
+    }
+
+    #[test]
+    fn displacement_bound_holds_against_brute_force_panda_and_xarm7() {
+        for name in ["panda", "xarm7"] {
+            let robot = builtin(name).unwrap();
+            let small = bound_holds(&robot, 7, 40, 0.3);
+            let large = bound_holds(&robot, 8, 20, 3.0);
+            println!(
+                "{name}: largest travelled / bound {small:.2} (steps 0.3 rad), {large:.2} (3 rad)"
+            );
+            // The bound is not vacuous: some point uses a fair part of it.
+            assert!(small > 0.3 && large > 0.3, "{small} {large}");
+        }
+    }
+
+    const PRISMATIC: &str = r#"<robot name="slide">
+      <link name="base"/><link name="l1"/><link name="l2"/><link name="l3"/>
+      <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/>
+        <origin xyz="0 0 0.1"/><axis xyz="0 0 1"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
+      <joint name="j2" type="prismatic"><parent link="l1"/><child link="l2"/>
+        <origin xyz="0.2 0 0" rpy="0 1.5707963 0"/><axis xyz="0 0 1"/><limit lower="-0.2" upper="0.4" velocity="1" effort="1"/></joint>
+      <joint name="j3" type="revolute"><parent link="l2"/><child link="l3"/>
+        <origin xyz="0 0.1 0.3"/><axis xyz="1 0 0"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
+    </robot>"#;
+
+    #[test]
+    fn displacement_bound_holds_with_a_prismatic_joint() {
+        let robot = Robot::from_urdf(PRISMATIC, "base", "l3").unwrap();
+        assert!(!robot.capsules.is_empty());
+        let ratio = bound_holds(&robot, 3, 60, 1.0);
+        assert!(ratio > 0.3, "{ratio}");
+    }
+
+    fn panda_world() -> World {
+        World::new(&[Obstacle {
+            name: "wall".into(),
+            shape: ObstacleShape::Box {
+                center: Vec3::new(0.55, 0.0, 0.4),
+                half_extents: Vec3::new(0.05, 0.4, 0.4),
+                rotation: crate::math::Rot3::identity(),
+            },
+        }])
+        .unwrap()
+    }
+
+    /// A certified motion has positive clearance at every densely sampled
+    /// state; a motion through the wall is refused.
+    #[test]
+    fn certified_motions_are_free_when_sampled_densely() {
+        let robot = builtin("panda").unwrap();
+        let world = panda_world();
+        let mut v = MotionValidator::new(&robot, &world, ValidatorOptions::default());
+        let mut rng = Lcg::new(11);
+        let (mut accepted, mut refused) = (0, 0);
+        for _ in 0..150 {
+            let q0 = random_q(&robot, &mut rng);
+            let q1 = random_q(&robot, &mut rng);
+            if !(v.is_state_valid(&q0) && v.is_state_valid(&q1)) {
+                continue;
+            }
+            let ok = v.check_motion(&q0, &q1);
+            let mut min = f64::INFINITY;
+            for k in 0..=400 {
+                let s = k as f64 / 400.0;
+                let q: Vec<f64> = q0.iter().zip(&q1).map(|(a, b)| a + s * (b - a)).collect();
+                min = min.min(v.clearance(&q));
+            }
+            if ok {
+                accepted += 1;
+                assert!(min > 0.0, "certified motion reaches clearance {min}");
+            } else {
+                refused += 1;
+            }
+            // Advancement: the reached prefix is free too.
+            let s_end = v.advance(&q0, &q1).unwrap();
+            for k in 0..=100 {
+                let s = s_end * k as f64 / 100.0;
+                let q: Vec<f64> = q0.iter().zip(&q1).map(|(a, b)| a + s * (b - a)).collect();
+                assert!(v.clearance(&q) > 0.0);
+            }
+            if ok {
+                assert_eq!(s_end, 1.0);
+            }
+        }
+        println!("accepted {accepted}, refused {refused}");
+        assert!(accepted > 5 && refused > 5, "{accepted} {refused}");
+    }
+
+    #[test]
+    fn a_motion_through_an_obstacle_is_refused() {
+        let robot = builtin("panda").unwrap();
+        let world = World::new(&[Obstacle {
+            name: "post".into(),
+            shape: ObstacleShape::Box {
+                center: Vec3::new(0.35, 0.0, 0.4),
+                half_extents: Vec3::new(0.05, 0.05, 0.4),
+                rotation: crate::math::Rot3::identity(),
+            },
+        }])
+        .unwrap();
+        let mut v = MotionValidator::new(&robot, &world, ValidatorOptions::default());
+        // Joint 1 swings the arm through the post in front of it.
+        let mut q0 = robot.named_state("ready").unwrap().to_vec();
+        q0[0] = -2.0;
+        let mut q1 = q0.clone();
+        q1[0] = 2.0;
+        let (c0, c1) = (v.clearance(&q0), v.clearance(&q1));
+        assert!(
+            v.is_state_valid(&q0) && v.is_state_valid(&q1),
+            "clearances {c0} {c1}"
+        );
+        assert!(!v.check_motion(&q0, &q1));
+        let s = v.advance(&q0, &q1).unwrap();
+        assert!(s > 0.0 && s < 0.5, "{s}");
+    }
+}
