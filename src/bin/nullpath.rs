@@ -11,6 +11,9 @@ use nullpath::math::VecN;
 use nullpath::sim::{self, GradcheckOptions, RunOutput};
 use nullpath::task::{self, Limits, Task, TaskSpec};
 
+#[path = "cli/moveit.rs"]
+mod moveit_cli;
+
 #[derive(Parser)]
 #[command(
     name = "nullpath",
@@ -125,6 +128,36 @@ enum Command {
         /// Seed of the scale scene.
         #[arg(long, default_value_t = 1)]
         seed: u64,
+    },
+    /// Plan a MoveIt problem: a PlanningScene and a MotionPlanRequest (YAML or JSON).
+    Moveit {
+        /// PlanningScene file.
+        scene: PathBuf,
+        /// MotionPlanRequest file.
+        request: PathBuf,
+        /// Built-in robot.
+        #[arg(long, default_value = "panda")]
+        robot: String,
+        /// Print the plan as JSON (solved, waypoints, timing, clearance, certified, samples).
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        planner: moveit_cli::PlannerArgs,
+    },
+    /// Plan every sceneNNNN.yaml / requestNNNN.yaml pair of the folders
+    /// (one family per folder) and print the benchmark table.
+    BenchmarkMoveit {
+        /// Folders of problems.
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// Built-in robot.
+        #[arg(long, default_value = "panda")]
+        robot: String,
+        /// Print the per-problem records and the summaries as JSON.
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        planner: moveit_cli::PlannerArgs,
     },
 }
 
@@ -597,6 +630,19 @@ fn main() -> std::process::ExitCode {
 fn run_cli() -> Result<()> {
     let cli = Cli::parse();
     match cli.command {
+        Command::Moveit {
+            scene,
+            request,
+            robot,
+            json,
+            planner,
+        } => moveit_cli::moveit(&scene, &request, &robot, json, &planner)?,
+        Command::BenchmarkMoveit {
+            dirs,
+            robot,
+            json,
+            planner,
+        } => moveit_cli::benchmark(&dirs, &robot, json, &planner)?,
         Command::Run {
             scenario,
             json,

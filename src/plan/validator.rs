@@ -26,10 +26,14 @@
 //!
 //! A link-obstacle pair at clearance d at s is then free on
 //! [s - h, s + h] while h B_c < d - floor, a link-link pair while
-//! h (B_a + B_b) < d - floor. The checked states' covering intervals must
-//! meet for a motion to be certified.
+//! h B_ab < d - floor, where B_ab sums r_bj |dq_j| over the joints between
+//! the pair's frames only (a pair's distance does not change with the joints
+//! that carry both links: in the earlier link's frame only the later one
+//! moves). The checked states' covering intervals must meet for a motion to
+//! be certified. Pairs are evaluated best first (by a lower bound of their
+//! ratio (d - floor) / B), so far pairs cost only a lower bound.
 
-use crate::geometry::{ObstacleId, World};
+use crate::geometry::{Obstacle, ObstacleId, ObstacleShape, World};
 use crate::math::{Pose, Vec3};
 use crate::robot::{JointKind, Robot};
 
@@ -77,6 +81,16 @@ pub struct MotionValidator<'a> {
     segments_w: Vec<(Vec3, Vec3)>,
     /// Scratch: B_c of the current motion.
     bound: Vec<f64>,
+    /// Per self pair (i, j), the joints that move the two capsules
+    /// relative to each other: frames min..max of the pair, so joints
+    /// `lo..hi`, and the capsule on the later frame.
+    pair_joints: Vec<(usize, usize, usize)>,
+    /// Scratch: the relative displacement bound of each self pair.
+    pair_bound: Vec<f64>,
+    /// Bounding sphere (centre [m], radius [m]) of each obstacle.
+    obstacle_spheres: Vec<(Vec3, f64)>,
+    /// Scratch: (ratio lower bound, pair index) of the pairs to evaluate.
+    candidates: Vec<(f64, usize)>,
     /// Scratch: interpolated configuration.
     q: Vec<f64>,
     /// Scratch: |q1 - q0| per joint.
@@ -116,6 +130,46 @@ fn reach_bound(robot: &Robot, frame: usize, a: &Vec3, b: &Vec3, radius: f64, j: 
     r + a.norm().max(b.norm()) + radius
 }
 
+/// The lower bound of a pair's ratio (d - floor) / B from a lower bound
+/// `lb` of its distance, or None when the pair can neither invalidate the
+/// state nor bring the covering radius below `cap` (a pair that does not
+/// move only matters when it may be at the floor).
+#[inline]
+fn ratio_bound(lb: f64, floor: f64, bound: f64, cap: f64) -> Option<f64> {
+    if lb <= floor {
+        return Some(f64::NEG_INFINITY);
+    }
+    if bound <= 0.0 {
+        return None;
+    }
+    let ratio = (lb - floor) / bound;
+    (ratio < cap).then_some(ratio)
+}
+
+/// Bounding sphere of an obstacle at its spec position (the validator
+/// checks a static scene).
+fn bounding_sphere(o: &Obstacle) -> (Vec3, f64) {
+    match &o.shape {
+        ObstacleShape::Sphere { center, radius } => (*center, *radius),
+        ObstacleShape::Cylinder {
+            center,
+            radius,
+            height,
+            ..
+        } => (*center, radius.hypot(0.5 * height)),
+        ObstacleShape::Capsule { from, to, radius } => {
+            ((from + to) * 0.5, 0.5 * (to - from).norm() + radius)
+        }
+        ObstacleShape::Box {
+            center,
+            half_extents,
+            ..
+        } => (*center, half_extents.norm()),
+        #[allow(unreachable_patterns)]
+        _ => (Vec3::zeros(), f64::INFINITY),
+    }
+}
+
 /// A lower bound [m] of the distance of two capsules: that of their
 /// bounding spheres.
 fn lower_bound_capsules(s1: &(Vec3, Vec3), r1: f64, s2: &(Vec3, Vec3), r2: f64) -> f64 {
@@ -135,11 +189,27 @@ impl<'a> MotionValidator<'a> {
                 ));
             }
         }
+        let pair_joints = robot
+            .self_pairs
+            .iter()
+            .map(|&(i, j)| {
+                let (fi, fj) = (robot.capsules[i].frame, robot.capsules[j].frame);
+                if fi <= fj {
+                    (fi, fj, j)
+                } else {
+                    (fj, fi, i)
+                }
+            })
+            .collect::<Vec<_>>();
         Self {
             robot,
             world,
             options,
             reach,
+            pair_bound: vec![0.0; pair_joints.len()],
+            pair_joints,
+            candidates: Vec::new(),
+            obstacle_spheres: world.obstacles().iter().map(bounding_sphere).collect(),
             self_pairs: robot.self_pairs.clone(),
             radii: robot.capsules.iter().map(|c| c.radius).collect(),
             poses_w: vec![Pose::identity(); n + 1],
@@ -173,6 +243,14 @@ impl<'a> MotionValidator<'a> {
         let n = self.robot.dof();
         let r = &self.reach[capsule * n..(capsule + 1) * n];
         r.iter().zip(dq).map(|(r, d)| r * d.abs()).sum()
+    }
+
+    /// Bound [m] on the motion of self pair k's later capsule relative to
+    /// the earlier one's frame along q -> q + dq (module docs).
+    pub fn self_pair_bound(&self, k: usize, dq: &[f64]) -> f64 {
+        let n = self.robot.dof();
+        let (lo, hi, c) = self.pair_joints[k];
+        (lo..hi).map(|j| self.reach[c * n + j] * dq[j].abs()).sum()
     }
 
     /// Clearance evaluations made so far (each one: forward kinematics and
@@ -243,59 +321,95 @@ impl<'a> MotionValidator<'a> {
                 .map(|(r, d)| r * d)
                 .sum();
         }
+        // A self pair's distance only changes with the joints between its
+        // frames: in the earlier frame, the earlier capsule is still and the
+        // later one moves by at most sum_{lo <= j < hi} r_cj |dq_j|.
+        for (pb, &(lo, hi, c)) in self.pair_bound.iter_mut().zip(&self.pair_joints) {
+            *pb = (lo..hi)
+                .map(|j| self.reach[c * n + j] * self.dq_abs[j])
+                .sum();
+        }
     }
 
     /// Covering radius h in s units at the configuration `q` of the current
     /// motion: every pair stays above the floor on [s - h, s + h]; capped
-    /// at `cap` (pairs that cannot lower it below `cap` are pruned by their
-    /// lower bounds). None when q is not valid (a pair at or below the floor).
+    /// at `cap`. Best first: every pair's lower bound gives a lower bound of
+    /// its ratio (d - floor) / B; exact distances are computed in increasing
+    /// order of that ratio until it reaches the smallest exact ratio found.
+    /// None when q is not valid (a pair at or below the floor).
     fn cover(&mut self, q: &[f64], cap: f64) -> Option<f64> {
         self.update(q);
         self.evaluations += 1;
         let floor = self.options.clearance_m;
-        let mut h = cap;
+        let mut candidates = std::mem::take(&mut self.candidates);
+        candidates.clear();
+        let n_obs = self.world.len();
+        let n_caps = self.segments_w.len();
+        // Keys: bounding-sphere lower bounds (a few flops per pair); the
+        // finer segment bound is taken only for pairs that come up.
         for (c, (a, b)) in self.segments_w.iter().enumerate() {
             let (r, bound) = (self.radii[c], self.bound[c]);
-            for o in 0..self.world.len() {
-                let id = ObstacleId(o);
-                // The pair cannot lower h when d >= floor + h B.
-                let need = floor + h * bound;
-                if self.world.lower_bound(a, b, r, id) >= need && need > floor {
-                    continue;
-                }
-                let d = self.world.proximity(a, b, r, id).distance;
-                if d <= floor {
-                    return None;
-                }
-                if bound > 0.0 {
-                    h = h.min((d - floor) / bound * COVER_SHRINK);
+            let center = (a + b) * 0.5;
+            let reach = 0.5 * (b - a).norm() + r;
+            for (o, (oc, or)) in self.obstacle_spheres.iter().enumerate() {
+                let lb = (center - oc).norm() - reach - or;
+                if let Some(ratio) = ratio_bound(lb, floor, bound, cap) {
+                    candidates.push((ratio, c * n_obs + o));
                 }
             }
         }
-        for &(i, j) in &self.self_pairs {
+        let offset = n_caps * n_obs;
+        for (k, &(i, j)) in self.self_pairs.iter().enumerate() {
             let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
-            let bound = self.bound[i] + self.bound[j];
-            let need = floor + h * bound;
-            if lower_bound_capsules(si, self.radii[i], sj, self.radii[j]) >= need && need > floor {
-                continue;
+            let lb = lower_bound_capsules(si, self.radii[i], sj, self.radii[j]);
+            if let Some(ratio) = ratio_bound(lb, floor, self.pair_bound[k], cap) {
+                candidates.push((ratio, offset + k));
             }
-            let d = crate::geometry::query::proximity_capsule_capsule(
-                &si.0,
-                &si.1,
-                self.radii[i],
-                &sj.0,
-                &sj.1,
-                self.radii[j],
-            )
-            .distance;
+        }
+        candidates.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
+        let mut h = cap;
+        let mut valid = true;
+        for &(ratio, index) in &candidates {
+            if ratio >= h && ratio > 0.0 {
+                break;
+            }
+            let (d, bound) = if index < offset {
+                let (c, o) = (index / n_obs, index % n_obs);
+                let (a, b) = &self.segments_w[c];
+                let lb = self.world.lower_bound(a, b, self.radii[c], ObstacleId(o));
+                if ratio_bound(lb, floor, self.bound[c], h).is_none() {
+                    continue;
+                }
+                let d = self
+                    .world
+                    .proximity(a, b, self.radii[c], ObstacleId(o))
+                    .distance;
+                (d, self.bound[c])
+            } else {
+                let k = index - offset;
+                let (i, j) = self.self_pairs[k];
+                let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
+                let d = crate::geometry::query::proximity_capsule_capsule(
+                    &si.0,
+                    &si.1,
+                    self.radii[i],
+                    &sj.0,
+                    &sj.1,
+                    self.radii[j],
+                )
+                .distance;
+                (d, self.pair_bound[k])
+            };
             if d <= floor {
-                return None;
+                valid = false;
+                break;
             }
             if bound > 0.0 {
                 h = h.min((d - floor) / bound * COVER_SHRINK);
             }
         }
-        Some(h)
+        self.candidates = candidates;
+        valid.then_some(h)
     }
 
     fn lerp(&mut self, q0: &[f64], q1: &[f64], s: f64) {
@@ -360,28 +474,43 @@ impl<'a> MotionValidator<'a> {
         self.set_motion(q0, q1);
         let stop = self.options.advance_stop_m;
         let total: f64 = self.bound.iter().cloned().fold(0.0, f64::max);
+        let cover0 = self.cover(q0, 1.0)?;
+        if cover0 >= 1.0 {
+            return Some(1.0);
+        }
+        // The target's own covering interval, when it is valid: the
+        // advancement is done once it meets it (a target close to an
+        // obstacle is still reached).
+        let end = if self.robot.within_limits(q1) {
+            self.cover(q1, 1.0).map_or(1.0, |h| 1.0 - h)
+        } else {
+            1.0
+        };
         let mut s = 0.0;
-        let mut checks = 0usize;
+        let mut h = cover0;
+        let mut checks = 2usize;
         loop {
-            self.lerp(q0, q1, s);
-            let q = std::mem::take(&mut self.q);
-            let cover = self.cover(&q, 1.0 - s);
-            self.q = q;
-            checks += 1;
-            let h = match cover {
-                Some(h) => h,
-                None if s == 0.0 => return None,
-                // Unreachable: s was covered by the previous step.
-                None => return Some(s),
-            };
-            if s + h >= 1.0 {
+            if s + h >= end {
                 return Some(1.0);
             }
             // h B_max below the stop distance: the margin is nearly used up.
             if h * total < stop || checks >= self.options.max_checks_per_motion {
                 return Some(s);
             }
-            s += h;
+            let next = s + h;
+            self.lerp(q0, q1, next);
+            let q = std::mem::take(&mut self.q);
+            let cover = self.cover(&q, 1.0 - next);
+            self.q = q;
+            checks += 1;
+            match cover {
+                Some(c) => {
+                    s = next;
+                    h = c;
+                }
+                // Unreachable: next was covered by the previous state.
+                None => return Some(s),
+            }
         }
     }
 }
@@ -389,7 +518,6 @@ impl<'a> MotionValidator<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::{Obstacle, ObstacleShape};
     use crate::math::Lcg;
     use crate::robot::builtin;
 
@@ -473,6 +601,34 @@ mod tests {
                     prev = now;
                 }
                 let longest = travelled.iter().cloned().fold(0.0, f64::max);
+                // Self pairs: the later capsule relative to the earlier's frame.
+                for (k, &(i, j)) in robot.self_pairs.iter().enumerate() {
+                    if i != c && j != c {
+                        continue;
+                    }
+                    let other = if i == c { j } else { i };
+                    let (fc, fo) = (robot.capsules[c].frame, robot.capsules[other].frame);
+                    if fc < fo || (fc == fo && c < other) {
+                        continue; // c must be the later capsule of the pair
+                    }
+                    let bound = v.self_pair_bound(k, &dq);
+                    let rel = |q: &[f64]| {
+                        let poses = robot.forward_kinematics(q).unwrap();
+                        let inv = poses[fo].inverse() * poses[fc];
+                        pts.iter()
+                            .map(move |(_, p)| inv * nalgebra::Point3::from(*p))
+                            .collect::<Vec<_>>()
+                    };
+                    let r0 = rel(&q0);
+                    for k in 1..=50 {
+                        let s = k as f64 / 50.0;
+                        let q: Vec<f64> = q0.iter().zip(&dq).map(|(a, d)| a + s * d).collect();
+                        for (p, p0) in rel(&q).iter().zip(&r0) {
+                            let moved = (p - p0).norm();
+                            assert!(moved <= bound + 1e-12, "self pair {k}: {moved} > {bound}");
+                        }
+                    }
+                }
                 assert!(longest <= bound + 1e-12, "travelled {longest} > {bound}");
                 if bound > 0.0 {
                     tightest = tightest.max(longest / bound);

@@ -1,6 +1,7 @@
 //! The stepping loop: start (exact or IK), control steps with explicit
 //! Euler integration, output samples and the run report.
 
+pub mod benchmark;
 mod csv;
 mod gradcheck;
 mod report;

@@ -2,6 +2,7 @@
 //! ([`spec`]), and its validation into a [`Task`] the engine can run.
 
 pub mod domain;
+pub mod moveit;
 mod robot;
 pub mod spec;
 mod tagged;
