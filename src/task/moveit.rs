@@ -241,14 +241,13 @@ pub fn parse_yaml<T: serde::de::DeserializeOwned>(
         let path = e.path().to_string();
         let inner = e.into_inner();
         let message = inner.to_string();
-        // serde_norway reports scanner / parser errors with a location and
-        // no path; shape errors carry the path.
-        if inner.location().is_some() && (path.is_empty() || path == ".") {
-            if message.contains("invalid type") || message.contains("missing field") {
-                SpecError::invalid(prefix, message)
-            } else {
-                syntax(prefix, format!("malformed YAML: {message}"))
-            }
+        // serde_norway has no public error kind: its scanner and parser
+        // errors say "while scanning" / "while parsing" (or end of stream).
+        let malformed = ["while scanning", "while parsing", "end of stream"]
+            .iter()
+            .any(|m| message.contains(m));
+        if malformed {
+            syntax(prefix, format!("malformed YAML: {message}"))
         } else {
             SpecError::invalid(join(prefix, &path), message)
         }
