@@ -154,6 +154,30 @@ check_json "kinematics: ee_position, jacobian 3x7, frames" kin.out 'close(d["ee_
     and all(isinstance(f["link"], str) and vec(f["position"], 3) and len(f["rotation"]) == 3
             and all(vec(r, 3) for r in f["rotation"]) for f in d["frames"])'
 
+# MoveIt: a MotionBenchMaker problem as YAML strings; bad YAML and an unknown joint.
+mbm=tests/fixtures/mbm/table_pick_panda
+python3 -c 'import json, sys
+print(json.dumps({"robot": "panda", "scene": open(sys.argv[1]).read(), "request": open(sys.argv[2]).read(),
+                  "planner": {"seed": 3}}))' "$mbm/scene0001.yaml" "$mbm/request0001.yaml" >"$TMP/moveit.json"
+post_json moveit.out /v1/moveit/plan moveit.json
+check_status "POST /v1/moveit/plan" 200 "$STATUS" moveit.out
+check_json "moveit plan: solved, certified, waypoints from start to goal, timing, clearance, samples" moveit.out 'd["solved"] is True
+    and d["certified"] is True and len(d["waypoints"]) >= 2 and all(vec(w, 7) for w in d["waypoints"])
+    and close(d["waypoints"][0], [0, -0.785, 0, -2.356, 0, 1.571, 0.785], 1e-12)
+    and all(num(d["timing"][k]) for k in ("planning_us", "simplification_us", "total_us"))
+    and d["clearance"]["min_m"] > 0 and isinstance(d["clearance"]["link"], str)
+    and len(d["samples"]) > 2 and all(vec(s["q"], 7) for s in d["samples"])'
+python3 -c 'import json, sys; b = json.load(open(sys.argv[1])); b["scene"] = "world: {collision_objects: ["
+print(json.dumps(b))' "$TMP/moveit.json" >"$TMP/moveit_bad.json"
+post_json mv1.out /v1/moveit/plan moveit_bad.json; check_error "moveit: malformed YAML" mv1.out "$STATUS" 400 "" scene
+python3 -c 'import json, sys; b = json.load(open(sys.argv[1])); b["request"] = b["request"].replace("panda_joint3, panda_joint4", "panda_joint3, elbow")
+print(json.dumps(b))' "$TMP/moveit.json" >"$TMP/moveit_joint.json"
+post_json mv2.out /v1/moveit/plan moveit_joint.json
+check_error "moveit: unknown joint" mv2.out "$STATUS" 422 "" "request.start_state.joint_state.name[3]"
+python3 -c 'import json, sys; b = json.load(open(sys.argv[1])); b["planner"] = {"time_limit_s": -1}
+print(json.dumps(b))' "$TMP/moveit.json" >"$TMP/moveit_opt.json"
+post_json mv3.out /v1/moveit/plan moveit_opt.json; check_error "moveit: bad planner setting" mv3.out "$STATUS" 422 "" planner.time_limit_s
+
 # clr_req OUT Q: a clearance request at Q against the study's obstacles.
 clr_req() { python3 -c 'import json, sys; s = json.load(open(sys.argv[1]))
 print(json.dumps({"robot": "xarm7", "q": json.loads(sys.argv[2]), "obstacles": s["obstacles"], "link_radius": 0.063}))' \

@@ -26,7 +26,7 @@ pub struct RrtOptions {
 impl Default for RrtOptions {
     fn default() -> Self {
         Self {
-            range: 1.5,
+            range: 0.5,
             goal_bias: 0.05,
             seed: 1,
             time_limit_s: 1.0,
@@ -122,6 +122,9 @@ fn distance(a: &[f64], b: &[f64]) -> f64 {
         .sqrt()
 }
 
+/// Fraction of a blocked advancement kept as the new node.
+const BACK_OFF: f64 = 0.7;
+
 /// What an extension did.
 enum Extend {
     /// Reached the target (node index).
@@ -161,6 +164,9 @@ fn extend(
         let i = tree.push(target, near);
         return Extend::Reached(i);
     }
+    // Blocked: keep the node back from the contact the advancement stopped
+    // at, so that later extensions from it do not start inside the margin.
+    let s = if s == 1.0 { 1.0 } else { s * BACK_OFF };
     let q: Vec<f64> = from
         .iter()
         .zip(scratch.iter())

@@ -7,6 +7,7 @@ mod budget;
 mod dto;
 mod error;
 mod metrics;
+mod moveit;
 mod openapi;
 mod robots;
 mod routes;

@@ -2,7 +2,7 @@
 //! task-spec types and the route annotations.
 
 use super::dto::*;
-use super::{robots, routes};
+use super::{moveit, robots, routes};
 use crate::task::spec;
 
 /// The API description served at `/openapi.json`.
@@ -24,7 +24,8 @@ use crate::task::spec;
         routes::plan,
         routes::plot,
         robots::kinematics,
-        routes::clearance
+        routes::clearance,
+        moveit::plan
     ),
     components(schemas(
         spec::TaskSpec,

@@ -37,6 +37,7 @@ pub(super) fn router(state: AppState) -> Router {
         .route("/v1/clearance", post(clearance))
         .route("/openapi.json", get(openapi))
         .merge(super::robots::router())
+        .merge(super::moveit::router())
         .fallback(not_found)
         .method_not_allowed_fallback(method_not_allowed)
         .route_layer(middleware::from_fn(tag_route))
