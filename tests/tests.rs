@@ -240,3 +240,6 @@ mod hostile;
 
 #[path = "it/robots.rs"]
 mod robots;
+
+#[path = "it/moveit.rs"]
+mod moveit;
