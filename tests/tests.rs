@@ -240,7 +240,9 @@ mod hostile;
 #[path = "it/robots.rs"]
 mod robots;
 
-#[path = "it/shapes.rs"]
-mod shapes;
+#[path = "it/moveit.rs"]
+mod moveit;
 #[path = "it/pose.rs"]
 mod pose;
+#[path = "it/shapes.rs"]
+mod shapes;

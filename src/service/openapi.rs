@@ -2,7 +2,7 @@
 //! task-spec types and the route annotations.
 
 use super::dto::*;
-use super::{plans, robots, routes, scenes};
+use super::{moveit, plans, robots, routes, scenes};
 use crate::task::spec;
 
 /// The API description served at `/openapi.json`.
@@ -33,7 +33,8 @@ use crate::task::spec;
         plans::list,
         plans::by_id,
         plans::samples,
-        plans::remove
+        plans::remove,
+        moveit::plan
     ),
     components(schemas(
         spec::TaskSpec,

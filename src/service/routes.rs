@@ -40,6 +40,7 @@ pub(super) fn router(state: AppState) -> Router {
         .merge(super::robots::router())
         .merge(super::scenes::router())
         .merge(super::plans::router())
+        .merge(super::moveit::router())
         .fallback(not_found)
         .method_not_allowed_fallback(method_not_allowed)
         .route_layer(middleware::from_fn(tag_route))
