@@ -6,7 +6,7 @@
 use std::path::{Component, Path, PathBuf};
 use std::sync::Arc;
 
-use crate::geometry::shape::{CloudError, MeshError, PointCloud, TriMesh};
+use crate::geometry::shape::{CloudError, MeshError, TriMesh};
 use crate::geometry::ObstacleShape;
 use crate::math::Vec3;
 
@@ -295,10 +295,11 @@ pub(super) fn shape_from_spec(
                 ));
             };
             let vertices = points_of(vertices, "vertices", scale)?;
-            let mesh = TriMesh::new(vertices, triangles.clone()).map_err(|e| mesh_error(e, f))?;
+            let mesh = crate::geometry::shape::cache::shared_mesh(vertices, triangles.clone())
+                .map_err(|e| mesh_error(e, f))?;
             let (translation, rotation) = pose(center, orientation, rpy, f)?;
             Ok(ObstacleShape::Mesh {
-                mesh: Arc::new(mesh),
+                mesh,
                 rotation,
                 translation,
             })
@@ -343,10 +344,9 @@ pub(super) fn shape_from_spec(
             let points = points_of(points, "points", 1.0)?;
             let radius = size(*radius, &f("radius"))?;
             let voxel = voxel_m.map(|v| size(v, &f("voxel_m"))).transpose()?;
-            let cloud = PointCloud::new(points, radius, voxel).map_err(|e| cloud_error(e, f))?;
-            Ok(ObstacleShape::PointCloud {
-                cloud: Arc::new(cloud),
-            })
+            let cloud = crate::geometry::shape::cache::shared_cloud(points, radius, voxel)
+                .map_err(|e| cloud_error(e, f))?;
+            Ok(ObstacleShape::PointCloud { cloud })
         }
         _ => Err(SpecError::invalid(f("shape"), "not a mesh, hull or cloud")),
     }

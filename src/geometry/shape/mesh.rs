@@ -266,6 +266,38 @@ pub(crate) fn closest_segment_triangle(s0: &Vec3, s1: &Vec3, tri: &[Vec3; 3]) ->
     best
 }
 
+/// A lower bound [m] of the distance from the segment s0-s1 to the
+/// triangle `tri`, tight to second order for a triangle facing the
+/// segment (where the box and plane bounds are not): with p the segment's
+/// point nearest the centroid c and u = (p - c) / |p - c|, every segment
+/// point x has u . (x - c) >= |p - c| (p is optimal, so (x - p) . (p - c) >= 0)
+/// and every triangle point y has u . (y - c) <= max_k u . (v_k - c); the
+/// projection on u is 1-Lipschitz, so the distance is at least the
+/// difference. Minus a rounding margin; minus infinity when p = c.
+#[inline]
+pub(crate) fn support_lower_bound(s0: &Vec3, s1: &Vec3, tri: &[Vec3; 3]) -> f64 {
+    let c = (tri[0] + tri[1] + tri[2]) / 3.0;
+    let d = s1 - s0;
+    let len2 = d.norm_squared();
+    let t = if len2 > 0.0 {
+        ((c - s0).dot(&d) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let w = s0 + d * t - c;
+    let dist = w.norm();
+    if dist <= 0.0 {
+        return f64::NEG_INFINITY;
+    }
+    let support = tri
+        .iter()
+        .map(|v| (v - c).dot(&w))
+        .fold(f64::NEG_INFINITY, f64::max)
+        / dist;
+    let scale = c.amax().max(s0.amax()).max(s1.amax());
+    dist - support - LB_MARGIN - 1e-14 * scale
+}
+
 /// A nearest-triangle candidate, ranked by squared distance.
 struct Nearest(SegTri);
 
@@ -410,6 +442,9 @@ impl TriMesh {
                 let n = &self.face_normals[k];
                 let (da, db) = (n.dot(&(s0 - tri[0])), n.dot(&(s1 - tri[0])));
                 if da * db > 0.0 && da.abs().min(db.abs()) - LB_MARGIN >= best {
+                    return None;
+                }
+                if support_lower_bound(s0, s1, &tri) >= best {
                     return None;
                 }
                 Some(Nearest(closest_segment_triangle(s0, s1, &tri)))
@@ -687,7 +722,7 @@ pub(super) fn outline(mesh: &TriMesh, rotation: &Rot3, translation: &Vec3) -> Ou
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::geometry::exact::distance_capsule_core;
     use crate::math::{rot_from_rpy, Lcg};

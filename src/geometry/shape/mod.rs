@@ -13,6 +13,7 @@
 //! solid primitive) falls back to parry's GJK/EPA ([`fallback`]), whose
 //! accuracy is stated and tested there.
 
+pub mod cache;
 mod capsule;
 mod cuboid;
 mod cylinder;

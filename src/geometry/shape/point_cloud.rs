@@ -184,7 +184,23 @@ impl PointCloud {
         let found = self.bvh.find_best(
             max,
             |node, _| bound.lower_bound_support(node),
-            |leaf, _| Some(Nearest(ball(leaf as usize))),
+            |leaf, best| {
+                // A cheap bound first (closed-form point-segment distance
+                // less a rounding margin); the exact figures come from
+                // `ball` alone, so the answer is unchanged.
+                let i = leaf as usize;
+                let c = &self.points[i];
+                let d = b - a;
+                let len2 = d.norm_squared();
+                let t = if len2 > 0.0 {
+                    ((c - a).dot(&d) / len2).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                let lb = (a + d * t - c).norm() - radius - self.radius_of(i);
+                let margin = LB_MARGIN + 1e-14 * c.amax().max(a.amax()).max(b.amax());
+                (lb - margin < best).then(|| Nearest(ball(i)))
+            },
         );
         let (i, p) = match (found, start) {
             (Some((leaf, Nearest(p))), _) => (leaf as usize, p),
