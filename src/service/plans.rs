@@ -33,8 +33,7 @@ pub(super) fn router() -> Router<AppState> {
         .route("/v1/plans/{id}/samples", get(samples))
 }
 
-/// zstd level of stored answers (level 3: about 50 MB/s a core here, a
-/// third of gzip's size on samples).
+/// zstd level of stored answers (zstd's default level).
 const ZSTD_LEVEL: i32 = 3;
 
 fn links(id: &str) -> PlanLinks {
@@ -217,7 +216,7 @@ pub(super) async fn create(
 }
 
 /// A stored plan: its report, the spec it was computed from and links.
-#[utoipa::path(get, path = "/v1/plans/{id}", params(("id" = String, Path, description = "plan id (UUID)")),
+#[utoipa::path(get, path = "/v1/plans/{id}", params(("id" = uuid::Uuid, Path, description = "plan id (UUID)")),
     responses((status = 200, body = PlanRecord), (status = 400, body = ErrorBody), (status = 404, body = ErrorBody),
     (status = 503, body = ErrorBody)))]
 pub(super) async fn by_id(
@@ -237,7 +236,7 @@ pub(super) async fn by_id(
 /// A stored plan's samples and report, as `POST /v1/plan` answered them:
 /// JSON, CSV with `Accept: text/csv`, samples with geometry with
 /// `?include=geometry` (the viewer's).
-#[utoipa::path(get, path = "/v1/plans/{id}/samples", params(("id" = String, Path, description = "plan id (UUID)"), IncludeQuery),
+#[utoipa::path(get, path = "/v1/plans/{id}/samples", params(("id" = uuid::Uuid, Path, description = "plan id (UUID)"), IncludeQuery),
     responses((status = 200, body = sim::RunOutput, description = "samples and report; text/csv with Accept: text/csv"),
     (status = 400, body = ErrorBody), (status = 404, body = ErrorBody), (status = 422, body = ErrorBody),
     (status = 503, body = ErrorBody)))]
@@ -335,7 +334,7 @@ pub(super) async fn list(
 }
 
 /// Forget a stored plan (204).
-#[utoipa::path(delete, path = "/v1/plans/{id}", params(("id" = String, Path, description = "plan id (UUID)")),
+#[utoipa::path(delete, path = "/v1/plans/{id}", params(("id" = uuid::Uuid, Path, description = "plan id (UUID)")),
     responses((status = 204), (status = 400, body = ErrorBody), (status = 404, body = ErrorBody), (status = 503, body = ErrorBody)))]
 pub(super) async fn remove(
     State(state): State<AppState>,
