@@ -111,30 +111,11 @@ fn answers(
     cancel: &AtomicBool,
 ) -> Result<Compressed, ApiError> {
     let report = serde_json::to_string(&out.report).map_err(|_| ApiError::internal())?;
-    let result = compress(write_output(
-        st,
-        task,
-        out,
-        OutputFormat::Json,
-        &bounds[0],
-        cancel,
-    )?)?;
-    let csv = compress(write_output(
-        st,
-        task,
-        out,
-        OutputFormat::Csv,
-        &bounds[1],
-        cancel,
-    )?)?;
-    let view = compress(write_output(
-        st,
-        task,
-        out,
-        OutputFormat::JsonGeometry,
-        &bounds[2],
-        cancel,
-    )?)?;
+    // One answer raw at a time: each is compressed before the next is written.
+    let pack = |format, bound| compress(write_output(st, task, out, format, bound, cancel)?);
+    let result = pack(OutputFormat::Json, &bounds[0])?;
+    let csv = pack(OutputFormat::Csv, &bounds[1])?;
+    let view = pack(OutputFormat::JsonGeometry, &bounds[2])?;
     Ok(Compressed {
         report,
         result,
