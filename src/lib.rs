@@ -26,6 +26,7 @@ pub mod sim;
 pub mod store;
 pub mod task;
 pub mod trajectory;
+pub(crate) mod wire;
 
 #[cfg(test)]
 pub(crate) mod test_support;

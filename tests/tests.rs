@@ -240,6 +240,8 @@ mod hostile;
 #[path = "it/robots.rs"]
 mod robots;
 
+#[path = "it/contract.rs"]
+mod contract;
 #[path = "it/moveit.rs"]
 mod moveit;
 #[path = "it/pose.rs"]

@@ -16,6 +16,7 @@ pub struct IkOptions {
     /// Damping lambda [m] of the least-squares step.
     pub damping: f64,
     /// Iteration cap.
+    #[serde(deserialize_with = "crate::wire::uint")]
     pub max_iters: usize,
     /// Position tolerance [m].
     pub tolerance: f64,

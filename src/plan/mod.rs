@@ -34,12 +34,14 @@ pub struct PlannerOptions {
     /// Probability of sampling the other tree's root, in [0, 1].
     pub goal_bias: f64,
     /// Seed of the sampler: the same seed gives the same path.
+    #[serde(deserialize_with = "crate::wire::uint")]
     pub seed: u64,
     /// Time limit of the search [s]; past it the result is "no solution
     /// within the time limit" (not an error).
     pub time_limit_s: f64,
     /// Random shortcut attempts of the simplification (0 = vertex
     /// reduction only).
+    #[serde(deserialize_with = "crate::wire::uint")]
     pub simplify_attempts: usize,
     /// Time limit of the simplification [s].
     pub simplify_time_limit_s: f64,
@@ -153,7 +155,22 @@ pub enum PlanError {
         /// Joints of the robot.
         expected: usize,
     },
+    /// The timed trajectory would need more output samples than
+    /// [`MAX_PLAN_SAMPLES`] (a long motion under tiny limits, or a tiny
+    /// `sample_dt`).
+    #[error("the timed motion lasts {duration_s:.3e} s: {samples:.3e} samples of sample_dt, over the limit of {limit} (raise sample_dt or the joint limits)")]
+    TooManySamples {
+        /// Duration of the timed trajectory [s].
+        duration_s: f64,
+        /// Samples it would take.
+        samples: f64,
+        /// The limit.
+        limit: usize,
+    },
 }
+
+/// Largest number of output samples of a planned motion.
+pub const MAX_PLAN_SAMPLES: usize = 1_000_000;
 
 impl PlanError {
     /// `start` or `goal`: the input the error concerns.
@@ -162,6 +179,7 @@ impl PlanError {
             PlanError::JointLimit { which, .. }
             | PlanError::InCollision { which, .. }
             | PlanError::WrongLength { which, .. } => which,
+            PlanError::TooManySamples { .. } => "planner.sample_dt",
         }
     }
 }
@@ -347,6 +365,15 @@ pub fn solve(
         .windows(2)
         .all(|w| validator.check_motion(&w[0], &w[1]));
     let timed = TimedPath::new(&simplified, &options.timing_limits(robot));
+    let samples = timed.duration() / options.sample_dt;
+    // Also refuses a NaN duration (limits validated upstream make none).
+    if samples.is_nan() || samples > MAX_PLAN_SAMPLES as f64 {
+        return Err(PlanError::TooManySamples {
+            duration_s: timed.duration(),
+            samples,
+            limit: MAX_PLAN_SAMPLES,
+        });
+    }
     let states = timed.sample(options.sample_dt);
     let clearance = closest_over(
         robot,

@@ -32,7 +32,7 @@ pub(super) struct MoveitPlanRequest {
     #[schema(value_type = Object)]
     pub(super) request: serde_json::Value,
     /// Planner settings (defaults as documented on each field).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::task::strict::object")]
     pub(super) planner: PlannerOptions,
 }
 

@@ -817,9 +817,10 @@ fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
         .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
 }
 
-/// The OpenAPI 3.1 document, generated from the types.
-async fn openapi() -> Json<utoipa::openapi::OpenApi> {
-    Json(<super::openapi::ApiDoc as utoipa::OpenApi>::openapi())
+/// The OpenAPI 3.1 document, generated from the types, with the
+/// constraints this server enforces.
+async fn openapi(State(state): State<AppState>) -> Json<serde_json::Value> {
+    Json(super::openapi::document(&state.config.limits))
 }
 
 #[cfg(test)]

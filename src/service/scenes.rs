@@ -92,7 +92,7 @@ pub(super) async fn list(State(state): State<AppState>) -> Result<Json<SceneList
 
 /// One stored scene (its obstacles, as PUT).
 #[utoipa::path(get, path = "/v1/scenes/{name}", params(("name" = String, Path, description = "scene name")),
-    responses((status = 200, body = SceneSpec), (status = 404, body = ErrorBody), (status = 503, body = ErrorBody)))]
+    responses((status = 200, body = SceneSpec), (status = 400, body = ErrorBody, description = "not a scene name"), (status = 404, body = ErrorBody), (status = 503, body = ErrorBody)))]
 pub(super) async fn by_name(
     State(state): State<AppState>,
     ApiPath(name): ApiPath<String>,
@@ -144,7 +144,7 @@ pub(super) async fn put(
 
 /// Forget a scene (204).
 #[utoipa::path(delete, path = "/v1/scenes/{name}", params(("name" = String, Path, description = "scene name")),
-    responses((status = 204), (status = 404, body = ErrorBody), (status = 503, body = ErrorBody)))]
+    responses((status = 204), (status = 400, body = ErrorBody, description = "not a scene name"), (status = 404, body = ErrorBody), (status = 503, body = ErrorBody)))]
 pub(super) async fn remove(
     State(state): State<AppState>,
     ApiPath(name): ApiPath<String>,

@@ -43,23 +43,21 @@ pub(super) async fn app_js() -> Response {
         .into_response()
 }
 
-/// Whether `include` (the query parameter, comma-separated values) asks for
-/// `geometry`; any other value is a 422 on field `include`.
+/// Whether `include` (the query parameter) asks for `geometry`: absent or
+/// empty is no, `geometry` is yes, anything else is a 422 on field
+/// `include` (the OpenAPI document states the same two values).
 pub(super) fn wants_geometry(include: Option<&str>) -> Result<bool, ApiError> {
-    let mut geometry = false;
-    for v in include.unwrap_or("").split(',') {
-        match v.trim() {
-            "geometry" => geometry = true,
-            "" => {}
-            other => {
-                return Err(ApiError::invalid(
-                    "include",
-                    format!("unknown include '{other}' (known: geometry)"),
-                ))
-            }
-        }
+    match include.unwrap_or("") {
+        "" => Ok(false),
+        "geometry" => Ok(true),
+        other => Err(ApiError::invalid(
+            "include",
+            format!(
+                "unknown include '{}' (known: geometry)",
+                other.chars().take(64).collect::<String>()
+            ),
+        )),
     }
-    Ok(geometry)
 }
 
 /// Rounded to 1 um: exact for drawing, and a third of the JSON.

@@ -7,6 +7,7 @@ mod robot;
 pub mod scene;
 mod shapes;
 pub mod spec;
+pub(crate) mod strict;
 mod tagged;
 pub mod tool;
 mod validate;

@@ -255,17 +255,19 @@ pub fn parse_yaml<T: serde::de::DeserializeOwned>(
 }
 
 /// Parse a document given as a JSON value: a string holds YAML (or JSON)
-/// text, anything else is the message itself.
+/// text, an object is the message itself, anything else is an error.
 pub fn parse_value<T: serde::de::DeserializeOwned>(
     value: &serde_json::Value,
     prefix: &str,
 ) -> Result<T, SpecError> {
     match value {
         serde_json::Value::String(text) => parse_yaml(text, prefix),
-        other => serde_path_to_error::deserialize(other).map_err(|e| {
+        // Not an array of the message's fields (see `strict`).
+        serde_json::Value::Object(_) => serde_path_to_error::deserialize(value).map_err(|e| {
             let path = e.path().to_string();
             SpecError::invalid(join(prefix, &path), e.into_inner().to_string())
         }),
+        _ => Err(SpecError::invalid(prefix, "must be an object or YAML text")),
     }
 }
 
@@ -794,7 +796,8 @@ impl MoveitProblem {
         plan::solve(&self.robot, &self.world, &self.start, &goal, options).map_err(|e| {
             let field = match e.which() {
                 "start" => "request.start_state.joint_state",
-                _ => "request.goal_constraints[0]",
+                "goal" => "request.goal_constraints[0]",
+                other => other,
             };
             SpecError::invalid(field, e.to_string())
         })

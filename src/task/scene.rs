@@ -29,7 +29,7 @@ pub enum SceneRef {
     /// A scene stored in the service (`PUT /v1/scenes/{name}`).
     Named(String),
     /// A scene given in place.
-    Inline(SceneSpec),
+    Inline(#[serde(deserialize_with = "super::strict::object")] SceneSpec),
 }
 
 /// Longest scene name [characters].

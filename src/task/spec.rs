@@ -22,14 +22,15 @@ pub struct TaskSpec {
     pub robot: RobotSpec,
     /// Exact start configuration or an IK seed; default: IK from the
     /// robot's ready pose (xArm 7) or from all zeros.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::strict::object")]
     pub start: StartSpec,
     /// The end-effector path.
     pub path: PathSpec,
     /// Time law and run length.
+    #[serde(deserialize_with = "super::strict::object")]
     pub timing: TimingSpec,
     /// Control parameters.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::strict::object")]
     pub control: ControlSpec,
     /// Obstacles (world frame).
     #[serde(default)]
@@ -51,14 +52,22 @@ pub struct TaskSpec {
     #[serde(default = "default_true")]
     pub self_collision: bool,
     /// Output sampling.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "super::strict::object")]
     pub output: OutputSpec,
     /// The tool task (kind, tool frame, orientation); default: the tip
     /// origin's position.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "super::strict::object_opt"
+    )]
     pub task: Option<super::tool::ControlTaskSpec>,
     /// Third-level posture objective (null space of task and clearance).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "super::strict::object_opt"
+    )]
     pub posture: Option<super::tool::PostureSpec>,
 }
 
@@ -77,7 +86,7 @@ pub enum RobotSpec {
     /// An embedded robot by name (`"xarm7"`).
     Named(String),
     /// A URDF given inline.
-    Inline(InlineRobotSpec),
+    Inline(#[serde(deserialize_with = "super::strict::object")] InlineRobotSpec),
 }
 
 impl Default for RobotSpec {
@@ -121,7 +130,11 @@ pub struct StartSpec {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub seed: Option<Vec<f64>>,
     /// IK options (with `seed`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "super::strict::object_opt"
+    )]
     pub ik: Option<IkOptions>,
 }
 
@@ -687,7 +700,9 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, super
     use super::validate::SpecErrorKind;
     use serde_json::error::Category;
     let de = &mut serde_json::Deserializer::from_str(text);
-    let value: Result<T, _> = serde_path_to_error::deserialize(&mut *de);
+    // Every body is an object: not an array of its fields (`strict`).
+    let value: Result<T, _> =
+        serde_path_to_error::deserialize(&mut *de).map(|super::strict::Object(v)| v);
     if value.is_ok() {
         de.end().map_err(|e| super::SpecError {
             field: String::new(),

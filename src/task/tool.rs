@@ -19,12 +19,18 @@ pub struct ControlTaskSpec {
     /// tool z axis along `axis`, free about it) or `orientation` (3).
     pub kind: TaskKind,
     /// Tool (TCP) frame relative to the tip link (default: the tip origin).
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "super::strict::object_opt"
+    )]
     pub tool: Option<FrameSpec>,
     /// Orientation keyframes of the tool along the path parameter s in
     /// [0, 1], interpolated by slerp; one keyframe = a fixed orientation.
     /// Required for `pose` and `orientation`.
-    #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[serde(
+        skip_serializing_if = "Vec::is_empty",
+        deserialize_with = "super::strict::objects"
+    )]
     pub orientation: Vec<OrientationKeySpec>,
     /// Desired tool z axis (world, normalised) for `position_axis`
     /// (default: the z axis of the orientation keyframes).
