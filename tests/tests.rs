@@ -242,6 +242,8 @@ mod robots;
 
 #[path = "it/moveit.rs"]
 mod moveit;
+#[path = "it/paths.rs"]
+mod paths;
 #[path = "it/pose.rs"]
 mod pose;
 #[path = "it/shapes.rs"]

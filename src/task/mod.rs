@@ -3,6 +3,7 @@
 
 pub mod domain;
 pub mod moveit;
+mod path;
 mod robot;
 pub mod scene;
 mod shapes;
@@ -38,6 +39,10 @@ pub const SCENARIOS: &[(&str, &str)] = &[
     (
         "pose_study",
         include_str!("../../assets/scenarios/pose_study.json"),
+    ),
+    (
+        "panda_arc",
+        include_str!("../../assets/scenarios/panda_arc.json"),
     ),
 ];
 

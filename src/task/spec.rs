@@ -140,6 +140,42 @@ pub enum PathSpec {
     Polyline {
         /// Waypoints [m].
         points: Vec<[f64; 3]>,
+        /// Corner blend radius R [m]: each corner becomes a circular arc of
+        /// radius R tangent to both segments (continuous velocity); its
+        /// tangent length R tan(alpha / 2) (alpha the turning angle) must fit
+        /// in half of each adjacent segment. Default 0: sharp corners.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        blend_radius: Option<f64>,
+    },
+    /// Circular arc, by arc length: `center`, `start`, `normal` and `angle`,
+    /// or `through` (three points; the arc runs from the first through the
+    /// second to the third).
+    Arc {
+        /// Centre [m].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        center: Option<[f64; 3]>,
+        /// Start point [m]; `start - center` perpendicular to `normal`
+        /// (relative tolerance 1e-6).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        start: Option<[f64; 3]>,
+        /// Axis of the turn (any length > 0; right hand rule).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        normal: Option<[f64; 3]>,
+        /// Turning angle [rad], 0 < |angle| <= 2 pi; negative turns the
+        /// other way about `normal`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        angle: Option<f64>,
+        /// Three points on the arc [m], not collinear, instead of the four
+        /// fields above.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        through: Option<Vec<[f64; 3]>>,
+    },
+    /// Natural cubic spline (C2) through waypoints, parametrised by their
+    /// normalised chord length (s is this parameter, not the arc length;
+    /// the time law acts on it).
+    Spline {
+        /// Waypoints [m], consecutive ones distinct.
+        points: Vec<[f64; 3]>,
     },
 }
 
@@ -147,13 +183,59 @@ pub enum PathSpec {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TimingSpec {
-    /// Half period T of the quintic time law (one stroke) [s].
-    pub half_period: f64,
+    /// Half period T of the periodic quintic time law (one stroke) [s];
+    /// required by, and only with, `quintic_periodic`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub half_period: Option<f64>,
     /// Time-law time at which the run starts [s] (T/2 = mid-stroke).
     #[serde(default)]
     pub t_start: f64,
     /// Length of the run [s].
     pub duration: f64,
+    /// Time law of the path parameter s: `quintic_periodic` (default: back
+    /// and forth with `half_period`), `quintic` (one rest-to-rest stroke over
+    /// `stroke_time`) or `trapezoidal` (one rest-to-rest stroke, trapezoidal
+    /// velocity: `cruise_fraction` with `stroke_time`, or `max_velocity` and
+    /// `max_acceleration`). One-shot strokes start at time-law time 0 and
+    /// rest at the path's end after it.
+    #[serde(default, skip_serializing_if = "TimeLawKind::is_default")]
+    pub law: TimeLawKind,
+    /// Time of the one-shot stroke [s] (`quintic`; `trapezoidal` with
+    /// `cruise_fraction`); default: `duration`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stroke_time: Option<f64>,
+    /// Fraction of the stroke at cruise speed, in [0, 1) (`trapezoidal`;
+    /// 0 is the triangular profile).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cruise_fraction: Option<f64>,
+    /// Largest speed along the path [m/s] (`trapezoidal`, with
+    /// `max_acceleration`; the stroke time follows). On a spline the bound
+    /// is on length * s_dot, the tool speed |dp/ds| s_dot varies about it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_velocity: Option<f64>,
+    /// Largest acceleration along the path [m/s^2] (`trapezoidal`, with
+    /// `max_velocity`; tangential: a curve adds its centripetal part).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_acceleration: Option<f64>,
+}
+
+/// Time law of the path parameter.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum TimeLawKind {
+    /// Periodic quintic, back and forth with `half_period` (the study's).
+    #[default]
+    QuinticPeriodic,
+    /// One rest-to-rest quintic stroke (minimum jerk).
+    Quintic,
+    /// One rest-to-rest stroke with trapezoidal velocity.
+    Trapezoidal,
+}
+
+impl TimeLawKind {
+    fn is_default(&self) -> bool {
+        *self == Self::default()
+    }
 }
 
 /// Task gain K: one value for all axes or one per axis [1/s].
@@ -482,8 +564,30 @@ impl Default for OutputSpec {
 #[derive(Deserialize)]
 #[serde(remote = "PathSpec", rename_all = "snake_case", deny_unknown_fields)]
 enum PathSpecDef {
-    Line { from: [f64; 3], to: [f64; 3] },
-    Polyline { points: Vec<[f64; 3]> },
+    Line {
+        from: [f64; 3],
+        to: [f64; 3],
+    },
+    Polyline {
+        points: Vec<[f64; 3]>,
+        #[serde(default)]
+        blend_radius: Option<f64>,
+    },
+    Arc {
+        #[serde(default, alias = "centre")]
+        center: Option<[f64; 3]>,
+        #[serde(default)]
+        start: Option<[f64; 3]>,
+        #[serde(default)]
+        normal: Option<[f64; 3]>,
+        #[serde(default)]
+        angle: Option<f64>,
+        #[serde(default)]
+        through: Option<Vec<[f64; 3]>>,
+    },
+    Spline {
+        points: Vec<[f64; 3]>,
+    },
 }
 
 #[derive(Deserialize)]
@@ -491,7 +595,12 @@ struct PathSpecWire(#[serde(with = "PathSpecDef")] PathSpec);
 
 impl<'de> Deserialize<'de> for PathSpec {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        super::tagged::deserialize::<D, PathSpecWire>(d, "type", &["line", "polyline"]).map(|w| w.0)
+        super::tagged::deserialize::<D, PathSpecWire>(
+            d,
+            "type",
+            &["line", "polyline", "arc", "spline"],
+        )
+        .map(|w| w.0)
     }
 }
 

@@ -5,10 +5,10 @@ use crate::control::{ControlOptions, IkOptions};
 use crate::geometry::{GeometryError, Motion, Obstacle, ObstacleId, ObstacleShape, World};
 use crate::math::{rot_from_rpy, Rot3, Vec3};
 use crate::robot::{self, Robot};
-use crate::trajectory::{Path, PathError, QuinticPeriodic, Trajectory};
+use crate::trajectory::Trajectory;
 
 use super::domain::{self, in_range, in_range_open_low, position, size};
-use super::spec::{GainSpec, MotionSpec, ObstacleSpec, PathSpec, TaskSpec};
+use super::spec::{GainSpec, MotionSpec, ObstacleSpec, TaskSpec};
 
 /// Whether a spec error is malformed JSON or a valid document that fails
 /// validation.
@@ -294,28 +294,7 @@ impl Task {
             }
         };
 
-        let path = match &spec.path {
-            PathSpec::Line { from, to } => {
-                Path::line(position(from, "path.from")?, position(to, "path.to")?)
-                    .map_err(|e| SpecError::invalid("path", e.to_string()))?
-            }
-            PathSpec::Polyline { points } => {
-                if points.len() > 10_000 {
-                    return Err(SpecError::invalid("path.points", "at most 10000 points"));
-                }
-                let pts = points
-                    .iter()
-                    .enumerate()
-                    .map(|(i, p)| position(p, &format!("path.points[{i}]")))
-                    .collect::<Result<Vec<_>, _>>()?;
-                Path::polyline(pts).map_err(|e| match e {
-                    PathError::TooFewPoints { .. } => {
-                        SpecError::invalid("path.points", e.to_string())
-                    }
-                    _ => SpecError::invalid("path", e.to_string()),
-                })?
-            }
-        };
+        let path = super::path::path(&spec.path)?;
 
         let timing = &spec.timing;
         let c = &spec.control;
@@ -325,16 +304,7 @@ impl Task {
                 format!("must be in (0, {}] [s]", limits.max_dt),
             ));
         }
-        in_range(
-            timing.half_period,
-            c.dt,
-            domain::MAX_TIME_S,
-            "timing.half_period",
-            "s; at least control.dt",
-        )?;
-        let law = QuinticPeriodic::new(timing.half_period).ok_or_else(|| {
-            SpecError::invalid("timing.half_period", "must be finite and > 0 [s]")
-        })?;
+        let law = super::path::time_law(timing, c.dt, &path)?;
         if !timing.t_start.is_finite() || timing.t_start.abs() > 1e9 {
             return Err(SpecError::invalid(
                 "timing.t_start",

@@ -131,7 +131,20 @@ impl CubicSpline {
     /// [s_0, s_N].
     pub fn eval_into(&self, s: f64, y: &mut [f64], dy: &mut [f64], ddy: &mut [f64]) {
         let s = s.clamp(self.s[0], self.s[self.s.len() - 1]);
-        let i = self.piece(s);
+        self.eval_piece_into(self.piece(s), s, y, dy, ddy);
+    }
+
+    /// y(s), y'(s), y''(s) of the cubic of piece `i` (knots i and i + 1,
+    /// `i` < knots - 1), at any `s`: checks continuity at a knot from both
+    /// sides.
+    pub fn eval_piece_into(
+        &self,
+        i: usize,
+        s: f64,
+        y: &mut [f64],
+        dy: &mut [f64],
+        ddy: &mut [f64],
+    ) {
         let h = self.s[i + 1] - self.s[i];
         let (a, b) = ((self.s[i + 1] - s) / h, (s - self.s[i]) / h);
         let dim = self.dim;

@@ -1,4 +1,52 @@
-//! The periodic quintic time law of the study.
+//! Time laws s(t): the periodic quintic of the study (here), and the
+//! one-shot rest-to-rest quintic and trapezoidal profile (one file each),
+//! behind the [`TimeLaw`] enum; each gives s, s_dot and s_ddot in closed
+//! form.
+
+mod quintic;
+mod trapezoidal;
+
+pub use quintic::Quintic;
+pub use trapezoidal::Trapezoidal;
+
+/// A time law s(t), s in [0, 1].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TimeLaw {
+    /// Back and forth forever (the study's default).
+    QuinticPeriodic(QuinticPeriodic),
+    /// One rest-to-rest stroke, minimum jerk.
+    Quintic(Quintic),
+    /// One rest-to-rest stroke, trapezoidal velocity.
+    Trapezoidal(Trapezoidal),
+}
+
+impl TimeLaw {
+    /// (s, s_dot [1/s], s_ddot [1/s^2]) at time `t` [s] (any real t).
+    pub fn eval(&self, t: f64) -> (f64, f64, f64) {
+        match self {
+            TimeLaw::QuinticPeriodic(l) => l.eval(t),
+            TimeLaw::Quintic(l) => l.eval(t),
+            TimeLaw::Trapezoidal(l) => l.eval(t),
+        }
+    }
+
+    /// The time of one stroke from s = 0 to s = 1 [s] (the periodic law's
+    /// half period T; a one-shot law's duration, its stroke starting at
+    /// t = 0).
+    pub fn half_period(&self) -> f64 {
+        match self {
+            TimeLaw::QuinticPeriodic(l) => l.half_period(),
+            TimeLaw::Quintic(l) => l.duration(),
+            TimeLaw::Trapezoidal(l) => l.duration(),
+        }
+    }
+}
+
+impl From<QuinticPeriodic> for TimeLaw {
+    fn from(law: QuinticPeriodic) -> Self {
+        TimeLaw::QuinticPeriodic(law)
+    }
+}
 
 /// s(t) = 10 tau^3 - 15 tau^4 + 6 tau^5, tau = t / T on [0, T]; then
 /// s(t + T) = 1 - s(t) (the way back) and s(t + 2T) = s(t).
