@@ -240,6 +240,20 @@ mkspec s.json 's["obstacles"][0]["center"] = [0.45, 0.0, 0.4]'
 post_json e8 /v1/plan s.json;                      check_error "start in collision" e8 "$STATUS" 422 start_in_collision start
 mkspec s.json 's["path"]["from"][0] = s["path"]["to"][0] = 2.0'
 post_json e9 /v1/plan s.json;                      check_error "unreachable path" e9 "$STATUS" 422 ik_failed start
+# Paths and time laws (issue 13): each bad value names its field.
+mkspec s.json 's["path"] = {"type": "arc", "center": [0.5, 0, 0.3], "start": [0.5, -0.1, 0.3], "normal": [0, 0, 1], "angle": 0}'
+post_json ep1 /v1/plan s.json;                     check_error "zero-angle arc" ep1 "$STATUS" 422 "" path.angle
+mkspec s.json 's["path"] = {"type": "arc", "through": [[0.5, 0, 0.3], [0.6, 0, 0.3], [0.7, 0, 0.3]]}'
+post_json ep2 /v1/plan s.json;                     check_error "collinear arc points" ep2 "$STATUS" 422 "" path.through
+mkspec s.json 's["path"] = {"type": "spline", "points": [[0.5, 0, 0.3], [0.6, 0, 0.3], [0.6, 0, 0.3]]}'
+post_json ep3 /v1/plan s.json;                     check_error "coincident spline waypoints" ep3 "$STATUS" 422 "" "path.points[2]"
+mkspec s.json 's["path"] = {"type": "polyline", "points": [[0.5, 0, 0.3], [0.6, 0, 0.3], [0.6, 0.1, 0.3]], "blend_radius": 0.06}'
+post_json ep4 /v1/plan s.json;                     check_error "blend radius too large" ep4 "$STATUS" 422 "" path.blend_radius
+mkspec s.json 's["timing"] = {"law": "trapezoidal", "max_velocity": 0, "max_acceleration": 1, "duration": 1}'
+post_json ep5 /v1/plan s.json;                     check_error "zero speed limit" ep5 "$STATUS" 422 "" timing.max_velocity
+http panda_arc.json GET /v1/scenarios/panda_arc
+post_json ep6 /v1/plan panda_arc.json;             check_status "POST /v1/plan panda_arc" 200 "$STATUS" ep6
+check_json "panda_arc: no collision, error <= 0.05 mm" ep6 'not d["report"]["clearance"]["collision"] and d["report"]["tracking"]["max_error_m"] <= 0.05e-3'
 echo '{"robot":"xarm7","q":[0,0.7,0,1.5707963267948966,0,0.8707963267948966]}' >"$TMP/kin6.json"
 post_json e10 /v1/kinematics kin6.json;            check_error "kinematics q of length 6" e10 "$STATUS" 422 "" q
 mkspec big.json 's["description"] = "x" * 1500000'

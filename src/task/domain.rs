@@ -9,7 +9,8 @@
 //! | link capsule radius | [0, [`MAX_LINK_RADIUS_M`]] = [0, 1] m |
 //! | obstacle speed (linear velocity, sine amplitude * 2 pi / period) | <= [`MAX_OBSTACLE_SPEED`] = 100 m/s |
 //! | joint values (start q, IK seed) | within the joint limits; continuous joints within +-[`MAX_JOINT_RAD`] = 1e4 rad |
-//! | half period T | [dt, 1e9] s |
+//! | half period T, stroke time | [dt, 1e9] s |
+//! | blend radius | [0, 1e6] m; trapezoidal max_velocity (0, 1e3] m/s, max_acceleration (0, 1e4] m/s^2, cruise_fraction [0, 1) | |
 //! | task gain K (each axis) | [0, 2/dt): K dt < 2, the explicit-Euler stability bound of e' = -K e |
 //! | null-space gain k0 | [0, 1e3], and k0 dt <= 1 |
 //! | damping, max_damping | [0, 1] m |
