@@ -319,6 +319,16 @@ fn bad_paths_and_timing_name_the_field() {
     }
 }
 
+/// The spec's path, set (one place to change if `path` becomes optional).
+fn set_path(s: &mut TaskSpec, path: PathSpec) {
+    s.path = path;
+}
+
+/// The spec's timing (one place to change if `timing` becomes optional).
+fn timing(s: &mut TaskSpec) -> &mut task::spec::TimingSpec {
+    &mut s.timing
+}
+
 /// NaN cannot be written in JSON; a spec built in code can hold it, and a
 /// tool frame or quaternion can be off: each is an error naming its field.
 #[test]
@@ -333,68 +343,83 @@ fn nan_and_non_unit_input_name_the_field() {
     let nan = f64::NAN;
     check(
         &|s| {
-            s.path = PathSpec::Line {
-                from: [nan, 0.0, 0.0],
-                to: [0.5, 0.0, 0.3],
-            }
+            set_path(
+                s,
+                PathSpec::Line {
+                    from: [nan, 0.0, 0.0],
+                    to: [0.5, 0.0, 0.3],
+                },
+            )
         },
         "path.from",
     );
     check(
         &|s| {
-            s.path = PathSpec::Arc {
-                center: Some([0.5, 0.0, 0.3]),
-                start: Some([0.5, -0.1, 0.3]),
-                normal: Some([0.0, 0.0, 1.0]),
-                angle: Some(nan),
-                through: None,
-            }
+            set_path(
+                s,
+                PathSpec::Arc {
+                    center: Some([0.5, 0.0, 0.3]),
+                    start: Some([0.5, -0.1, 0.3]),
+                    normal: Some([0.0, 0.0, 1.0]),
+                    angle: Some(nan),
+                    through: None,
+                },
+            )
         },
         "path.angle",
     );
     check(
         &|s| {
-            s.path = PathSpec::Arc {
-                center: None,
-                start: None,
-                normal: None,
-                angle: None,
-                through: Some(vec![[0.5, 0.0, 0.3], [0.6, nan, 0.3], [0.7, 0.0, 0.3]]),
-            }
+            set_path(
+                s,
+                PathSpec::Arc {
+                    center: None,
+                    start: None,
+                    normal: None,
+                    angle: None,
+                    through: Some(vec![[0.5, 0.0, 0.3], [0.6, nan, 0.3], [0.7, 0.0, 0.3]]),
+                },
+            )
         },
         "path.through[1]",
     );
     check(
         &|s| {
-            s.path = PathSpec::Spline {
-                points: vec![[0.5, 0.0, 0.3], [0.6, 0.0, nan]],
-            }
+            set_path(
+                s,
+                PathSpec::Spline {
+                    points: vec![[0.5, 0.0, 0.3], [0.6, 0.0, nan]],
+                },
+            )
         },
         "path.points[1]",
     );
     check(
         &|s| {
-            s.path = PathSpec::Polyline {
-                points: vec![[0.5, 0.0, 0.3], [0.6, 0.0, 0.3], [0.6, 0.1, 0.3]],
-                blend_radius: Some(nan),
-            }
+            set_path(
+                s,
+                PathSpec::Polyline {
+                    points: vec![[0.5, 0.0, 0.3], [0.6, 0.0, 0.3], [0.6, 0.1, 0.3]],
+                    blend_radius: Some(nan),
+                },
+            )
         },
         "path.blend_radius",
     );
-    check(&|s| s.timing.half_period = Some(nan), "timing.half_period");
+    check(&|s| timing(s).half_period = Some(nan), "timing.half_period");
     check(
         &|s| {
-            s.timing.law = task::spec::TimeLawKind::Trapezoidal;
-            s.timing.half_period = None;
-            s.timing.cruise_fraction = Some(nan);
+            timing(s).law = task::spec::TimeLawKind::Trapezoidal;
+            timing(s).half_period = None;
+            timing(s).cruise_fraction = Some(nan);
         },
         "timing.cruise_fraction",
     );
     check(
         &|s| {
-            s.timing.law = task::spec::TimeLawKind::Quintic;
-            s.timing.half_period = None;
-            s.timing.stroke_time = Some(nan);
+            timing(s).law = task::spec::TimeLawKind::Quintic;
+            timing(s).half_period = None;
+            timing(s).stroke_time = Some(nan);
         },
         "timing.stroke_time",
     );
