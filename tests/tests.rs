@@ -244,6 +244,8 @@ mod robots;
 mod contract;
 #[path = "it/moveit.rs"]
 mod moveit;
+#[path = "it/paths.rs"]
+mod paths;
 #[path = "it/pose.rs"]
 mod pose;
 #[path = "it/shapes.rs"]
