@@ -26,7 +26,7 @@ pub struct RrtOptions {
 impl Default for RrtOptions {
     fn default() -> Self {
         Self {
-            range: 0.5,
+            range: 1.0,
             goal_bias: 0.05,
             seed: 1,
             time_limit_s: 1.0,
@@ -245,34 +245,30 @@ pub fn rrt_connect(
             Extend::Reached(i) | Extend::Advanced(i) => i,
         };
         let q_new = trees[a].node(new).to_vec();
-        // Connect: the other tree advances towards the new node until it
-        // reaches it or is blocked (one conservative advancement per step).
-        loop {
-            match extend(
-                &mut trees[b],
-                &q_new,
-                f64::INFINITY,
-                validator,
-                &mut scratch,
-            ) {
-                Extend::Reached(j) => {
-                    let mut pa = trees[a].path_to(new);
-                    let mut pb = trees[b].path_to(j);
-                    pb.pop(); // the meeting node is the last of pa
-                    pb.reverse();
-                    pa.extend(pb);
-                    if a == 1 {
-                        pa.reverse();
-                    }
-                    return SearchResult {
-                        path: Ok(pa),
-                        nodes: trees[0].len() + trees[1].len(),
-                        iterations,
-                    };
-                }
-                Extend::Advanced(_) => continue,
-                Extend::Trapped => break,
+        // Connect: the other tree advances towards the new node in one
+        // conservative advancement. When it is blocked, advancing again
+        // from the kept node meets the same contact (nodes piling up before
+        // it), so the connection stops there.
+        if let Extend::Reached(j) = extend(
+            &mut trees[b],
+            &q_new,
+            f64::INFINITY,
+            validator,
+            &mut scratch,
+        ) {
+            let mut pa = trees[a].path_to(new);
+            let mut pb = trees[b].path_to(j);
+            pb.pop(); // the meeting node is the last of pa
+            pb.reverse();
+            pa.extend(pb);
+            if a == 1 {
+                pa.reverse();
             }
+            return SearchResult {
+                path: Ok(pa),
+                nodes: trees[0].len() + trees[1].len(),
+                iterations,
+            };
         }
     }
 }

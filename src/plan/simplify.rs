@@ -26,7 +26,7 @@ pub struct SimplifyOptions {
 impl Default for SimplifyOptions {
     fn default() -> Self {
         Self {
-            shortcut_attempts: 40,
+            shortcut_attempts: 20,
             time_limit_s: 0.5,
             seed: 1,
         }

@@ -32,6 +32,20 @@
 //! moves). The checked states' covering intervals must meet for a motion to
 //! be certified. Pairs are evaluated best first (by a lower bound of their
 //! ratio (d - floor) / B), so far pairs cost only a lower bound.
+//!
+//! # The local bound
+//! The constants r_cj hold for the arm stretched out; at a checked state q
+//! the capsule's actual distance rho_cj(q) from joint j's axis (its axis
+//! endpoints' larger distance from the line plus the radius) is usually far
+//! smaller. rho_cj changes only with the joints that move the capsule
+//! relative to frame j + 1 (where L_j is fixed), at a rate of at most
+//! G_cj = sum_{j < i < f} r_ci |dq_i| per unit s (distance to a line is
+//! 1-Lipschitz). So over [s, s + t] no point of the capsule moves farther
+//! than A t + C t^2 / 2, with A = sum_j |dq_j| min(r_cj, rho_cj(q)) and
+//! C = sum_j |dq_j| G_cj (for a self pair: the joints between its frames
+//! only). A pair with margin m = d - floor is then free for t below the
+//! larger of m / B and the root 2 m / (A + sqrt(A^2 + 2 C m)) of that
+//! quadratic; both hold, so the larger does.
 
 use crate::geometry::{Obstacle, ObstacleId, ObstacleShape, World};
 use crate::math::{Pose, Vec3};
@@ -87,10 +101,34 @@ pub struct MotionValidator<'a> {
     pair_joints: Vec<(usize, usize, usize)>,
     /// Scratch: the relative displacement bound of each self pair.
     pair_bound: Vec<f64>,
+    /// Scratch: C of the local bound per capsule (module docs) [m].
+    curvature: Vec<f64>,
+    /// Scratch: C of the local bound per self pair [m].
+    pair_curvature: Vec<f64>,
+    /// Scratch: G_cj of the current motion, capsule-major [m].
+    growth: Vec<f64>,
+    /// Scratch: min(r_cj, rho_cj(q)) at the last checked state,
+    /// capsule-major [m].
+    rho: Vec<f64>,
+    /// Scratch: A of the local bound per capsule at the last checked state [m].
+    local: Vec<f64>,
+    /// Scratch: A of the local bound per self pair at the last checked state [m].
+    pair_local: Vec<f64>,
+    /// Scratch: each joint's axis line in the world (a point, the unit
+    /// direction) at the last checked state.
+    axes_w: Vec<(Vec3, Vec3)>,
+    /// The pair that limited the last covering radius (a warm start).
+    last_limiting: usize,
     /// Bounding sphere (centre [m], radius [m]) of each obstacle.
     obstacle_spheres: Vec<(Vec3, f64)>,
     /// Scratch: (ratio lower bound, pair index) of the pairs to evaluate.
-    candidates: Vec<(f64, usize)>,
+    candidates: Vec<Candidate>,
+    /// Boxes of the scene in their own frames, for the separating-axis
+    /// lower bound (None for other shapes).
+    boxes: Vec<Option<BoxFrame>>,
+    /// Scratch: per capsule then per self pair, the local displacement
+    /// bound over the cap of the current cover [m].
+    reach_at_cap: Vec<f64>,
     /// Scratch: interpolated configuration.
     q: Vec<f64>,
     /// Scratch: |q1 - q0| per joint.
@@ -130,20 +168,97 @@ fn reach_bound(robot: &Robot, frame: usize, a: &Vec3, b: &Vec3, radius: f64, j: 
     r + a.norm().max(b.norm()) + radius
 }
 
-/// The lower bound of a pair's ratio (d - floor) / B from a lower bound
-/// `lb` of its distance, or None when the pair can neither invalidate the
-/// state nor bring the covering radius below `cap` (a pair that does not
-/// move only matters when it may be at the floor).
+/// A pair to evaluate in [`MotionValidator::cover`].
+#[derive(Clone, Copy, Debug)]
+struct Candidate {
+    /// Lower bound of its covering radius [s units].
+    key: f64,
+    /// Obstacle pairs first (`c * n_obs + o`), then self pairs.
+    index: usize,
+    /// Lower bound of its clearance [m].
+    lb: f64,
+    /// Upper bound of its clearance [m] (+inf when unknown).
+    ub: f64,
+}
+
+/// A lower bound closer than this fraction of the margin to the upper bound
+/// is used as the pair's clearance without the exact routine (it is a lower
+/// bound, so the certificate holds; the covering radius is at most this
+/// fraction shorter).
+const TIGHT: f64 = 0.05;
+
+/// Rounding margin [m] subtracted from the separating-axis bound.
+const SAT_MARGIN: f64 = 1e-9;
+
+/// An oriented box in its own frame: p_box = rotation^T (p_w - center).
+#[derive(Clone, Copy, Debug)]
+struct BoxFrame {
+    center: Vec3,
+    rotation_t: crate::math::Mat3,
+    half: Vec3,
+}
+
+impl BoxFrame {
+    fn of(o: &Obstacle) -> Option<Self> {
+        match &o.shape {
+            ObstacleShape::Box {
+                center,
+                half_extents,
+                rotation,
+            } => Some(Self {
+                center: *center,
+                rotation_t: rotation.matrix().transpose(),
+                half: *half_extents,
+            }),
+            _ => None,
+        }
+    }
+
+    /// Lower and upper bounds [m] of the distance between the segment a-b
+    /// and the solid box: the largest gap of the projections on the box's
+    /// axes (projection is 1-Lipschitz), and the smaller distance of the
+    /// endpoints and the midpoint.
+    #[inline]
+    fn bounds_segment(&self, a: &Vec3, b: &Vec3) -> (f64, f64) {
+        let pa = self.rotation_t * (a - self.center);
+        let pb = self.rotation_t * (b - self.center);
+        let mut gap = 0.0_f64;
+        for i in 0..3 {
+            let (lo, hi) = (pa[i].min(pb[i]), pa[i].max(pb[i]));
+            gap = gap.max(lo - self.half[i]).max(-self.half[i] - hi);
+        }
+        let point = |p: &Vec3| {
+            let mut sq = 0.0;
+            for i in 0..3 {
+                let e = (p[i].abs() - self.half[i]).max(0.0);
+                sq += e * e;
+            }
+            sq.sqrt()
+        };
+        let ub = point(&pa).min(point(&pb)).min(point(&((pa + pb) * 0.5)));
+        (gap, ub)
+    }
+}
+
+/// The covering radius [s units] of a pair with margin `m` = d - floor
+/// [m] above the floor: the larger of m / B (global bound `b`) and the root
+/// of A t + C t^2 / 2 = m (local bound `a`, growth `c`; module docs).
+/// +inf for a pair that does not move; -inf at or below the floor.
 #[inline]
-fn ratio_bound(lb: f64, floor: f64, bound: f64, cap: f64) -> Option<f64> {
-    if lb <= floor {
-        return Some(f64::NEG_INFINITY);
+fn cover_radius(m: f64, b: f64, a: f64, c: f64) -> f64 {
+    if m <= 0.0 {
+        return f64::NEG_INFINITY;
     }
-    if bound <= 0.0 {
-        return None;
+    if b <= 0.0 {
+        return f64::INFINITY;
     }
-    let ratio = (lb - floor) / bound;
-    (ratio < cap).then_some(ratio)
+    let global = m / b;
+    let local = 2.0 * m / (a + (a * a + 2.0 * c * m).sqrt());
+    if local.is_finite() {
+        global.max(local)
+    } else {
+        global
+    }
 }
 
 /// Bounding sphere of an obstacle at its spec position (the validator
@@ -207,8 +322,18 @@ impl<'a> MotionValidator<'a> {
             options,
             reach,
             pair_bound: vec![0.0; pair_joints.len()],
+            pair_curvature: vec![0.0; pair_joints.len()],
+            pair_local: vec![0.0; pair_joints.len()],
             pair_joints,
+            curvature: vec![0.0; robot.capsules.len()],
+            local: vec![0.0; robot.capsules.len()],
+            growth: vec![0.0; robot.capsules.len() * n],
+            rho: vec![0.0; robot.capsules.len() * n],
+            last_limiting: usize::MAX,
+            axes_w: vec![(Vec3::zeros(), Vec3::zeros()); n],
             candidates: Vec::new(),
+            boxes: world.obstacles().iter().map(BoxFrame::of).collect(),
+            reach_at_cap: vec![0.0; robot.capsules.len() + robot.self_pairs.len()],
             obstacle_spheres: world.obstacles().iter().map(bounding_sphere).collect(),
             self_pairs: robot.self_pairs.clone(),
             radii: robot.capsules.iter().map(|c| c.radius).collect(),
@@ -251,6 +376,27 @@ impl<'a> MotionValidator<'a> {
         let n = self.robot.dof();
         let (lo, hi, c) = self.pair_joints[k];
         (lo..hi).map(|j| self.reach[c * n + j] * dq[j].abs()).sum()
+    }
+
+    /// The local bounds [m] (module docs) of every capsule and every self
+    /// pair for the motion q -> q + t dq, t in [0, 1]: min(t B, A t + C t^2 / 2)
+    /// with A taken at q. Capsules first, then self pairs.
+    pub fn local_displacement_bounds(&mut self, q: &[f64], dq: &[f64], t: f64) -> Vec<f64> {
+        let q1: Vec<f64> = q.iter().zip(dq).map(|(a, d)| a + d).collect();
+        self.set_motion(q, &q1);
+        self.update(q);
+        self.set_local();
+        let local = |b: f64, a: f64, c: f64| (t * b).min(a * t + 0.5 * c * t * t);
+        let caps =
+            (0..self.bound.len()).map(|c| local(self.bound[c], self.local[c], self.curvature[c]));
+        let pairs = (0..self.pair_bound.len()).map(|k| {
+            local(
+                self.pair_bound[k],
+                self.pair_local[k],
+                self.pair_curvature[k],
+            )
+        });
+        caps.chain(pairs).collect()
     }
 
     /// Clearance evaluations made so far (each one: forward kinematics and
@@ -329,67 +475,107 @@ impl<'a> MotionValidator<'a> {
                 .map(|j| self.reach[c * n + j] * self.dq_abs[j])
                 .sum();
         }
+        // Local bound: G_cj = sum_{i > j} r_ci |dq_i| (suffix sums) and
+        // C = sum_j |dq_j| G_cj over the revolute joints (module docs).
+        for c in 0..self.bound.len() {
+            let mut suffix = 0.0;
+            for j in (0..n).rev() {
+                self.growth[c * n + j] = suffix;
+                suffix += self.reach[c * n + j] * self.dq_abs[j];
+            }
+            self.curvature[c] = (0..n)
+                .filter(|&j| self.robot.joints[j].kind == JointKind::Revolute)
+                .map(|j| self.dq_abs[j] * self.growth[c * n + j])
+                .sum();
+        }
+        for (pc, &(lo, hi, c)) in self.pair_curvature.iter_mut().zip(&self.pair_joints) {
+            *pc = (lo..hi)
+                .filter(|&j| self.robot.joints[j].kind == JointKind::Revolute)
+                .map(|j| self.dq_abs[j] * self.growth[c * n + j])
+                .sum();
+        }
+        self.last_limiting = usize::MAX;
     }
 
-    /// Covering radius h in s units at the configuration `q` of the current
-    /// motion: every pair stays above the floor on [s - h, s + h]; capped
-    /// at `cap`. Best first: every pair's lower bound gives a lower bound of
-    /// its ratio (d - floor) / B; exact distances are computed in increasing
-    /// order of that ratio until it reaches the smallest exact ratio found.
-    /// None when q is not valid (a pair at or below the floor).
-    fn cover(&mut self, q: &[f64], cap: f64) -> Option<f64> {
-        self.update(q);
-        self.evaluations += 1;
-        let floor = self.options.clearance_m;
-        let mut candidates = std::mem::take(&mut self.candidates);
-        candidates.clear();
+    /// A of the local bound at the state of the last `update`: rho_cj from
+    /// the world axes of the joints (module docs), per capsule and per self
+    /// pair.
+    fn set_local(&mut self) {
+        let n = self.robot.dof();
+        for (j, joint) in self.robot.joints.iter().enumerate() {
+            let pose = &self.poses_w[j + 1];
+            self.axes_w[j] = (
+                pose.translation.vector,
+                pose.rotation * joint.axis.into_inner(),
+            );
+        }
+        for (c, cap) in self.robot.capsules.iter().enumerate() {
+            let (a, b) = &self.segments_w[c];
+            let mut sum = 0.0;
+            for j in 0..cap.frame.min(n) {
+                let r = self.reach[c * n + j];
+                let rho = if self.robot.joints[j].kind == JointKind::Revolute
+                    && r > 0.0
+                    && self.dq_abs[j] > 0.0
+                {
+                    let (o, axis) = &self.axes_w[j];
+                    let dist = |p: &Vec3| (p - o).cross(axis).norm_squared();
+                    (dist(a).max(dist(b)).sqrt() + cap.radius).min(r)
+                } else {
+                    r
+                };
+                self.rho[c * n + j] = rho;
+                sum += rho * self.dq_abs[j];
+            }
+            self.local[c] = sum;
+        }
+        for (pl, &(lo, hi, c)) in self.pair_local.iter_mut().zip(&self.pair_joints) {
+            *pl = (lo..hi).map(|j| self.rho[c * n + j] * self.dq_abs[j]).sum();
+        }
+    }
+
+    /// Covering radius [s units] of candidate pair `index` (obstacle pairs
+    /// first, `c * n_obs + o`, then self pairs) with margin `m` [m].
+    #[inline]
+    fn pair_cover(&self, index: usize, m: f64) -> f64 {
         let n_obs = self.world.len();
-        let n_caps = self.segments_w.len();
-        // Keys: bounding-sphere lower bounds (a few flops per pair); the
-        // finer segment bound is taken only for pairs that come up.
-        for (c, (a, b)) in self.segments_w.iter().enumerate() {
-            let (r, bound) = (self.radii[c], self.bound[c]);
-            let center = (a + b) * 0.5;
-            let reach = 0.5 * (b - a).norm() + r;
-            for (o, (oc, or)) in self.obstacle_spheres.iter().enumerate() {
-                let lb = (center - oc).norm() - reach - or;
-                if let Some(ratio) = ratio_bound(lb, floor, bound, cap) {
-                    candidates.push((ratio, c * n_obs + o));
-                }
-            }
+        let offset = self.segments_w.len() * n_obs;
+        if index < offset {
+            let c = index / n_obs;
+            cover_radius(m, self.bound[c], self.local[c], self.curvature[c])
+        } else {
+            let k = index - offset;
+            cover_radius(
+                m,
+                self.pair_bound[k],
+                self.pair_local[k],
+                self.pair_curvature[k],
+            )
         }
-        let offset = n_caps * n_obs;
-        for (k, &(i, j)) in self.self_pairs.iter().enumerate() {
-            let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
-            let lb = lower_bound_capsules(si, self.radii[i], sj, self.radii[j]);
-            if let Some(ratio) = ratio_bound(lb, floor, self.pair_bound[k], cap) {
-                candidates.push((ratio, offset + k));
+    }
+
+    /// Exact clearance [m] of candidate pair `index`, or None when its
+    /// finer lower bound already gives a covering radius of at least `h`.
+    fn pair_distance(&self, index: usize, h: f64) -> Option<f64> {
+        let n_obs = self.world.len();
+        let offset = self.segments_w.len() * n_obs;
+        if index < offset {
+            let (c, o) = (index / n_obs, index % n_obs);
+            let (a, b) = &self.segments_w[c];
+            let lb = self.world.lower_bound(a, b, self.radii[c], ObstacleId(o));
+            if self.pair_cover(index, lb - self.options.clearance_m) >= h {
+                return None;
             }
-        }
-        candidates.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
-        let mut h = cap;
-        let mut valid = true;
-        for &(ratio, index) in &candidates {
-            if ratio >= h && ratio > 0.0 {
-                break;
-            }
-            let (d, bound) = if index < offset {
-                let (c, o) = (index / n_obs, index % n_obs);
-                let (a, b) = &self.segments_w[c];
-                let lb = self.world.lower_bound(a, b, self.radii[c], ObstacleId(o));
-                if ratio_bound(lb, floor, self.bound[c], h).is_none() {
-                    continue;
-                }
-                let d = self
-                    .world
+            Some(
+                self.world
                     .proximity(a, b, self.radii[c], ObstacleId(o))
-                    .distance;
-                (d, self.bound[c])
-            } else {
-                let k = index - offset;
-                let (i, j) = self.self_pairs[k];
-                let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
-                let d = crate::geometry::query::proximity_capsule_capsule(
+                    .distance,
+            )
+        } else {
+            let (i, j) = self.self_pairs[index - offset];
+            let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
+            Some(
+                crate::geometry::query::proximity_capsule_capsule(
                     &si.0,
                     &si.1,
                     self.radii[i],
@@ -397,17 +583,155 @@ impl<'a> MotionValidator<'a> {
                     &sj.1,
                     self.radii[j],
                 )
-                .distance;
-                (d, self.pair_bound[k])
+                .distance,
+            )
+        }
+    }
+
+    /// The displacement bound [m] of capsule-or-self-pair `k` (capsules
+    /// first) over t [s units]: min(B t, A t + C t^2 / 2).
+    #[inline]
+    fn reach_over(&self, k: usize, t: f64) -> f64 {
+        let n_caps = self.segments_w.len();
+        let (b, a, c) = if k < n_caps {
+            (self.bound[k], self.local[k], self.curvature[k])
+        } else {
+            let p = k - n_caps;
+            (
+                self.pair_bound[p],
+                self.pair_local[p],
+                self.pair_curvature[p],
+            )
+        };
+        (b * t).min(a * t + 0.5 * c * t * t)
+    }
+
+    /// Covering radius h in s units at the configuration `q` of the current
+    /// motion: every pair stays above the floor on [s - h, s + h]; capped
+    /// at `cap`. A pair can only bring h below `cap` when a lower bound of
+    /// its clearance (bounding spheres; the separating axes for a box) lies
+    /// within the displacement bound over `cap`; those pairs' lower bounds
+    /// give lower bounds of their covering radii (keys). The pair that
+    /// limited the previous state and the pair of smallest key go first,
+    /// then every pair whose key is still below the smallest radius found:
+    /// its clearance is the lower bound when that is within [`TIGHT`] of an
+    /// upper bound, else the exact distance (after a finer lower bound).
+    /// None when q is not valid (a pair at or below the floor).
+    fn cover(&mut self, q: &[f64], cap: f64) -> Option<f64> {
+        self.update(q);
+        self.set_local();
+        self.evaluations += 1;
+        let floor = self.options.clearance_m;
+        let mut candidates = std::mem::take(&mut self.candidates);
+        candidates.clear();
+        let n_obs = self.world.len();
+        let n_caps = self.segments_w.len();
+        for k in 0..self.reach_at_cap.len() {
+            self.reach_at_cap[k] = self.reach_over(k, cap);
+        }
+        let mut smallest = (f64::INFINITY, usize::MAX);
+        for c in 0..n_caps {
+            let (a, b) = &self.segments_w[c];
+            let r = self.radii[c];
+            let center = (a + b) * 0.5;
+            let half = 0.5 * (b - a).norm() + r;
+            // Only pairs closer than floor + reach can limit h below cap.
+            let limit = floor + self.reach_at_cap[c];
+            for (o, (oc, or)) in self.obstacle_spheres.iter().enumerate() {
+                let sphere_lb = (center - oc).norm() - half - or;
+                if sphere_lb >= limit {
+                    continue;
+                }
+                let (lb, ub) = match &self.boxes[o] {
+                    Some(bx) => {
+                        let (lo, hi) = bx.bounds_segment(a, b);
+                        (sphere_lb.max(lo - r - SAT_MARGIN), hi - r)
+                    }
+                    None => (sphere_lb, f64::INFINITY),
+                };
+                if lb >= limit {
+                    continue;
+                }
+                let index = c * n_obs + o;
+                let key = self.pair_cover(index, lb - floor);
+                candidates.push(Candidate { key, index, lb, ub });
+                if key < smallest.0 {
+                    smallest = (key, candidates.len() - 1);
+                }
+            }
+        }
+        let offset = n_caps * n_obs;
+        for (k, &(i, j)) in self.self_pairs.iter().enumerate() {
+            let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
+            let lb = lower_bound_capsules(si, self.radii[i], sj, self.radii[j]);
+            if lb >= floor + self.reach_at_cap[n_caps + k] {
+                continue;
+            }
+            let index = offset + k;
+            let key = self.pair_cover(index, lb - floor);
+            candidates.push(Candidate {
+                key,
+                index,
+                lb,
+                ub: f64::INFINITY,
+            });
+            if key < smallest.0 {
+                smallest = (key, candidates.len() - 1);
+            }
+        }
+        let mut h = cap;
+        let mut limiting = usize::MAX;
+        let mut valid = true;
+        // Warm start (the previous state's limiting pair, then the smallest
+        // key), then the rest in order: a pair is evaluated only while its
+        // key is below the smallest radius found so far.
+        let warm = candidates
+            .iter()
+            .position(|c| c.index == self.last_limiting)
+            .unwrap_or(usize::MAX);
+        let first = [
+            warm,
+            if smallest.1 == warm {
+                usize::MAX
+            } else {
+                smallest.1
+            },
+        ];
+        let order = first
+            .into_iter()
+            .filter(|&i| i != usize::MAX)
+            .chain((0..candidates.len()).filter(|i| !first.contains(i)));
+        for i in order {
+            let cand = candidates[i];
+            if cand.key >= h {
+                continue;
+            }
+            let d = if cand.lb > floor && cand.ub - cand.lb <= TIGHT * (cand.lb - floor) {
+                cand.lb
+            } else if cand.ub.is_finite() {
+                // A box: its separating-axis bound beats the finer one.
+                let (c, o) = (cand.index / n_obs, cand.index % n_obs);
+                let (a, b) = &self.segments_w[c];
+                self.world
+                    .proximity(a, b, self.radii[c], ObstacleId(o))
+                    .distance
+            } else {
+                match self.pair_distance(cand.index, h) {
+                    Some(d) => d,
+                    None => continue,
+                }
             };
             if d <= floor {
                 valid = false;
                 break;
             }
-            if bound > 0.0 {
-                h = h.min((d - floor) / bound * COVER_SHRINK);
+            let radius = self.pair_cover(cand.index, d - floor) * COVER_SHRINK;
+            if radius < h {
+                h = radius;
+                limiting = cand.index;
             }
         }
+        self.last_limiting = limiting;
         self.candidates = candidates;
         valid.then_some(h)
     }
@@ -650,6 +974,91 @@ mod tests {
             // The bound is not vacuous: some point uses a fair part of it.
             assert!(small > 0.3 && large > 0.3, "{small} {large}");
         }
+    }
+
+    /// Brute force for the local bound: along random segments from random
+    /// states, no sampled point of any capsule (nor of a self pair's later
+    /// capsule in the earlier one's frame) moves farther by s than the local
+    /// bound for t = s. Returns the mean of local / global bound at t = 1.
+    fn local_bound_holds(robot: &Robot, seed: u64, segments: usize, max_step: f64) -> f64 {
+        let world = World::new(&[]).unwrap();
+        let mut v = MotionValidator::new(robot, &world, ValidatorOptions::default());
+        let mut rng = Lcg::new(seed);
+        let n_caps = robot.capsules.len();
+        let (mut ratio_sum, mut ratio_n) = (0.0, 0usize);
+        for _ in 0..segments {
+            let q0 = random_q(robot, &mut rng);
+            let dq: Vec<f64> = q0
+                .iter()
+                .zip(&robot.joints)
+                .map(|(q, j)| (q + rng.uniform(-max_step, max_step)).clamp(j.lower, j.upper) - q)
+                .collect();
+            let pts: Vec<Vec<(usize, Vec3)>> = (0..n_caps)
+                .map(|c| capsule_points(robot, c, &mut rng))
+                .collect();
+            let start: Vec<Vec<Vec3>> = pts.iter().map(|p| world_points(robot, &q0, p)).collect();
+            let rel = |q: &[f64], k: usize| {
+                let (i, j) = robot.self_pairs[k];
+                let (fi, fj) = (robot.capsules[i].frame, robot.capsules[j].frame);
+                let (later, fo) = if fi <= fj { (j, fi) } else { (i, fj) };
+                let poses = robot.forward_kinematics(q).unwrap();
+                let inv = poses[fo].inverse() * poses[robot.capsules[later].frame];
+                pts[later]
+                    .iter()
+                    .map(|(_, p)| inv * nalgebra::Point3::from(*p))
+                    .collect::<Vec<_>>()
+            };
+            let rel0: Vec<_> = (0..robot.self_pairs.len()).map(|k| rel(&q0, k)).collect();
+            let at_one = v.local_displacement_bounds(&q0, &dq, 1.0);
+            for (c, local) in at_one.iter().take(n_caps).enumerate() {
+                let g = v.displacement_bound(c, &dq);
+                if g > 0.0 {
+                    assert!(*local <= g + 1e-15);
+                    ratio_sum += local / g;
+                    ratio_n += 1;
+                }
+            }
+            for k in 1..=100 {
+                let s = k as f64 / 100.0;
+                let bounds = v.local_displacement_bounds(&q0, &dq, s);
+                let q: Vec<f64> = q0.iter().zip(&dq).map(|(a, d)| a + s * d).collect();
+                for c in 0..n_caps {
+                    let now = world_points(robot, &q, &pts[c]);
+                    for (p, p0) in now.iter().zip(&start[c]) {
+                        let moved = (p - p0).norm();
+                        assert!(
+                            moved <= bounds[c] + 1e-12,
+                            "capsule {c} at s = {s}: moved {moved} m > local bound {} m",
+                            bounds[c]
+                        );
+                    }
+                }
+                for k in 0..robot.self_pairs.len() {
+                    for (p, p0) in rel(&q, k).iter().zip(&rel0[k]) {
+                        let moved = (p - p0).norm();
+                        let b = bounds[n_caps + k];
+                        assert!(moved <= b + 1e-12, "self pair {k}: {moved} > {b}");
+                    }
+                }
+            }
+        }
+        ratio_sum / ratio_n.max(1) as f64
+    }
+
+    #[test]
+    fn local_displacement_bound_holds_against_brute_force() {
+        for name in ["panda", "xarm7"] {
+            let robot = builtin(name).unwrap();
+            let small = local_bound_holds(&robot, 21, 30, 0.3);
+            let large = local_bound_holds(&robot, 22, 15, 3.0);
+            println!(
+                "{name}: local / global bound at t = 1: {small:.2} (0.3 rad), {large:.2} (3 rad)"
+            );
+            // Tighter than the global bound on short motions.
+            assert!(small < 0.9, "{small}");
+        }
+        let robot = Robot::from_urdf(PRISMATIC, "base", "l3").unwrap();
+        local_bound_holds(&robot, 23, 40, 1.0);
     }
 
     const PRISMATIC: &str = r#"<robot name="slide">
