@@ -182,6 +182,27 @@ python3 -c 'import json, sys; b = json.load(open(sys.argv[1])); b["planner"] = {
 print(json.dumps(b))' "$TMP/moveit.json" >"$TMP/moveit_opt.json"
 post_json mv3.out /v1/moveit/plan moveit_opt.json; check_error "moveit: bad planner setting" mv3.out "$STATUS" 422 "" planner.time_limit_s
 
+# Goal task: POST /v1/plan with `goal` instead of `path` plans a certified motion.
+cp tests/fixtures/goal/panda_post_goal.json "$TMP/goal.json"
+post_json goal.out /v1/plan goal.json
+check_status "POST /v1/plan (goal task)" 200 "$STATUS" goal.out
+check_json "goal task: solved, certified, samples from start to goal, clearance" goal.out 'd["report"]["kind"] == "plan"
+    and d["report"]["solved"] is True and d["report"]["certified"] is True
+    and d["report"]["clearance"]["min_m"] > 0 and len(d["samples"]) > 2
+    and close(d["samples"][0]["q"], [-2.0, -0.785, 0, -2.356, 0, 1.571, 0.785], 1e-9)
+    and close(d["samples"][-1]["q"], [2.0, -0.785, 0, -2.356, 0, 1.571, 0.785], 1e-9)'
+python3 -c 'import json, sys; b = json.load(open(sys.argv[1])); b["goal"]["q"][3] = 0.5
+print(json.dumps(b))' "$TMP/goal.json" >"$TMP/goal_bad.json"
+post_json goal1.out /v1/plan goal_bad.json; check_error "goal task: goal outside the limits" goal1.out "$STATUS" 422 "" "goal.q[3]"
+python3 -c 'import json, sys; b = json.load(open(sys.argv[1])); b["planner"] = {"range": -1}
+print(json.dumps(b))' "$TMP/goal.json" >"$TMP/goal_opt.json"
+post_json goal2.out /v1/plan goal_opt.json; check_error "goal task: bad planner setting" goal2.out "$STATUS" 422 "" planner.range
+python3 -c 'import json, sys; b = json.load(open(sys.argv[1])); b["planner"] = {"time_limit_s": 1e-6}
+print(json.dumps(b))' "$TMP/goal.json" >"$TMP/goal_time.json"
+post_json goal3.out /v1/plan goal_time.json
+check_json "goal task: no solution within the time limit is a 200 result" goal3.out 'd["report"]["solved"] is False
+    and d["report"]["failure"] == "no solution within the time limit" and d["samples"] == []'
+
 # clr_req OUT Q: a clearance request at Q against the study's obstacles.
 clr_req() { python3 -c 'import json, sys; s = json.load(open(sys.argv[1]))
 print(json.dumps({"robot": "xarm7", "q": json.loads(sys.argv[2]), "obstacles": s["obstacles"], "link_radius": 0.063}))' \

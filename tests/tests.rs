@@ -55,7 +55,7 @@ fn study_tracks_within_0_05_mm_without_collision() {
 #[test]
 fn numeric_gradient_run_matches_analytic_run() {
     let mut spec = study_spec();
-    spec.timing.duration = 2.0;
+    spec.timing.as_mut().unwrap().duration = 2.0;
     let analytic = sim::run(&Task::from_spec(&spec, &Limits::default()).unwrap()).unwrap();
     spec.control.gradient = nullpath::control::GradientMode::Numeric;
     let numeric = sim::run(&Task::from_spec(&spec, &Limits::default()).unwrap()).unwrap();
@@ -240,6 +240,8 @@ mod hostile;
 #[path = "it/robots.rs"]
 mod robots;
 
+#[path = "it/goal.rs"]
+mod goal;
 #[path = "it/moveit.rs"]
 mod moveit;
 #[path = "it/pose.rs"]

@@ -369,6 +369,52 @@ fn load(scenario: Option<&str>) -> Result<Task> {
     Task::from_spec(&spec, &Limits::default()).map_err(|e| anyhow::anyhow!("scenario {name}: {e}"))
 }
 
+/// `run` of a goal task: plan it, print the summary or the JSON
+/// (`{"samples", "report"}`), and with `--out` write report.json and
+/// trajectory.csv (t_s, q<i>_rad, qd<i>_rad_s).
+fn run_goal(
+    name: &str,
+    spec: &TaskSpec,
+    json: bool,
+    out_dir: Option<&std::path::Path>,
+) -> Result<()> {
+    let task = task::GoalTask::from_spec(spec, &Limits::default())
+        .map_err(|e| anyhow::anyhow!("scenario {name}: {e}"))?;
+    let run = sim::run_goal(&task).map_err(|e| anyhow::anyhow!("scenario {name}: {e}"))?;
+    if let Some(dir) = out_dir {
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+        std::fs::write(
+            dir.join("report.json"),
+            serde_json::to_vec_pretty(&run.report)?,
+        )?;
+        let n = task.robot.dof();
+        let mut csv = String::from("t_s");
+        for i in 1..=n {
+            csv.push_str(&format!(",q{i}_rad"));
+        }
+        for i in 1..=n {
+            csv.push_str(&format!(",qd{i}_rad_s"));
+        }
+        csv.push('\n');
+        for s in &run.samples {
+            csv.push_str(&format!("{}", s.t));
+            for v in s.q.iter().chain(&s.q_dot) {
+                csv.push_str(&format!(",{v}"));
+            }
+            csv.push('\n');
+        }
+        std::fs::write(dir.join("trajectory.csv"), csv)?;
+    }
+    if json {
+        let stdout = std::io::stdout().lock();
+        serde_json::to_writer(std::io::BufWriter::new(stdout), &run)?;
+        println!();
+    } else {
+        println!("{}", run.summary());
+    }
+    Ok(())
+}
+
 fn load_spec(scenario: Option<&str>) -> Result<(String, TaskSpec)> {
     let name = scenario.unwrap_or("study");
     let text = match task::scenario(name) {
@@ -810,7 +856,12 @@ fn run_cli() -> Result<()> {
             out: out_dir,
             quiet,
         } => {
-            let task = load(scenario.as_deref())?;
+            let (name, spec) = load_spec(scenario.as_deref())?;
+            if spec.goal.is_some() {
+                return run_goal(&name, &spec, json, out_dir.as_deref());
+            }
+            let task = Task::from_spec(&spec, &Limits::default())
+                .map_err(|e| anyhow::anyhow!("scenario {name}: {e}"))?;
             let out = run_with_progress(&task, quiet)?;
             if let Some(dir) = &out_dir {
                 write_results(dir, &task, &out)?;

@@ -73,7 +73,58 @@ impl Default for PlannerOptions {
     }
 }
 
+/// A planner setting outside its valid range.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{field}: {message}")]
+pub struct InvalidOption {
+    /// The setting (`range`, `goal_bias`, ...).
+    pub field: &'static str,
+    /// Its valid range.
+    pub message: &'static str,
+}
+
 impl PlannerOptions {
+    /// Every setting within its valid range, else the first one outside.
+    pub fn check(&self) -> Result<(), InvalidOption> {
+        let bad = |field, message| Err(InvalidOption { field, message });
+        let o = self;
+        if !(o.range.is_finite() && o.range > 0.0 && o.range <= 100.0) {
+            return bad("range", "must be in (0, 100] [rad]");
+        }
+        if !(0.0..=1.0).contains(&o.goal_bias) {
+            return bad("goal_bias", "must be in [0, 1]");
+        }
+        if !(o.time_limit_s.is_finite() && o.time_limit_s > 0.0 && o.time_limit_s <= 60.0) {
+            return bad("time_limit_s", "must be in (0, 60] [s]");
+        }
+        if !(o.simplify_time_limit_s.is_finite() && (0.0..=60.0).contains(&o.simplify_time_limit_s))
+        {
+            return bad("simplify_time_limit_s", "must be in [0, 60] [s]");
+        }
+        if o.simplify_attempts > 100_000 {
+            return bad("simplify_attempts", "must be <= 100000");
+        }
+        if !(o.clearance_m.is_finite() && (0.0..=1.0).contains(&o.clearance_m)) {
+            return bad("clearance_m", "must be in [0, 1] [m]");
+        }
+        if !(o.acceleration_limit.is_finite()
+            && o.acceleration_limit > 0.0
+            && o.acceleration_limit <= 1e4)
+        {
+            return bad("acceleration_limit", "must be in (0, 1e4] [rad/s^2]");
+        }
+        if !(o.default_velocity_limit.is_finite()
+            && o.default_velocity_limit > 0.0
+            && o.default_velocity_limit <= 1e4)
+        {
+            return bad("default_velocity_limit", "must be in (0, 1e4] [rad/s]");
+        }
+        if !(o.sample_dt.is_finite() && o.sample_dt >= 1e-3 && o.sample_dt <= 10.0) {
+            return bad("sample_dt", "must be in [1e-3, 10] [s]");
+        }
+        Ok(())
+    }
+
     fn rrt(&self) -> RrtOptions {
         RrtOptions {
             range: self.range,

@@ -599,7 +599,7 @@ mod tests {
         let mut spec =
             crate::task::TaskSpec::from_json(crate::task::scenario("moving_obstacles").unwrap())
                 .unwrap();
-        spec.timing.duration = 4.0;
+        spec.timing.as_mut().unwrap().duration = 4.0;
         let mut task = Task::from_spec(&spec, &crate::task::Limits::default()).unwrap();
         // Keep obstacle 1 still: one static and one moving obstacle.
         let still = crate::geometry::ObstacleId(1);

@@ -6,6 +6,7 @@
 mod budget;
 mod dto;
 mod error;
+mod goal;
 mod metrics;
 mod moveit;
 mod openapi;

@@ -46,42 +46,9 @@ pub(super) fn router() -> Router<AppState> {
 }
 
 /// Planner settings in their valid ranges, else a 422 naming the field.
-fn check_options(o: &PlannerOptions) -> Result<(), ApiError> {
-    let bad = |f: &str, m: &str| Err(ApiError::invalid(format!("planner.{f}"), m.to_string()));
-    if !(o.range.is_finite() && o.range > 0.0 && o.range <= 100.0) {
-        return bad("range", "must be in (0, 100] [rad]");
-    }
-    if !(0.0..=1.0).contains(&o.goal_bias) {
-        return bad("goal_bias", "must be in [0, 1]");
-    }
-    if !(o.time_limit_s.is_finite() && o.time_limit_s > 0.0 && o.time_limit_s <= 60.0) {
-        return bad("time_limit_s", "must be in (0, 60] [s]");
-    }
-    if !(o.simplify_time_limit_s.is_finite() && (0.0..=60.0).contains(&o.simplify_time_limit_s)) {
-        return bad("simplify_time_limit_s", "must be in [0, 60] [s]");
-    }
-    if o.simplify_attempts > 100_000 {
-        return bad("simplify_attempts", "must be <= 100000");
-    }
-    if !(o.clearance_m.is_finite() && (0.0..=1.0).contains(&o.clearance_m)) {
-        return bad("clearance_m", "must be in [0, 1] [m]");
-    }
-    if !(o.acceleration_limit.is_finite()
-        && o.acceleration_limit > 0.0
-        && o.acceleration_limit <= 1e4)
-    {
-        return bad("acceleration_limit", "must be in (0, 1e4] [rad/s^2]");
-    }
-    if !(o.default_velocity_limit.is_finite()
-        && o.default_velocity_limit > 0.0
-        && o.default_velocity_limit <= 1e4)
-    {
-        return bad("default_velocity_limit", "must be in (0, 1e4] [rad/s]");
-    }
-    if !(o.sample_dt.is_finite() && o.sample_dt >= 1e-3 && o.sample_dt <= 10.0) {
-        return bad("sample_dt", "must be in [1e-3, 10] [s]");
-    }
-    Ok(())
+pub(super) fn check_options(o: &PlannerOptions) -> Result<(), ApiError> {
+    o.check()
+        .map_err(|e| ApiError::invalid(format!("planner.{}", e.field), e.message.to_string()))
 }
 
 /// Plan a MoveIt PlanningScene + MotionPlanRequest with certified motions.

@@ -538,6 +538,9 @@ pub(super) async fn plan(
     let csv = wants_csv(&headers);
     let geometry = super::view::wants_geometry(query.include.as_deref())?;
     let spec = prepare(&state, spec).await?;
+    if spec.goal.is_some() {
+        return super::goal::plan_goal(&state, spec, csv, geometry).await;
+    }
     let format = if csv {
         OutputFormat::Csv
     } else if geometry {

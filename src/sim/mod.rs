@@ -4,6 +4,7 @@
 pub mod benchmark;
 mod csv;
 mod gradcheck;
+pub mod planned;
 mod report;
 mod size;
 
@@ -16,6 +17,7 @@ use serde::Serialize;
 
 pub use csv::{samples_to_csv, write_csv};
 pub use gradcheck::{gradcheck, GradcheckOptions, GradcheckOutcome, GradcheckReport};
+pub use planned::{run_goal, PlannedReport, PlannedRun};
 pub use report::{
     BelowMargin, ClearanceReport, JointReport, LimitViolation, LinkMin, OrientationTracking,
     PairName, Report, Sample, SmoothnessReport, StartReport, TimingReport, TrackingReport,

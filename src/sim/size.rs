@@ -159,7 +159,9 @@ mod tests {
 
     fn study(duration: f64) -> Task {
         let mut spec = TaskSpec::from_json(crate::task::scenario("study").unwrap()).unwrap();
-        spec.timing.duration = duration;
+        if let Some(timing) = spec.timing.as_mut() {
+            timing.duration = duration;
+        }
         Task::from_spec(&spec, &Limits::default()).unwrap()
     }
 

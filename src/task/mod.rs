@@ -2,6 +2,7 @@
 //! ([`spec`]), and its validation into a [`Task`] the engine can run.
 
 pub mod domain;
+pub mod goal;
 pub mod moveit;
 mod robot;
 pub mod scene;
@@ -11,6 +12,7 @@ mod tagged;
 pub mod tool;
 mod validate;
 
+pub use goal::{GoalSpec, GoalTask};
 pub use robot::{build_inline, resolve_robot, robot_error, robot_source};
 pub use scene::{SceneRef, SceneSpec};
 pub use shapes::{inline_files, inline_obstacle_files, FileAccess};

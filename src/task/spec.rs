@@ -24,10 +24,12 @@ pub struct TaskSpec {
     /// robot's ready pose (xArm 7) or from all zeros.
     #[serde(default)]
     pub start: StartSpec,
-    /// The end-effector path.
-    pub path: PathSpec,
-    /// Time law and run length.
-    pub timing: TimingSpec,
+    /// The end-effector path (a path task; absent in a goal task).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub path: Option<PathSpec>,
+    /// Time law and run length (a path task; absent in a goal task).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub timing: Option<TimingSpec>,
     /// Control parameters.
     #[serde(default)]
     pub control: ControlSpec,
@@ -60,6 +62,13 @@ pub struct TaskSpec {
     /// Third-level posture objective (null space of task and clearance).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub posture: Option<super::tool::PostureSpec>,
+    /// A goal task: plan a certified motion from `start.q` to this goal
+    /// instead of following `path` (give one of the two).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal: Option<super::goal::GoalSpec>,
+    /// Planner settings of a goal task (defaults as documented on each).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub planner: Option<crate::plan::PlannerOptions>,
 }
 
 fn default_true() -> bool {

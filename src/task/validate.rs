@@ -294,7 +294,19 @@ impl Task {
             }
         };
 
-        let path = match &spec.path {
+        if spec.goal.is_some() {
+            return Err(SpecError::invalid(
+                "goal",
+                "a goal task is planned (GoalTask), not run along a path",
+            ));
+        }
+        let Some(path_spec) = &spec.path else {
+            return Err(SpecError::invalid(
+                "path",
+                "missing: give path (and timing) or goal",
+            ));
+        };
+        let path = match path_spec {
             PathSpec::Line { from, to } => {
                 Path::line(position(from, "path.from")?, position(to, "path.to")?)
                     .map_err(|e| SpecError::invalid("path", e.to_string()))?
@@ -317,7 +329,18 @@ impl Task {
             }
         };
 
-        let timing = &spec.timing;
+        let Some(timing) = &spec.timing else {
+            return Err(SpecError::invalid(
+                "timing",
+                "missing: a path task needs timing",
+            ));
+        };
+        if spec.planner.is_some() {
+            return Err(SpecError::invalid(
+                "planner",
+                "planner settings need a goal",
+            ));
+        }
         let c = &spec.control;
         if !(c.dt.is_finite() && c.dt > 0.0 && c.dt <= limits.max_dt) {
             return Err(SpecError::invalid(

@@ -64,7 +64,7 @@ fn the_implicit_step_is_what_keeps_a_sharp_soft_min_smooth() {
 /// it gives the same minimum clearance and no chattering either.
 #[test]
 fn smooth_mode_with_numeric_gradients_follows_the_analytic_run() {
-    let short = |s: &mut TaskSpec| s.timing.duration = 30.0;
+    let short = |s: &mut TaskSpec| s.timing.as_mut().unwrap().duration = 30.0;
     let analytic = run("study", ControlMode::NullspaceSmooth, short);
     let numeric = run("study", ControlMode::NullspaceSmooth, |s| {
         short(s);
