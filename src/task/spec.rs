@@ -686,7 +686,29 @@ fn plain_struct_message(message: &str) -> String {
 impl TaskSpec {
     /// Parse JSON text; the error names the offending field path.
     pub fn from_json(text: &str) -> Result<Self, super::SpecError> {
-        parse_json(text)
+        let spec: Self = parse_json(text)?;
+        spec.check_kind()?;
+        Ok(spec)
+    }
+
+    /// A path task gives `path` and `timing`, a goal task `goal`: the
+    /// missing key of a path task is named as serde names it.
+    pub fn check_kind(&self) -> Result<(), super::SpecError> {
+        if self.goal.is_some() {
+            return Ok(());
+        }
+        for (given, key) in [
+            (self.path.is_some(), "path"),
+            (self.timing.is_some(), "timing"),
+        ] {
+            if !given {
+                return Err(super::SpecError::invalid(
+                    key,
+                    format!("missing field `{key}` (a path task needs path and timing; a goal task gives goal)"),
+                ));
+            }
+        }
+        Ok(())
     }
 }
 
@@ -697,6 +719,18 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, super
     use serde_json::error::Category;
     let de = &mut serde_json::Deserializer::from_str(text);
     let value: Result<T, _> = serde_path_to_error::deserialize(&mut *de);
+    // serde fills a struct from an array too, and a struct whose fields
+    // all have defaults from an empty one: every document is an object.
+    if value.is_ok() && text.trim_start().starts_with('[') {
+        let name = std::any::type_name::<T>()
+            .rsplit("::")
+            .next()
+            .unwrap_or("object");
+        return Err(super::SpecError::invalid(
+            "",
+            format!("expected a JSON object ({name}), not an array"),
+        ));
+    }
     if value.is_ok() {
         de.end().map_err(|e| super::SpecError {
             field: String::new(),

@@ -300,11 +300,9 @@ impl Task {
                 "a goal task is planned (GoalTask), not run along a path",
             ));
         }
+        spec.check_kind()?;
         let Some(path_spec) = &spec.path else {
-            return Err(SpecError::invalid(
-                "path",
-                "missing: give path (and timing) or goal",
-            ));
+            return Err(SpecError::invalid("path", "missing field `path`"));
         };
         let path = match path_spec {
             PathSpec::Line { from, to } => {
