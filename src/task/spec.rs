@@ -24,11 +24,16 @@ pub struct TaskSpec {
     /// robot's ready pose (xArm 7) or from all zeros.
     #[serde(default, deserialize_with = "super::strict::object")]
     pub start: StartSpec,
-    /// The end-effector path.
-    pub path: PathSpec,
-    /// Time law and run length.
-    #[serde(deserialize_with = "super::strict::object")]
-    pub timing: TimingSpec,
+    /// The end-effector path (a path task; absent in a goal task).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub path: Option<PathSpec>,
+    /// Time law and run length (a path task; absent in a goal task).
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "super::strict::object_opt"
+    )]
+    pub timing: Option<TimingSpec>,
     /// Control parameters.
     #[serde(default, deserialize_with = "super::strict::object")]
     pub control: ControlSpec,
@@ -69,6 +74,13 @@ pub struct TaskSpec {
         deserialize_with = "super::strict::object_opt"
     )]
     pub posture: Option<super::tool::PostureSpec>,
+    /// A goal task: plan a certified motion from `start.q` to this goal
+    /// instead of following `path` (give one of the two).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal: Option<super::goal::GoalSpec>,
+    /// Planner settings of a goal task (defaults as documented on each).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub planner: Option<crate::plan::PlannerOptions>,
 }
 
 fn default_true() -> bool {
@@ -799,7 +811,29 @@ fn plain_struct_message(message: &str) -> String {
 impl TaskSpec {
     /// Parse JSON text; the error names the offending field path.
     pub fn from_json(text: &str) -> Result<Self, super::SpecError> {
-        parse_json(text)
+        let spec: Self = parse_json(text)?;
+        spec.check_kind()?;
+        Ok(spec)
+    }
+
+    /// A path task gives `path` and `timing`, a goal task `goal`: the
+    /// missing key of a path task is named as serde names it.
+    pub fn check_kind(&self) -> Result<(), super::SpecError> {
+        if self.goal.is_some() {
+            return Ok(());
+        }
+        for (given, key) in [
+            (self.path.is_some(), "path"),
+            (self.timing.is_some(), "timing"),
+        ] {
+            if !given {
+                return Err(super::SpecError::invalid(
+                    key,
+                    format!("missing field `{key}` (a path task needs path and timing; a goal task gives goal)"),
+                ));
+            }
+        }
+        Ok(())
     }
 }
 

@@ -294,9 +294,30 @@ impl Task {
             }
         };
 
-        let path = super::path::path(&spec.path)?;
+        if spec.goal.is_some() {
+            return Err(SpecError::invalid(
+                "goal",
+                "a goal task is planned (GoalTask), not run along a path",
+            ));
+        }
+        spec.check_kind()?;
+        let Some(path_spec) = &spec.path else {
+            return Err(SpecError::invalid("path", "missing field `path`"));
+        };
+        let path = super::path::path(path_spec)?;
 
-        let timing = &spec.timing;
+        let Some(timing) = &spec.timing else {
+            return Err(SpecError::invalid(
+                "timing",
+                "missing: a path task needs timing",
+            ));
+        };
+        if spec.planner.is_some() {
+            return Err(SpecError::invalid(
+                "planner",
+                "planner settings need a goal",
+            ));
+        }
         let c = &spec.control;
         if !(c.dt.is_finite() && c.dt > 0.0 && c.dt <= limits.max_dt) {
             return Err(SpecError::invalid(

@@ -321,12 +321,12 @@ fn bad_paths_and_timing_name_the_field() {
 
 /// The spec's path, set (one place to change if `path` becomes optional).
 fn set_path(s: &mut TaskSpec, path: PathSpec) {
-    s.path = path;
+    s.path = Some(path);
 }
 
 /// The spec's timing (one place to change if `timing` becomes optional).
 fn timing(s: &mut TaskSpec) -> &mut task::spec::TimingSpec {
-    &mut s.timing
+    s.timing.as_mut().expect("a path task has a timing")
 }
 
 /// NaN cannot be written in JSON; a spec built in code can hold it, and a
