@@ -18,6 +18,8 @@
 //! R_dot = [omega] R drives it at e_o_dot = omega_d - omega near e_o = 0
 //! (Siciliano et al. 2009, sec. 3.7.3).
 
+use nalgebra::allocator::Allocator;
+use nalgebra::{DefaultAllocator, Dim, Dyn, OMatrix, OVector, U1};
 use serde::{Deserialize, Serialize};
 
 use crate::math::{Jac3, Pose, Rot3, Vec3};
@@ -187,28 +189,41 @@ impl ControlTask {
         }
     }
 
+    /// Feed-forward plus feedback: the tool point's velocity v_p [m/s] and
+    /// the angular velocity w [rad/s] the task asks for (unweighted).
+    fn rates(&self, s: &TaskState, target: &DesiredState, k_position: &Vec3) -> (Vec3, Vec3) {
+        let v_p = target.velocity + k_position.component_mul(&s.position_error);
+        let w = target.angular_velocity + self.k_rotation.component_mul(&s.orientation_error);
+        (v_p, w)
+    }
+
     /// The task velocity v (m rows, weighted) = feed-forward + K e, for the
     /// state `s` at `target`, written to `v`.
-    pub fn velocity_into(
+    ///
+    /// `D` is the row count: `Dyn`, or the fixed `U3` / `U5` / `U6` of the
+    /// kind (the controller's allocation-free step). A vector of the wrong
+    /// length is resized (a fixed `D` must match the kind's dimension).
+    pub fn velocity_into<D: Dim>(
         &self,
         s: &TaskState,
         target: &DesiredState,
         k_position: &Vec3,
-        v: &mut nalgebra::DVector<f64>,
-    ) {
+        v: &mut OVector<f64, D>,
+    ) where
+        DefaultAllocator: Allocator<D>,
+    {
         let l = self.rotation_weight_m;
-        let v_p = target.velocity + k_position.component_mul(&s.position_error);
-        let w = target.angular_velocity + self.k_rotation.component_mul(&s.orientation_error);
+        let (v_p, w) = self.rates(s, target, k_position);
         if v.len() != self.dim() {
-            *v = nalgebra::DVector::zeros(self.dim());
+            *v = OVector::zeros_generic(D::from_usize(self.dim()), U1);
         }
         match self.kind {
-            TaskKind::Position => v.copy_from(&v_p),
+            TaskKind::Position => v.fixed_rows_mut::<3>(0).copy_from(&v_p),
             TaskKind::Pose => {
                 v.fixed_rows_mut::<3>(0).copy_from(&v_p);
                 v.fixed_rows_mut::<3>(3).copy_from(&(w * l));
             }
-            TaskKind::Orientation => v.copy_from(&(w * l)),
+            TaskKind::Orientation => v.fixed_rows_mut::<3>(0).copy_from(&(w * l)),
             TaskKind::PositionAxis => {
                 let (b1, b2) = perpendicular_basis(&s.rotation.matrix().column(2).into_owned());
                 v.fixed_rows_mut::<3>(0).copy_from(&v_p);
@@ -220,36 +235,41 @@ impl ControlTask {
 
     /// The m x n task Jacobian (weighted rows) at the chain's frames
     /// `poses_w`, written to `jac`; `lin` is scratch for the 3 x n position
-    /// Jacobian of the tool point.
-    pub fn jacobian_into(
+    /// Jacobian of the tool point. `D` as in [`ControlTask::velocity_into`].
+    pub fn jacobian_into<D: Dim>(
         &self,
         robot: &Robot,
         poses_w: &[Pose],
         lin: &mut Jac3,
-        jac: &mut nalgebra::DMatrix<f64>,
-    ) {
+        jac: &mut OMatrix<f64, D, Dyn>,
+    ) where
+        DefaultAllocator: Allocator<D, Dyn>,
+    {
         let n = robot.dof();
         let m = self.dim();
         if jac.nrows() != m || jac.ncols() != n {
-            *jac = nalgebra::DMatrix::zeros(m, n);
+            *jac = OMatrix::zeros_generic(D::from_usize(m), Dyn(n));
         }
         let pose = self.tool_pose(robot, poses_w);
         let p = pose.translation.vector;
         robot.point_jacobian_into(poses_w, n, &p, lin);
         let l = self.rotation_weight_m;
-        let z = pose.rotation.matrix().column(2).into_owned();
-        let (b1, b2) = perpendicular_basis(&z);
+        let (b1, b2) = if self.kind == TaskKind::PositionAxis {
+            perpendicular_basis(&pose.rotation.matrix().column(2).into_owned())
+        } else {
+            (Vec3::new(0.0, 0.0, 0.0), Vec3::new(0.0, 0.0, 0.0))
+        };
         for j in 0..n {
             let omega = robot.angular_column(poses_w, j);
             let lin_j = lin.column(j).into_owned();
             let mut col = jac.column_mut(j);
             match self.kind {
-                TaskKind::Position => col.copy_from(&lin_j),
+                TaskKind::Position => col.fixed_rows_mut::<3>(0).copy_from(&lin_j),
                 TaskKind::Pose => {
                     col.fixed_rows_mut::<3>(0).copy_from(&lin_j);
                     col.fixed_rows_mut::<3>(3).copy_from(&(omega * l));
                 }
-                TaskKind::Orientation => col.copy_from(&(omega * l)),
+                TaskKind::Orientation => col.fixed_rows_mut::<3>(0).copy_from(&(omega * l)),
                 TaskKind::PositionAxis => {
                     col.fixed_rows_mut::<3>(0).copy_from(&lin_j);
                     col[3] = l * b1.dot(&omega);

@@ -6,7 +6,9 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
-use nullpath::control::{solve_position_ik, ControlMode, Controller, GradientMode};
+use nullpath::control::{
+    solve_position_ik, solve_task_ik, ControlMode, Controller, GradientMode, TaskKind,
+};
 use nullpath::geometry::World;
 use nullpath::math::VecN;
 use nullpath::scenes::scale_scene;
@@ -71,6 +73,12 @@ fn study() -> Task {
 fn start_q(task: &Task) -> Vec<f64> {
     match &task.start {
         Start::Exact(q) => q.clone(),
+        Start::Seed(seed, ik) if task.control_task.kind != TaskKind::Position => {
+            let target = task.trajectory.desired(task.t_start);
+            let r = solve_task_ik(&task.robot, seed, &task.control_task, &target, ik);
+            assert!(r.converged);
+            r.q
+        }
         Start::Seed(seed, ik) => {
             let target = task.trajectory.desired(task.t_start).position;
             let r = solve_position_ik(&task.robot, seed, &target, ik);
@@ -86,7 +94,12 @@ fn loop_allocations(task: &Task, mode: ControlMode, gradient: GradientMode, step
     let mut options = task.control;
     options.mode = mode;
     options.gradient = gradient;
-    let mut controller = Controller::new(&task.robot, options);
+    let mut controller = Controller::with_task(
+        &task.robot,
+        options,
+        task.control_task,
+        task.posture.clone(),
+    );
     let mut q = start_q(task);
     let mut q_dot = VecN::zeros(task.robot.dof());
     let mut step = |k: usize, q: &mut Vec<f64>, q_dot: &mut VecN| {
@@ -153,4 +166,23 @@ fn control_step_does_not_allocate_on_the_panda_with_self_collision() {
     let task = Task::from_spec(&spec, &Limits::default()).unwrap();
     assert!(!task.robot.self_pairs.is_empty());
     assert_no_allocation(&task, 300);
+}
+
+/// The 6-row pose task (pose_study) and the same task with a posture
+/// objective: fixed-size rows, scratch posture vectors.
+#[test]
+fn control_step_does_not_allocate_on_pose_tasks() {
+    let spec = TaskSpec::from_json(task::scenario("pose_study").unwrap()).unwrap();
+    let mut task = Task::from_spec(&spec, &Limits::default()).unwrap();
+    assert_eq!(task.control_task.kind, TaskKind::Pose);
+    assert_no_allocation(&task, 500);
+    task.posture = Some(nullpath::control::Posture {
+        reference: vec![0.0; task.robot.dof()],
+        gain: 1.0,
+    });
+    assert_no_allocation(&task, 500);
+    for kind in [TaskKind::PositionAxis, TaskKind::Orientation] {
+        task.control_task.kind = kind;
+        assert_no_allocation(&task, 200);
+    }
 }

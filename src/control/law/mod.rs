@@ -44,7 +44,7 @@ use super::implicit::ImplicitStep;
 use super::qp::DenseQp;
 use crate::geometry::{ObstacleId, Pair, ProximityCache, World};
 use nalgebra::allocator::Allocator;
-use nalgebra::{DefaultAllocator, DimMin, Dyn, OMatrix, OVector};
+use nalgebra::{DefaultAllocator, DimMin, DimName, Dyn, OMatrix, OVector, U3, U5, U6};
 
 use super::task::{ControlTask, TaskKind};
 use crate::math::{Jac3, Pose, Rot3, Vec3, VecN};
@@ -215,9 +215,14 @@ pub struct Controller {
     position_fast_path: bool,
     /// The third-level posture objective, if any.
     posture: Option<Posture>,
-    /// m x n task Jacobian and task velocity of the general path.
-    jac_task: nalgebra::DMatrix<f64>,
-    task_v: VecN,
+    /// m x n task Jacobians of the general path, fixed row counts
+    /// (m = 3: `orientation` or a tool frame; 5: `position_axis`; 6: `pose`).
+    jac_task3: OMatrix<f64, U3, Dyn>,
+    jac_task5: OMatrix<f64, U5, Dyn>,
+    jac_task6: OMatrix<f64, U6, Dyn>,
+    /// Posture scratch: the projected objective u and clearance gradient a.
+    posture_u: VecN,
+    posture_a: VecN,
     eval: ClearanceEval,
     probe: ClearanceEval,
     jac_ee: Jac3,
@@ -264,8 +269,11 @@ impl Controller {
             position_fast_path: task.kind == TaskKind::Position
                 && task.pose_tip_tcp == Pose::identity(),
             posture,
-            jac_task: nalgebra::DMatrix::zeros(task.dim(), n),
-            task_v: VecN::zeros(task.dim()),
+            jac_task3: OMatrix::zeros_generic(U3, Dyn(n)),
+            jac_task5: OMatrix::zeros_generic(U5, Dyn(n)),
+            jac_task6: OMatrix::zeros_generic(U6, Dyn(n)),
+            posture_u: VecN::zeros(n),
+            posture_a: VecN::zeros(n),
             eval: ClearanceEval::new(robot),
             probe: ClearanceEval::new(robot),
             jac_ee: Jac3::zeros(n),
@@ -338,18 +346,57 @@ impl Controller {
                 qp_relaxed,
             });
         }
-        // Any task: m weighted rows, dynamic size.
+        // Any task: m weighted rows, fixed size per kind.
+        match self.task.dim() {
+            3 => {
+                let mut jac =
+                    std::mem::replace(&mut self.jac_task3, OMatrix::zeros_generic(U3, Dyn(0)));
+                let out = self.task_step(robot, world, q, desired, closest, &mut jac, q_dot);
+                self.jac_task3 = jac;
+                out
+            }
+            5 => {
+                let mut jac =
+                    std::mem::replace(&mut self.jac_task5, OMatrix::zeros_generic(U5, Dyn(0)));
+                let out = self.task_step(robot, world, q, desired, closest, &mut jac, q_dot);
+                self.jac_task5 = jac;
+                out
+            }
+            _ => {
+                let mut jac =
+                    std::mem::replace(&mut self.jac_task6, OMatrix::zeros_generic(U6, Dyn(0)));
+                let out = self.task_step(robot, world, q, desired, closest, &mut jac, q_dot);
+                self.jac_task6 = jac;
+                out
+            }
+        }
+    }
+
+    /// The step of a task with `D` weighted rows (`D` its dimension), the
+    /// Jacobian written to `jac` (the controller's scratch of that size).
+    #[allow(clippy::too_many_arguments)]
+    fn task_step<D>(
+        &mut self,
+        robot: &Robot,
+        world: &World,
+        q: &[f64],
+        desired: &DesiredState,
+        closest: Option<Pair>,
+        jac: &mut OMatrix<f64, D, Dyn>,
+        q_dot: &mut VecN,
+    ) -> Result<StepOutput, ControllerError>
+    where
+        D: DimName + DimMin<D, Output = D>,
+        DefaultAllocator: Allocator<D, Dyn> + Allocator<D, D> + Allocator<D>,
+    {
         let state = self.task.state(robot, &self.eval.poses_w, desired);
-        let mut v = std::mem::replace(&mut self.task_v, VecN::zeros(0));
-        let mut jac = std::mem::replace(&mut self.jac_task, nalgebra::DMatrix::zeros(0, 0));
+        let mut v = OVector::<f64, D>::zeros();
         self.task
             .velocity_into(&state, desired, &self.options.k, &mut v);
         self.task
-            .jacobian_into(robot, &self.eval.poses_w, &mut self.jac_ee, &mut jac);
-        let solved = self.solve_task(robot, world, q, &jac, &v, q_dot);
-        self.task_v = v;
-        self.jac_task = jac;
-        let (manipulability, lambda2, qp_relaxed) = solved?;
+            .jacobian_into(robot, &self.eval.poses_w, &mut self.jac_ee, jac);
+        let (manipulability, lambda2, qp_relaxed) =
+            self.solve_task(robot, world, q, jac, &v, q_dot)?;
         Ok(StepOutput {
             position: state.position,
             error: state.position_error,
@@ -388,22 +435,38 @@ impl Controller {
     {
         let rows = jac.shape_generic().0;
         let m = rows.value();
-        // J J^T as a sum of column outer products (no allocation when fixed).
+        // J J^T as a sum of column outer products (no allocation when
+        // fixed): the lower triangle, mirrored (c_i c_j = c_j c_i exactly).
         let mut jjt = OMatrix::<f64, D, D>::zeros_generic(rows, rows);
         for c in jac.column_iter() {
             for j in 0..m {
-                for i in 0..m {
+                for i in j..m {
                     jjt[(i, j)] += c[i] * c[j];
                 }
             }
         }
-        let manipulability = jjt.determinant().max(0.0).sqrt();
+        for j in 0..m {
+            for i in j + 1..m {
+                jjt[(j, i)] = jjt[(i, j)];
+            }
+        }
+        // det J J^T: closed form for m = 3 (the study's figures), else from
+        // the Cholesky factor of the undamped J J^T (prod L_ii^2; 0 when it
+        // is not positive definite), which is reused when no damping applies.
+        let (manipulability, undamped) = if m == 3 {
+            (jjt.determinant().max(0.0).sqrt(), None)
+        } else {
+            match jjt.clone_owned().cholesky() {
+                Some(c) => (c.determinant().max(0.0).sqrt(), Some(c)),
+                None => (0.0, None),
+            }
+        };
         // The threshold w0 is a volume [m^3]: an m-row task compares
         // w^(3/m), the same for m = 3.
-        let w_eq = if m == 3 {
-            manipulability
-        } else {
-            manipulability.powf(3.0 / m as f64)
+        let w_eq = match m {
+            3 => manipulability,
+            6 => manipulability.sqrt(),
+            _ => manipulability.powf(3.0 / m as f64),
         };
         let mut lambda2 = self.options.damping * self.options.damping;
         let w0 = self.options.singularity_threshold;
@@ -411,10 +474,15 @@ impl Controller {
             let r = w_eq / w0;
             lambda2 += self.options.max_damping * self.options.max_damping * (1.0 - r * r);
         }
-        for i in 0..m {
-            jjt[(i, i)] += lambda2;
-        }
-        let chol = jjt.cholesky().ok_or(ControllerError::Singular)?;
+        let chol = match undamped {
+            Some(c) if lambda2 == 0.0 => c,
+            _ => {
+                for i in 0..m {
+                    jjt[(i, i)] += lambda2;
+                }
+                jjt.cholesky().ok_or(ControllerError::Singular)?
+            }
+        };
         let implicit = self.options.mode != ControlMode::NullspaceGradient
             && self.options.smooth_step == SmoothStep::Implicit
             && self.pairs.len() > 1;

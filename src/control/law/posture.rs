@@ -53,27 +53,26 @@ impl Controller {
         let Some(posture) = &self.posture else {
             return;
         };
-        let n = q.len();
-        // u = k_p (q_ref - q), then N_1 u = u - J^T M^-1 J u.
-        let mut u = VecN::from_iterator(
-            n,
-            q.iter()
-                .zip(&posture.reference)
-                .map(|(qi, ri)| posture.gain * (ri - qi)),
-        );
-        let ju = jac * &u;
+        // u = k_p (q_ref - q), then N_1 u = u - J^T M^-1 J u (on scratch:
+        // no allocation).
+        let u = &mut self.posture_u;
+        for ((ui, qi), ri) in u.iter_mut().zip(q).zip(&posture.reference) {
+            *ui = posture.gain * (ri - qi);
+        }
+        let ju = jac * &*u;
         let y = chol.solve(&ju);
         u.gemv_tr(-1.0, jac, &y, 1.0);
         // a = N_1 grad V; remove u's component along a.
-        let mut a = self.grad.clone();
-        let ja = jac * &a;
+        let a = &mut self.posture_a;
+        a.copy_from(&self.grad);
+        let ja = jac * &*a;
         let ya = chol.solve(&ja);
         a.gemv_tr(-1.0, jac, &ya, 1.0);
         let aa = a.norm_squared();
         if aa > 1e-24 {
-            let c = a.dot(&u) / aa;
-            u.axpy(-c, &a, 1.0);
+            let c = a.dot(u) / aa;
+            u.axpy(-c, a, 1.0);
         }
-        *q_dot += &u;
+        *q_dot += &*u;
     }
 }
