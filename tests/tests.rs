@@ -244,5 +244,7 @@ mod robots;
 mod moveit;
 #[path = "it/pose.rs"]
 mod pose;
+#[path = "it/retime.rs"]
+mod retime;
 #[path = "it/shapes.rs"]
 mod shapes;

@@ -137,6 +137,9 @@ pub struct Joint {
     pub upper: f64,
     /// Velocity limit [rad/s or m/s] (+inf when the URDF gives none).
     pub velocity_limit: f64,
+    /// Acceleration limit [rad/s^2 or m/s^2] from the URDF's
+    /// `drake:acceleration` (None when it gives none; see [`super::limits`]).
+    pub acceleration_limit: Option<f64>,
 }
 
 /// A collision capsule rigidly attached to one frame of the chain.
@@ -442,6 +445,7 @@ impl Robot {
                         lower,
                         upper,
                         velocity_limit,
+                        acceleration_limit: None,
                     });
                     pending = Pose::identity();
                     frame_links.push(j.child.link.clone());
@@ -498,6 +502,13 @@ impl Robot {
                 });
                 stack.push(links.len() - 1);
             }
+        }
+        let names: Vec<String> = joints.iter().map(|j| j.name.clone()).collect();
+        for (joint, a) in joints
+            .iter_mut()
+            .zip(super::limits::drake_accelerations(desc.urdf, &names))
+        {
+            joint.acceleration_limit = a;
         }
         let mut robot = Robot {
             name: model.name.clone(),

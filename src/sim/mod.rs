@@ -5,6 +5,7 @@ pub mod benchmark;
 mod csv;
 mod gradcheck;
 mod report;
+mod retimed;
 mod size;
 
 pub(crate) use report::pair_name;
@@ -21,6 +22,7 @@ pub use report::{
     PairName, Report, Sample, SmoothnessReport, StartReport, TimingReport, TrackingReport,
 };
 pub use report::{TrackingFailure, MAX_BELOW_MARGIN_INTERVALS, TRACKING_FAILURE_M};
+pub use retimed::{RetimeBinding, RetimeReport, MAX_RETIMED_SAMPLE_FACTOR};
 pub use size::{OutputFormat, SizeBound};
 
 use crate::control::{solve_task_ik, ClearanceEval, Controller, ControllerError};
@@ -81,6 +83,21 @@ pub enum SimError {
         /// What went non-finite.
         what: &'static str,
     },
+    /// The joint path could not be retimed (`retime`).
+    #[error("retiming the joint path: {source}")]
+    Retime {
+        /// The retimer's error.
+        source: crate::trajectory::retime::RetimeError,
+    },
+    /// The retimed motion is too long to sample (more than
+    /// [`MAX_RETIMED_SAMPLE_FACTOR`] times the run's samples).
+    #[error("the retimed motion lasts {duration_s:.3} s against the run's {run_duration_s} s: too many samples; raise retime.vel_scale / retime.acc_scale")]
+    RetimeTooLong {
+        /// Retimed duration [s].
+        duration_s: f64,
+        /// The run's duration [s].
+        run_duration_s: f64,
+    },
     /// The run was cancelled from outside (time limit, client gone).
     #[error("cancelled at t = {t_s} s")]
     Cancelled {
@@ -97,6 +114,7 @@ impl SimError {
             | SimError::JointLimit { .. }
             | SimError::StartInCollision { .. } => "start",
             SimError::Controller { .. } => "control.damping",
+            SimError::Retime { .. } | SimError::RetimeTooLong { .. } => "retime",
             _ => "",
         }
     }
@@ -241,8 +259,12 @@ pub fn run_with(
     }
     let elapsed = started.elapsed().as_secs_f64();
     progress(task.steps, task.steps);
-    Ok(RunOutput {
+    let mut output = RunOutput {
         report: acc.finish(elapsed),
         samples,
-    })
+    };
+    if let Some(settings) = &task.retime {
+        retimed::retime_run(task, settings, &mut output)?;
+    }
+    Ok(output)
 }

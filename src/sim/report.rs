@@ -321,6 +321,11 @@ pub struct Report {
     /// Third level: the posture objective's figures (with `posture`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub posture: Option<crate::control::PostureReport>,
+    /// The retimed motion (with `retime`): duration, limits, binding
+    /// constraints; the samples are then the retimed ones, the figures
+    /// above those of the controller's run.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub retime: Option<super::retimed::RetimeReport>,
 }
 
 fn arr(v: &crate::math::Vec3) -> [f64; 3] {
@@ -676,6 +681,7 @@ impl<'a> Accumulator<'a> {
                     mean_rad: self.posture.2 / count,
                     max_rad: self.posture.3,
                 }),
+            retime: None,
         }
     }
 }

@@ -3,6 +3,7 @@
 
 pub mod domain;
 pub mod moveit;
+pub mod retime;
 mod robot;
 pub mod scene;
 mod shapes;

@@ -60,6 +60,11 @@ pub struct TaskSpec {
     /// Third-level posture objective (null space of task and clearance).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub posture: Option<super::tool::PostureSpec>,
+    /// Time-optimal retiming of the run's joint path within the joint
+    /// velocity and acceleration limits; the samples are then the retimed
+    /// ones and the report gives `retime`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub retime: Option<super::retime::RetimeSpec>,
 }
 
 fn default_true() -> bool {

@@ -113,6 +113,8 @@ pub struct Task {
     pub control_task: crate::control::ControlTask,
     /// Third-level posture objective.
     pub posture: Option<crate::control::Posture>,
+    /// Time-optimal retiming of the run's joint path (with `retime`).
+    pub retime: Option<super::retime::RetimeSettings>,
 }
 
 /// The rotation of a posed obstacle: `orientation` (a quaternion
@@ -485,6 +487,17 @@ impl Task {
             .as_ref()
             .map(|p| super::tool::posture(p, &robot, c.dt))
             .transpose()?;
+        let retime = spec
+            .retime
+            .as_ref()
+            .map(|r| super::retime::retime(r, &robot))
+            .transpose()?;
+        if retime.is_some() && world.is_moving() {
+            return Err(SpecError::invalid(
+                "retime",
+                "a run with moving obstacles cannot be retimed (the obstacles move on the run's clock)",
+            ));
+        }
 
         Ok(Task {
             name: spec.name.clone().unwrap_or_else(|| "task".into()),
@@ -504,6 +517,7 @@ impl Task {
             sample_every,
             control_task,
             posture,
+            retime,
         })
     }
 

@@ -98,8 +98,8 @@ pub enum LimitKind {
     Acceleration,
 }
 
-/// A binding constraint: joint, kind and the share of the grid points where
-/// it is active (within 1e-6 relative).
+/// A binding constraint: joint, kind, the share of the grid points where
+/// it is active (within 1e-6 relative) and where along the path.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, utoipa::ToSchema)]
 pub struct Binding {
     /// Joint index.
@@ -108,7 +108,16 @@ pub struct Binding {
     pub kind: LimitKind,
     /// Fraction of the grid points where it binds, in [0, 1].
     pub fraction: f64,
+    /// Where it binds: intervals [from, to] of the path fraction s / s_end
+    /// (joint-space arc length, 0 at the start, 1 at the end), in path
+    /// order; the first [`MAX_BINDING_INTERVALS`] only.
+    pub path_intervals: Vec<[f64; 2]>,
+    /// Number of such intervals, listed or not.
+    pub interval_count: usize,
 }
+
+/// Intervals listed per binding constraint (keeps a report bounded).
+pub const MAX_BINDING_INTERVALS: usize = 32;
 
 /// One output sample of a retimed path.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, utoipa::ToSchema)]
@@ -233,13 +242,15 @@ pub fn topp_ra(
             rounds,
             samples: Vec::new(),
         };
-        out.samples = out.sample_every(options.sample_dt);
-        let (rv, ra) = sample_ratios(&out.samples, vel_max, acc_max);
+        // The check on the sample positions alone (no per-sample vectors).
+        let (times, positions) = out.positions_every(options.sample_dt);
+        let (rv, ra) = position_ratios(&times, &positions, vel_max, acc_max);
         out.max_velocity_ratio = rv;
         out.max_acceleration_ratio = ra;
         // Rounding of the differences themselves is ~1e-10 relative: below
         // CHECK_SLACK an excess is not one.
         if (rv <= 1.0 + CHECK_SLACK && ra <= 1.0 + CHECK_SLACK) || rounds >= options.max_rounds {
+            out.samples = out.sample_every(options.sample_dt);
             return Ok(out);
         }
         // Tighten by the excess (and a little more) and retime.
@@ -269,6 +280,31 @@ pub fn sample_ratios(samples: &[RetimedSample], vel_max: &[f64], acc_max: &[f64]
             // Non-uniform central differences (the last step is shorter).
             let v = (c.q[j] - a.q[j]) / (h0 + h1);
             let acc = 2.0 * ((c.q[j] - b.q[j]) / h1 - (b.q[j] - a.q[j]) / h0) / (h0 + h1);
+            rv = rv.max(v.abs() / vel_max[j]);
+            ra = ra.max(acc.abs() / acc_max[j]);
+        }
+    }
+    (rv, ra)
+}
+
+/// [`sample_ratios`] on sample times `t` [s] and positions `q` (row-major,
+/// samples x joints) [rad].
+fn position_ratios(t: &[f64], q: &[f64], vel_max: &[f64], acc_max: &[f64]) -> (f64, f64) {
+    let n = vel_max.len();
+    let (mut rv, mut ra): (f64, f64) = (0.0, 0.0);
+    for i in 1..t.len().saturating_sub(1) {
+        let (h0, h1) = (t[i] - t[i - 1], t[i + 1] - t[i]);
+        if h0 <= 0.0 || h1 <= 0.0 {
+            continue;
+        }
+        let (a, b, c) = (
+            &q[(i - 1) * n..i * n],
+            &q[i * n..(i + 1) * n],
+            &q[(i + 1) * n..(i + 2) * n],
+        );
+        for j in 0..n {
+            let v = (c[j] - a[j]) / (h0 + h1);
+            let acc = 2.0 * ((c[j] - b[j]) / h1 - (b[j] - a[j]) / h0) / (h0 + h1);
             rv = rv.max(v.abs() / vel_max[j]);
             ra = ra.max(acc.abs() / acc_max[j]);
         }
@@ -324,7 +360,72 @@ impl Lines {
 
     /// The interval of x in [0, x_max] admitting a u between the envelopes
     /// (None if empty).
+    ///
+    /// F(x) = min_j U_j(x) - max_i L_i(x) is concave and piecewise linear,
+    /// and the line of the pair active at any x lies above F everywhere, so
+    /// Newton steps on that line (the pair's crossing) from x_max reach the
+    /// largest feasible x from the right and, from 0, the smallest from the
+    /// left, without overshooting: a few O(L + U) passes instead of the L U
+    /// pair crossings (the same answer; see the test against the pairwise
+    /// intersection).
     fn feasible_x(&self) -> Option<(f64, f64)> {
+        if self.lower.is_empty() || self.upper.is_empty() {
+            return (self.x_max >= 0.0).then_some((0.0, self.x_max));
+        }
+        if !self.x_max.is_finite() {
+            return self.feasible_x_pairwise();
+        }
+        let hi = self.newton_edge(self.x_max, true)?;
+        let lo = self.newton_edge(0.0, false)?;
+        (lo <= hi).then_some((lo, hi))
+    }
+
+    /// The feasible edge reached from `x` moving left (`from_right`) or
+    /// right; None when no feasible x lies on that side.
+    fn newton_edge(&self, mut x: f64, from_right: bool) -> Option<f64> {
+        let mut previous: Option<[f64; 4]> = None;
+        for _ in 0..4 * (self.lower.len() + self.upper.len()) {
+            let (mut al, mut be, mut lmax) = (0.0, 0.0, f64::NEG_INFINITY);
+            for &(a, b) in &self.lower {
+                let v = a + b * x;
+                if v > lmax {
+                    (al, be, lmax) = (a, b, v);
+                }
+            }
+            let (mut ga, mut de, mut umin) = (0.0, 0.0, f64::INFINITY);
+            for &(g, d) in &self.upper {
+                let v = g + d * x;
+                if v < umin {
+                    (ga, de, umin) = (g, d, v);
+                }
+            }
+            // The pairwise form's tolerance: (be - de) x <= ga - al + slack.
+            let slack = 1e-12 * (ga.abs() + al.abs()).max(1.0);
+            let (c, r) = (be - de, ga - al);
+            // Feasible, or at the crossing of the same pair (to rounding).
+            if c * x <= r + slack || previous == Some([al, be, ga, de]) {
+                return Some(x);
+            }
+            previous = Some([al, be, ga, de]);
+            // The active pair's line lies above F: where it is negative, so
+            // is F. Move to its crossing if that lies on this side.
+            let next = (r + slack) / c;
+            let on_side = if from_right {
+                c > 0.0 && next >= 0.0
+            } else {
+                c < 0.0 && next <= self.x_max
+            };
+            if !on_side {
+                return None;
+            }
+            x = next;
+        }
+        let (lo, hi) = self.feasible_x_pairwise()?;
+        Some(if from_right { hi } else { lo })
+    }
+
+    /// The same interval by intersecting every pair's constraint (L U work).
+    fn feasible_x_pairwise(&self) -> Option<(f64, f64)> {
         let (mut lo, mut hi) = (0.0f64, self.x_max);
         for &(al, be) in &self.lower {
             for &(ga, de) in &self.upper {
@@ -408,42 +509,73 @@ fn solve_grid(
         }
         t[k + 1] = t[k] + 2.0 * (grid[k + 1] - grid[k]) / den;
     }
-    // Binding constraints at each grid point (the interval's u on its left).
+    // Binding constraints at each grid point (the interval's u on its left),
+    // with the runs of consecutive active points as path intervals.
     let mut counts = vec![[0usize; 2]; n];
+    let mut intervals: Vec<[Vec<[f64; 2]>; 2]> = vec![[Vec::new(), Vec::new()]; n];
+    let mut interval_counts = vec![[0usize; 2]; n];
+    let mut was_active = vec![[false; 2]; n];
+    let s_end = grid[last] - grid[0];
+    let frac = |k: usize| (grid[k] - grid[0]) / s_end;
     for k in 0..=last {
         let uk = u[k.min(last - 1)];
         for j in 0..n {
             let (d1, d2) = (dq[k * n + j], ddq[k * n + j]);
-            if (d1.abs() * sdot[k]) >= v[j] * (1.0 - 1e-6) {
-                counts[j][0] += 1;
-            }
-            if (d1 * uk + d2 * x[k]).abs() >= a[j] * (1.0 - 1e-6) {
-                counts[j][1] += 1;
+            let active = [
+                (d1.abs() * sdot[k]) >= v[j] * (1.0 - 1e-6),
+                (d1 * uk + d2 * x[k]).abs() >= a[j] * (1.0 - 1e-6),
+            ];
+            for c in 0..2 {
+                if active[c] {
+                    counts[j][c] += 1;
+                    if !was_active[j][c] {
+                        interval_counts[j][c] += 1;
+                        if intervals[j][c].len() < MAX_BINDING_INTERVALS {
+                            intervals[j][c].push([frac(k), frac(k)]);
+                        }
+                    } else if interval_counts[j][c] <= MAX_BINDING_INTERVALS {
+                        if let Some(iv) = intervals[j][c].last_mut() {
+                            iv[1] = frac(k);
+                        }
+                    }
+                }
+                was_active[j][c] = active[c];
             }
         }
     }
     let total = grid.len() as f64;
-    let mut binding: Vec<Binding> = counts
-        .iter()
-        .enumerate()
-        .flat_map(|(j, c)| {
-            [(LimitKind::Velocity, c[0]), (LimitKind::Acceleration, c[1])]
-                .into_iter()
-                .filter(|(_, count)| *count > 0)
-                .map(move |(kind, count)| Binding {
+    let mut binding: Vec<Binding> = Vec::new();
+    for j in 0..n {
+        for (c, kind) in [LimitKind::Velocity, LimitKind::Acceleration]
+            .into_iter()
+            .enumerate()
+        {
+            if counts[j][c] > 0 {
+                binding.push(Binding {
                     joint: j,
                     kind,
-                    fraction: count as f64 / total,
-                })
-        })
-        .collect();
+                    fraction: counts[j][c] as f64 / total,
+                    path_intervals: std::mem::take(&mut intervals[j][c]),
+                    interval_count: interval_counts[j][c],
+                });
+            }
+        }
+    }
     binding.sort_by(|p, q| q.fraction.total_cmp(&p.fraction));
     Ok((sdot, u, t, binding))
 }
 
 impl Retimed {
-    /// (q, q_dot, q_ddot) at time `t` [s] (clamped to [0, duration]).
-    pub fn eval(&self, t: f64) -> RetimedSample {
+    /// The joint-space arc length [rad] of each waypoint (the spline's
+    /// knots: 0 at the first, the path length at the last).
+    pub fn waypoint_s(&self) -> &[f64] {
+        self.spline.knots()
+    }
+
+    /// Path parameter s(t) [rad] (joint-space arc length from the first
+    /// waypoint), its rate s_dot [rad/s] and s_ddot [rad/s^2] at time `t`
+    /// [s] (clamped to [0, duration]).
+    pub fn path_state(&self, t: f64) -> (f64, f64, f64) {
         let t = t.clamp(0.0, self.duration_s);
         let last = self.grid_t.len() - 2;
         let k = self
@@ -456,6 +588,37 @@ impl Retimed {
         let s = (self.grid_s[k] + self.sdot[k] * tau + 0.5 * u * tau * tau)
             .clamp(self.grid_s[k], self.grid_s[k + 1]);
         let sd = (self.sdot[k] + u * tau).max(0.0);
+        (s, sd, u)
+    }
+
+    /// The sample times of [`Retimed::sample_every`] and q at each
+    /// (row-major, samples x joints) [rad].
+    fn positions_every(&self, dt: f64) -> (Vec<f64>, Vec<f64>) {
+        let n = self.spline.dim();
+        let times = self.sample_times(dt);
+        let mut q = vec![0.0; times.len() * n];
+        let (mut d1, mut d2) = (vec![0.0; n], vec![0.0; n]);
+        for (i, &t) in times.iter().enumerate() {
+            let (s, _, _) = self.path_state(t);
+            self.spline
+                .eval_into(s, &mut q[i * n..(i + 1) * n], &mut d1, &mut d2);
+        }
+        (times, q)
+    }
+
+    /// Sample times every `dt` [s] from 0, the last at the duration.
+    fn sample_times(&self, dt: f64) -> Vec<f64> {
+        let regular = ((self.duration_s / dt - 0.5).floor().max(0.0)) as usize;
+        (0..=regular)
+            .map(|i| i as f64 * dt)
+            .chain(std::iter::once(self.duration_s))
+            .collect()
+    }
+
+    /// (q, q_dot, q_ddot) at time `t` [s] (clamped to [0, duration]).
+    pub fn eval(&self, t: f64) -> RetimedSample {
+        let t = t.clamp(0.0, self.duration_s);
+        let (s, sd, u) = self.path_state(t);
         let n = self.spline.dim();
         let (mut q, mut d1, mut d2) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         self.spline.eval_into(s, &mut q, &mut d1, &mut d2);
@@ -476,10 +639,8 @@ impl Retimed {
     /// Samples every `dt` [s] from 0, the last at the duration (the last
     /// step between dt/2 and 3 dt/2, so that differences stay well scaled).
     pub fn sample_every(&self, dt: f64) -> Vec<RetimedSample> {
-        let regular = ((self.duration_s / dt - 0.5).floor().max(0.0)) as usize;
-        (0..=regular)
-            .map(|i| i as f64 * dt)
-            .chain(std::iter::once(self.duration_s))
+        self.sample_times(dt)
+            .into_iter()
             .map(|t| self.eval(t))
             .collect()
     }
@@ -509,10 +670,18 @@ mod tests {
         );
         assert!(r.max_velocity_ratio <= 1.0 + 1e-6 && r.max_acceleration_ratio <= 1.0 + 1e-6);
         assert_eq!(r.rounds, 0);
-        assert!(r
+        let cruise = r
             .binding
             .iter()
-            .any(|b| b.joint == 0 && b.kind == LimitKind::Velocity));
+            .find(|b| b.joint == 0 && b.kind == LimitKind::Velocity)
+            .unwrap();
+        // The cruise: from 0.25 rad to 1.75 rad of the 2 rad path.
+        assert_eq!(cruise.interval_count, 1);
+        let [from, to] = cruise.path_intervals[0];
+        assert!(
+            (from - 0.125).abs() < 1e-3 && (to - 0.875).abs() < 1e-3,
+            "{from} {to}"
+        );
         // Triangle when the cruise speed is never reached.
         let r = topp_ra(&path, &[10.0, 10.0], &[2.0, 2.0], &RetimeOptions::default()).unwrap();
         // (the switch from +a to -a falls between grid points to rounding)
@@ -533,6 +702,9 @@ mod tests {
         let r = topp_ra(&path, &v, &a, &RetimeOptions::default()).unwrap();
         let (rv, ra) = sample_ratios(&r.samples, &v, &a);
         assert!(rv <= 1.0 + 1e-6 && ra <= 1.0 + 1e-6, "{rv} {ra}");
+        // The retimer's own check (positions only) sees the same figures.
+        let (times, qs) = r.positions_every(RetimeOptions::default().sample_dt);
+        assert_eq!(position_ratios(&times, &qs, &v, &a), (rv, ra));
         assert!(
             rv > 0.9 || ra > 0.9,
             "time-optimal: some limit binds ({rv}, {ra})"
@@ -554,6 +726,41 @@ mod tests {
                 assert!(((p.q[j] - m.q[j]) / (2.0 * h) - c.q_dot[j]).abs() < 1e-6);
             }
         }
+    }
+
+    /// The Newton edges of the controllable interval against the pairwise
+    /// intersection, on random line sets (feasible and not).
+    #[test]
+    fn newton_feasible_interval_matches_the_pairwise_one() {
+        let mut rng = crate::math::Lcg::new(11);
+        let (mut feasible, mut worst) = (0, 0.0f64);
+        for _ in 0..20_000 {
+            let mut lines = Lines {
+                lower: Vec::new(),
+                upper: Vec::new(),
+                x_max: rng.uniform(0.1, 10.0),
+            };
+            for _ in 0..1 + (rng.next_u64() % 8) as usize {
+                let d1 = rng.uniform(-2.0, 2.0);
+                let d2 = rng.uniform(-3.0, 3.0);
+                lines.push_row(d1, d2, rng.uniform(0.1, 5.0));
+            }
+            // An asymmetric row as the backward pass adds.
+            let d = rng.uniform(0.01, 0.1);
+            lines.lower.push((rng.uniform(0.0, 3.0) / d, -1.0 / d));
+            lines.upper.push((rng.uniform(3.0, 6.0) / d, -1.0 / d));
+            let (a, b) = (lines.feasible_x(), lines.feasible_x_pairwise());
+            assert_eq!(a.is_some(), b.is_some(), "{a:?} {b:?}");
+            if let (Some(a), Some(b)) = (a, b) {
+                feasible += 1;
+                let scale = 1.0 + b.1.abs();
+                worst = worst
+                    .max((a.0 - b.0).abs() / scale)
+                    .max((a.1 - b.1).abs() / scale);
+            }
+        }
+        assert!(feasible > 1000, "{feasible}");
+        assert!(worst < 1e-12, "{worst}");
     }
 
     #[test]

@@ -347,6 +347,30 @@ async fn every_error_class_is_json() {
     let (s, _, body) = post_json(state(), "/v1/plan", &v).await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
     assert_error(&body, "invalid_spec", Some("control.gain"));
+    // A zero acceleration limit for retiming names its element.
+    let mut v = short_study(1.0);
+    v["retime"] = json!({"acc_limits": [10.0, 0.0, 10.0, 10.0, 10.0, 10.0, 10.0]});
+    let (s, _, body) = post_json(state(), "/v1/plan", &v).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{body}");
+    assert_error(&body, "invalid_spec", Some("retime.acc_limits[1]"));
+}
+
+#[tokio::test]
+async fn plan_with_retime_returns_the_retimed_samples() {
+    let mut v = short_study(3.0);
+    v["retime"] = json!({"vel_scale": 0.5});
+    let (s, _, body) = post_json(state(), "/v1/plan", &v).await;
+    assert_eq!(s, StatusCode::OK, "{body}");
+    let r = &body["report"]["retime"];
+    let duration = r["duration_s"].as_f64().unwrap();
+    assert!(duration > 0.0 && duration < 3.0, "{r}");
+    let samples = body["samples"].as_array().unwrap();
+    let last_t = samples.last().unwrap()["t"].as_f64().unwrap();
+    assert!((last_t - duration).abs() < 1e-9);
+    assert!(
+        r["binding"].as_array().is_some_and(|b| !b.is_empty()),
+        "{r}"
+    );
 }
 
 #[tokio::test]
