@@ -79,17 +79,21 @@ pub enum Figure {
     Clearance,
     /// Top (x-y) and side (x-z) views of the link capsules at several instants.
     Views,
+    /// Orientation error over time [mrad] (tasks with orientation rows; a
+    /// note for the position task).
+    OrientationError,
 }
 
 impl Figure {
     /// Every figure, in the order [`write_all`] writes them.
-    pub const ALL: [Figure; 6] = [
+    pub const ALL: [Figure; 7] = [
         Figure::Position,
         Figure::TrackingError,
         Figure::Joints,
         Figure::JointVelocities,
         Figure::Clearance,
         Figure::Views,
+        Figure::OrientationError,
     ];
 
     /// The figure's name: file stem and `/v1/plot/{figure}` path segment.
@@ -101,6 +105,7 @@ impl Figure {
             Figure::JointVelocities => "joint_velocities",
             Figure::Clearance => "clearance",
             Figure::Views => "views",
+            Figure::OrientationError => "orientation_error",
         }
     }
 
@@ -108,7 +113,10 @@ impl Figure {
     pub fn size_px(self) -> (u32, u32) {
         match self {
             Figure::Position => (1500, 1000),
-            Figure::TrackingError | Figure::Joints | Figure::JointVelocities => (1200, 700),
+            Figure::TrackingError
+            | Figure::Joints
+            | Figure::JointVelocities
+            | Figure::OrientationError => (1200, 700),
             Figure::Clearance => (1200, 900),
             Figure::Views => (1600, 760),
         }
@@ -166,6 +174,7 @@ fn draw<DB: DrawingBackend>(
             Figure::JointVelocities => series::joints(root, out, true),
             Figure::Clearance => series::clearance(root, out),
             Figure::Views => views::views(root, task, out),
+            Figure::OrientationError => series::orientation_error(root, out),
         }?;
         root.present()
     })();
@@ -291,6 +300,32 @@ mod tests {
             assert_eq!(&png[1..4], b"PNG", "{f}");
             assert!(png.len() > 2000, "{f}");
         }
+    }
+
+    /// The orientation-error figure of a pose task plots its samples' error
+    /// (its key gives the report's maximum).
+    #[test]
+    fn orientation_error_figure_shows_the_pose_task_error() {
+        let mut v: serde_json::Value =
+            serde_json::from_str(crate::task::scenario("pose_study").unwrap()).unwrap();
+        v["timing"]["duration"] = 0.3.into();
+        let spec = TaskSpec::from_json(&v.to_string()).unwrap();
+        let task = Task::from_spec(&spec, &Limits::default()).unwrap();
+        let out = sim::run(&task).unwrap();
+        let svg = render_svg(Figure::OrientationError, &task, &out).unwrap();
+        let max = out
+            .report
+            .tracking
+            .orientation
+            .as_ref()
+            .unwrap()
+            .max_error_rad;
+        assert!(svg.contains(&format!("max {:.4} mrad", max * 1e3)), "{max}");
+        assert!(svg.contains("<polyline") || svg.contains("<path"));
+        // The position task: a note instead of a curve.
+        let (task, out) = short_run(0.3, true);
+        let svg = render_svg(Figure::OrientationError, &task, &out).unwrap();
+        assert!(svg.contains("no orientation rows"));
     }
 
     #[test]

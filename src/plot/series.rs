@@ -343,6 +343,60 @@ pub(super) fn position<DB: DrawingBackend>(
 }
 
 /// |e| over time [mm], with the report's max, mean and RMS in the key.
+/// Orientation error |log(R_d R^T)| over time [mrad] (for `position_axis`
+/// the angle between the tool z axis and the desired one), with the
+/// report's figures over every control step.
+pub(super) fn orientation_error<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    out: &RunOutput,
+) -> DrawResult<DB> {
+    let title = format!("{}: orientation error", out.report.scenario);
+    let figures = out.report.tracking.orientation.as_ref().map_or_else(
+        || "position task: no orientation rows".to_string(),
+        |o| {
+            format!(
+                "every control step ({}): max {:.4} mrad at t = {:.2} s, mean {:.4} mrad",
+                o.task,
+                o.max_error_rad * 1e3,
+                o.max_error_t_s,
+                o.mean_error_rad * 1e3
+            )
+        },
+    );
+    let key = [
+        (
+            "|e_o| at the output samples".to_string(),
+            solid(palette(1), 2),
+        ),
+        (figures, Stroke::Solid(WHITE.stroke_width(1))),
+    ];
+    let body = frame(root, &title, &key)?;
+    let points: Vec<(f64, f64)> = out
+        .samples
+        .iter()
+        .filter_map(|s| s.orientation_error_rad.map(|e| (s.t, e * 1e3)))
+        .collect();
+    let hi = style::bounds(points.iter().map(|p| p.1)).map_or(1.0, |b| b.1);
+    let note = points
+        .is_empty()
+        .then(|| "no orientation rows (position task)".to_string());
+    let panel = Panel {
+        caption: "",
+        x_desc: "t [s]",
+        y_desc: "|e_o| [mrad]",
+        x: time_range(&out.samples),
+        y: style::padded(Some((0.0, hi.max(1e-6)))),
+        lines: if points.is_empty() {
+            vec![]
+        } else {
+            vec![Line::new(points, solid(palette(1), 2))]
+        },
+        bands: vec![],
+        note,
+    };
+    draw_panel(&body, &panel)
+}
+
 pub(super) fn tracking_error<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     out: &RunOutput,

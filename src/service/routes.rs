@@ -661,7 +661,7 @@ pub(super) async fn reserve_bound(
 
 /// Compute a trajectory and draw one figure of it as SVG.
 #[utoipa::path(post, path = "/v1/plot/{figure}", request_body = TaskSpec,
-    params(("figure" = String, Path, description = "position, tracking_error, joints, joint_velocities, clearance or views")),
+    params(("figure" = String, Path, description = "position, tracking_error, joints, joint_velocities, clearance, views or orientation_error")),
     responses(
     (status = 200, content_type = "image/svg+xml", body = String, description = "the figure as an SVG document"),
     (status = 400, body = ErrorBody), (status = 404, body = ErrorBody, description = "unknown figure"),

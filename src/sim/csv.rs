@@ -57,6 +57,20 @@ pub fn write_csv(
             .iter()
             .map(|l| quote(&format!("clearance_{l}_m"))),
     );
+    // Tasks with orientation rows: the tool and desired orientations (unit
+    // quaternions, world frame), the orientation error and the weighted
+    // task error.
+    let oriented = samples.iter().any(|s| s.rotation.is_some());
+    if oriented {
+        for prefix in ["rot_", "rot_des_"] {
+            header.extend(
+                ["qx", "qy", "qz", "qw"]
+                    .iter()
+                    .map(|c| format!("{prefix}{c}")),
+            );
+        }
+        header.extend(["e_rot_rad", "e_task_m"].map(String::from));
+    }
     out.push_str(&header.join(","));
     out.push('\n');
     w.write_all(out.as_bytes())?;
@@ -91,6 +105,19 @@ pub fn write_csv(
         );
         for c in &s.link_clearance {
             let _ = write!(out, ",{}", opt(*c));
+        }
+        if oriented {
+            for q in [s.rotation, s.rotation_desired] {
+                for c in 0..4 {
+                    let _ = write!(out, ",{}", opt(q.map(|q| q[c])));
+                }
+            }
+            let _ = write!(
+                out,
+                ",{},{}",
+                opt(s.orientation_error_rad),
+                opt(s.task_error_m)
+            );
         }
         out.push('\n');
         w.write_all(out.as_bytes())?;

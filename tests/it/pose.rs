@@ -103,3 +103,100 @@ fn retimed_run_stays_within_the_joint_limits() {
     zero[2] = 0.0;
     assert!(topp_ra(&path, &zero, &acc, &RetimeOptions::default()).is_err());
 }
+
+/// The third level: a posture objective (a reference posture) on the study,
+/// where the position task leaves 4 redundant degrees of freedom. Against
+/// the same run without it, the posture measure (mean |q - q_ref| over the
+/// samples) improves by at least 0.05 rad, while the task error max stays
+/// within 1e-6 m of the run without posture (and within 0.05 mm) and the
+/// clearance minimum within 5 mm (stated tolerances: the posture term is
+/// projected out of the task's null space and the clearance gradient, so
+/// only the damping and the closest pair's switches let it through).
+#[test]
+fn posture_level_improves_its_measure_without_degrading_task_or_clearance() {
+    let mut v = serde_json::to_value(spec("study")).unwrap();
+    v["timing"]["duration"] = serde_json::json!(20.0);
+    let run = |v: &serde_json::Value| {
+        let spec: TaskSpec = serde_json::from_value(v.clone()).unwrap();
+        let task = Task::from_spec(&spec, &Limits::default()).unwrap();
+        let out = nullpath::sim::run(&task).unwrap();
+        (task, out)
+    };
+    let (_, without) = run(&v);
+    // A reference posture: the start with the elbow turned (joint 3) and
+    // the flange rolled (joint 7).
+    let half_pi = std::f64::consts::FRAC_PI_2;
+    v["posture"] = serde_json::json!({
+        "gain": 1.0,
+        "reference": [0.0, 0.7, 0.3, half_pi, 0.0, half_pi - 0.7, 0.5]
+    });
+    let (task, with) = run(&v);
+    let reference = &task.posture.as_ref().unwrap().reference;
+    let measure = |out: &nullpath::sim::RunOutput| {
+        out.samples
+            .iter()
+            .map(|s| {
+                s.q.iter()
+                    .zip(reference)
+                    .map(|(a, b)| (a - b).powi(2))
+                    .sum::<f64>()
+                    .sqrt()
+            })
+            .sum::<f64>()
+            / out.samples.len() as f64
+    };
+    let (m0, m1) = (measure(&without), measure(&with));
+    let (e0, e1) = (
+        without.report.tracking.max_error_m,
+        with.report.tracking.max_error_m,
+    );
+    let (c0, c1) = (
+        without.report.clearance.min_m.unwrap(),
+        with.report.clearance.min_m.unwrap(),
+    );
+    eprintln!(
+        "posture level: mean |q - q_ref| {m0:.4} -> {m1:.4} rad; task error max {e0:.3e} -> {e1:.3e} m; clearance min {c0:.5} -> {c1:.5} m"
+    );
+    assert!(m1 < m0 - 0.05, "{m0} -> {m1}");
+    assert!(e1 <= e0 + 1e-6 && e1 <= 0.05e-3, "{e0} -> {e1}");
+    assert!(
+        c1 >= c0 - 0.005 && !with.report.clearance.collision,
+        "{c0} -> {c1}"
+    );
+    // The report states the third level's figures (at every control step).
+    let p = with.report.posture.as_ref().expect("posture report");
+    assert!((p.mean_rad - m1).abs() < 0.01, "{} vs {m1}", p.mean_rad);
+    assert!(p.max_rad >= p.mean_rad && p.final_rad <= p.max_rad);
+}
+
+/// A pose task's CSV carries the tool and desired quaternions, the
+/// orientation error [rad] and the task error [m], with units in the header;
+/// the position task's CSV has no such columns.
+#[test]
+fn pose_csv_has_orientation_columns_with_units() {
+    let mut v = serde_json::to_value(spec("pose_study")).unwrap();
+    v["timing"]["duration"] = serde_json::json!(0.5);
+    let spec_v: TaskSpec = serde_json::from_value(v).unwrap();
+    let task = Task::from_spec(&spec_v, &Limits::default()).unwrap();
+    let out = nullpath::sim::run(&task).unwrap();
+    let csv = nullpath::sim::samples_to_csv(&out.report, &out.samples);
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (qw, e_rot, e_task) = (col("rot_qw"), col("e_rot_rad"), col("e_task_m"));
+    assert!(header.contains(&"rot_des_qx"));
+    for (row, s) in lines.zip(&out.samples) {
+        let cells: Vec<&str> = row.split(',').collect();
+        assert_eq!(cells.len(), header.len());
+        let value = |i: usize| cells[i].parse::<f64>().unwrap();
+        assert_eq!(value(qw), s.rotation.unwrap()[3]);
+        assert_eq!(value(e_rot), s.orientation_error_rad.unwrap());
+        assert_eq!(value(e_task), s.task_error_m.unwrap());
+    }
+    let mut short = spec("study");
+    short.timing.duration = 0.05;
+    let study_out =
+        nullpath::sim::run(&Task::from_spec(&short, &Limits::default()).unwrap()).unwrap();
+    let csv = nullpath::sim::samples_to_csv(&study_out.report, &study_out.samples);
+    assert!(!csv.lines().next().unwrap().contains("e_rot_rad"));
+}
