@@ -250,5 +250,7 @@ mod moveit;
 mod paths;
 #[path = "it/pose.rs"]
 mod pose;
+#[path = "it/retime.rs"]
+mod retime;
 #[path = "it/shapes.rs"]
 mod shapes;

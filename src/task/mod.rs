@@ -5,6 +5,7 @@ pub mod domain;
 pub mod goal;
 pub mod moveit;
 mod path;
+pub mod retime;
 mod robot;
 pub mod scene;
 mod shapes;

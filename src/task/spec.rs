@@ -76,11 +76,28 @@ pub struct TaskSpec {
     pub posture: Option<super::tool::PostureSpec>,
     /// A goal task: plan a certified motion from `start.q` to this goal
     /// instead of following `path` (give one of the two).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "super::strict::object_opt"
+    )]
     pub goal: Option<super::goal::GoalSpec>,
     /// Planner settings of a goal task (defaults as documented on each).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "super::strict::object_opt"
+    )]
     pub planner: Option<crate::plan::PlannerOptions>,
+    /// Time-optimal retiming of the run's joint path within the joint
+    /// velocity and acceleration limits; the samples are then the retimed
+    /// ones and the report gives `retime`.
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "super::strict::object_opt"
+    )]
+    pub retime: Option<super::retime::RetimeSpec>,
 }
 
 fn default_true() -> bool {

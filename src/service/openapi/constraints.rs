@@ -471,7 +471,10 @@ mod tests {
         let scene = &d["paths"]["/v1/scenes/{name}"]["get"]["parameters"][0]["schema"];
         assert_eq!(scene["maxLength"], json!(64));
         let figure = &d["paths"]["/v1/plot/{figure}"]["post"]["parameters"][0]["schema"];
-        assert_eq!(figure["enum"].as_array().map(Vec::len), Some(6));
+        assert_eq!(
+            figure["enum"].as_array().map(Vec::len),
+            Some(crate::plot::Figure::ALL.len())
+        );
     }
 
     /// The documented bounds are the validator's: the study task with one
