@@ -150,8 +150,7 @@ fn box_corners(aabb: &Aabb) -> (Vec3, Vec3) {
     (from_glam(aabb.mins), from_glam(aabb.maxs))
 }
 
-/// A link capsule prepared for bounding its distance to boxes (also used by
-/// the BVHs inside meshes and point clouds).
+/// A link capsule prepared for bounding its distance to boxes.
 pub(crate) struct CapsuleBound {
     a: [f64; 3],
     d: [f64; 3],
@@ -186,8 +185,9 @@ impl CapsuleBound {
     /// n.(x - c) <= sum_i h_i |n_i| (the box's support), so
     /// |y - x| >= |p - c| - sum_i h_i |n_i|. Also at least the gap between
     /// the boxes. Below 0 it returns minus the radius and the box diagonal
-    /// (enough for unsigned and ball distances).
-    #[inline]
+    /// (enough for unsigned and ball distances). Kept for the figures test
+    /// that compares parry's BVH with the meshes' own (`shape/bvh.rs`).
+    #[cfg(test)]
     pub(crate) fn lower_bound_support(&self, node: &BvhNode) -> f64 {
         let (lo, hi) = (node.mins(), node.maxs());
         let (lo, hi) = ([lo.x, lo.y, lo.z], [hi.x, hi.y, hi.z]);

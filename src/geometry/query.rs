@@ -176,6 +176,23 @@ impl World {
             })
     }
 
+    /// [`World::proximity`] for a caller with no use for a distance above
+    /// `limit` [m]: None only when the distance is certainly above it (a
+    /// mesh or cloud then stops its search early).
+    pub fn proximity_within(
+        &self,
+        a_w: &Vec3,
+        b_w: &Vec3,
+        radius: f64,
+        id: ObstacleId,
+        limit: f64,
+    ) -> Option<Proximity> {
+        match self.placed[id.0].distance_capsule_within(a_w, b_w, radius, limit) {
+            Some(within) => within,
+            None => Some(self.proximity(a_w, b_w, radius, id)),
+        }
+    }
+
     /// A cheap lower bound [m] of [`World::proximity`]'s distance.
     pub fn lower_bound(&self, a_w: &Vec3, b_w: &Vec3, radius: f64, id: ObstacleId) -> f64 {
         self.placed[id.0].lower_bound_capsule(a_w, b_w, radius)
@@ -241,7 +258,9 @@ impl World {
         out.clear();
         for (c, ((a, b), &r)) in segments_w.iter().zip(radii).enumerate() {
             let mut check = |id: ObstacleId| {
-                let proximity = self.proximity(a, b, r, id);
+                let Some(proximity) = self.proximity_within(a, b, r, id, limit) else {
+                    return;
+                };
                 if proximity.distance < limit {
                     out.push(ClosestPair {
                         capsule: c,
@@ -292,7 +311,9 @@ impl World {
         self.broad
             .for_each_below_cached(segments_w, radii, limit, &self.placed, cache, |c, id| {
                 let (a, b) = &segments_w[c];
-                let proximity = self.proximity(a, b, radii[c], id);
+                let Some(proximity) = self.proximity_within(a, b, radii[c], id, limit) else {
+                    return;
+                };
                 if proximity.distance < limit {
                     out.push(ClosestPair {
                         capsule: c,
@@ -342,7 +363,11 @@ impl World {
                         continue;
                     }
                 }
-                let proximity = self.proximity(a, b, radii[c], id);
+                // Only a pair at or below the best can beat it.
+                let limit = best.map_or(f64::INFINITY, |b| b.proximity.distance);
+                let Some(proximity) = self.proximity_within(a, b, radii[c], id, limit) else {
+                    continue;
+                };
                 if best.is_none_or(|b| beats(proximity.distance, c, id, &b, &self.ranks)) {
                     best = Some(ClosestPair {
                         capsule: c,

@@ -1,7 +1,8 @@
 //! Property tests (proptest): task-spec parsing and validation never panic
 //! and name the offending field; kinematic invariants; clearance symmetric
 //! in translation and exact for capsule-capsule; the time law periodic and
-//! C2. Also the replay of the committed fuzz corpus (`fuzz/corpus/plan`).
+//! C2. Also the replay of the committed fuzz corpora (`fuzz/corpus/plan`,
+//! `fuzz/corpus/shapes`).
 //!
 //! Seeds are fixed (set `PROPTEST_RNG_SEED` / `PROPTEST_CASES` to explore);
 //! the whole suite takes a few seconds in release.
@@ -19,6 +20,8 @@ use nullpath::trajectory::QuinticPeriodic;
 
 #[path = "../../fuzz/common/plan.rs"]
 mod fuzz_plan;
+#[path = "../../fuzz/common/shapes.rs"]
+mod fuzz_shapes;
 
 /// `cases` cases from a fixed seed, unless the environment asks otherwise;
 /// no regression files are written.
@@ -539,6 +542,27 @@ fn fuzz_corpus_replays_without_panic() {
     // The study seed itself plans.
     let seed = std::fs::read(dir.join("seed-study-1s.json")).unwrap();
     assert_eq!(fuzz_plan::plan(&seed), fuzz_plan::Outcome::Planned);
+}
+
+/// The committed mesh and cloud seeds (`fuzz/corpus/shapes`): valid ones
+/// are queried against the brute force, bad ones refused naming the field.
+#[test]
+fn fuzz_shapes_corpus_replays_without_panic() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/corpus/shapes");
+    let mut outcomes = std::collections::BTreeMap::new();
+    for entry in std::fs::read_dir(&dir).expect("fuzz/corpus/shapes exists") {
+        let path = entry.unwrap().path();
+        let data = std::fs::read(&path).unwrap();
+        let outcome = std::panic::catch_unwind(|| fuzz_shapes::shapes(&data))
+            .unwrap_or_else(|_| panic!("{} panicked", path.display()));
+        *outcomes.entry(outcome).or_insert(0) += 1;
+    }
+    println!("fuzz shapes corpus: {outcomes:?}");
+    let count = |o| outcomes.get(&o).copied().unwrap_or(0);
+    assert!(count(fuzz_shapes::Outcome::Queried) >= 5, "{outcomes:?}");
+    assert!(count(fuzz_shapes::Outcome::Refused) >= 8, "{outcomes:?}");
+    let seed = std::fs::read(dir.join("seed-box-mesh.bin")).unwrap();
+    assert_eq!(fuzz_shapes::shapes(&seed), fuzz_shapes::Outcome::Queried);
 }
 
 #[test]

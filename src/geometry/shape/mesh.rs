@@ -5,9 +5,13 @@
 //! form: zero where the segment crosses the triangle, otherwise the least of
 //! the two endpoint-triangle distances (Ericson, *Real-Time Collision
 //! Detection*, 5.1.5) and the three segment-edge distances (5.1.9). The
-//! nearest triangle is found by a depth-first nearest-child-first search of
-//! parry's [`Bvh`], pruned by a lower bound of the distance to each node's
-//! box: the answer is the exact minimum over all triangles.
+//! nearest triangle is found by the ordered depth-first search of our own
+//! [`Bvh`] (see `bvh.rs` for why not parry's), warm-started from the
+//! triangle last found near the segment and pruned by a lower bound of the
+//! distance to each node's box and then to each triangle: the answer is
+//! the exact minimum over all triangles. A caller that only needs an answer
+//! below a limit (the closest pair of a scene) passes it down
+//! ([`PlacedMesh::distance_capsule_within`]), which prunes the rest.
 //!
 //! Sign. A **closed** mesh (every edge shared by exactly two triangles that
 //! run it in opposite directions, counter-clockwise seen from outside) has an
@@ -31,11 +35,10 @@
 use std::sync::Arc;
 
 use parry3d_f64::bounding_volume::Aabb;
-use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhLeafCost};
 use parry3d_f64::shape::SharedShape;
 
+use super::bvh::{Bvh, SearchStats, SegmentBound};
 use super::{finite, in_domain, Collider, GeometryError, ObstacleShape, Outline, Placed};
-use crate::geometry::broad_phase::CapsuleBound;
 use crate::geometry::convert::to_glam;
 use crate::geometry::exact::{closest_points_segment_segment, Core, Proximity};
 use crate::math::{Mat3, Rot3, Vec3};
@@ -47,6 +50,8 @@ pub const MAX_TRIANGLES: usize = 2_000_000;
 const MIN_SHAPE_RATIO: f64 = 1e-12;
 /// Margin [m] of the lower bounds against rounding.
 const LB_MARGIN: f64 = 1e-12;
+/// Most triangles in a BVH leaf.
+const LEAF_TRIANGLES: usize = 4;
 
 /// Why a mesh was refused; `field` is `vertices` or `triangles`, `element`
 /// the offending entry.
@@ -87,6 +92,9 @@ pub struct TriMesh {
     vertex_normals: Vec<Vec3>,
     /// Box around every vertex (lower, upper) [m].
     bounds: (Vec3, Vec3),
+    /// Largest absolute vertex coordinate [m] (the scale of the rounding
+    /// margins).
+    scale: f64,
     /// Warm starts: the nearest triangle last found for a segment whose
     /// midpoint fell in the same 2 cm cell (a direct-mapped table).
     hints: HintTable,
@@ -298,16 +306,6 @@ pub(crate) fn support_lower_bound(s0: &Vec3, s1: &Vec3, tri: &[Vec3; 3]) -> f64 
     dist - support - LB_MARGIN - 1e-14 * scale
 }
 
-/// A nearest-triangle candidate, ranked by squared distance.
-struct Nearest(SegTri);
-
-impl BvhLeafCost for Nearest {
-    #[inline]
-    fn cost(&self) -> f64 {
-        self.0.dist2.sqrt()
-    }
-}
-
 impl TriMesh {
     /// A checked mesh: at least one triangle, finite vertices within
     /// +-1e6 m, indices in range, no degenerate (zero-area) triangle.
@@ -360,13 +358,29 @@ impl TriMesh {
             })
             .collect();
         let (edge_normals, vertex_normals) = pseudo_normals(&vertices, &triangles, &face_normals);
-        let aabbs = triangles.iter().map(|t| {
-            let [a, b, c] = t.map(|i| vertices[i as usize]);
-            let lo = a.inf(&b).inf(&c);
-            let hi = a.sup(&b).sup(&c);
-            Aabb::new(to_glam(&lo), to_glam(&hi))
-        });
-        let bvh = Bvh::from_iter(BvhBuildStrategy::Binned, aabbs.enumerate());
+        let boxes: Vec<([f64; 3], [f64; 3])> = triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| vertices[i as usize]);
+                let (lo, hi) = (a.inf(&b).inf(&c), a.sup(&b).sup(&c));
+                ([lo.x, lo.y, lo.z], [hi.x, hi.y, hi.z])
+            })
+            .collect();
+        // Slab normals: area-weighted face normals summed over a node.
+        let area_normals: Vec<[f64; 3]> = triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| vertices[i as usize]);
+                let n = (b - a).cross(&(c - a));
+                [n.x, n.y, n.z]
+            })
+            .collect();
+        let extent = |k: u32, n: &[f64; 3]| {
+            let n = Vec3::from(*n);
+            let [a, b, c] = triangles[k as usize].map(|i| n.dot(&vertices[i as usize]));
+            (a.min(b).min(c), a.max(b).max(c))
+        };
+        let bvh = Bvh::build(&boxes, Some(&area_normals), extent, LEAF_TRIANGLES);
         let lo = vertices
             .iter()
             .fold(Vec3::repeat(f64::INFINITY), |m, v| m.inf(v));
@@ -382,6 +396,7 @@ impl TriMesh {
             edge_normals,
             vertex_normals,
             bounds: (lo, hi),
+            scale: lo.amax().max(hi.amax()),
             hints: HintTable::new(),
         })
     }
@@ -425,15 +440,35 @@ impl TriMesh {
     /// The nearest triangle to the segment s0-s1 (mesh frame) and its
     /// closest points, exact.
     pub(crate) fn nearest(&self, s0: &Vec3, s1: &Vec3) -> (usize, SegTri) {
-        let bound = CapsuleBound::new(s0, s1, 0.0);
-        // Warm start: the triangle found last time near here bounds the search.
+        self.nearest_within(s0, s1, f64::INFINITY, &mut SearchStats::default())
+            // Unreachable: a mesh has at least one triangle and every
+            // distance is below infinity.
+            .unwrap_or_else(|| (0, closest_segment_triangle(s0, s1, &self.triangle(0))))
+    }
+
+    /// The nearest triangle to the segment s0-s1 (mesh frame) and its
+    /// closest points, exact, when its distance is at most `limit` [m];
+    /// None when every triangle is farther. Warm-started from the triangle
+    /// last found near here.
+    pub(crate) fn nearest_within(
+        &self,
+        s0: &Vec3,
+        s1: &Vec3,
+        limit: f64,
+        stats: &mut SearchStats,
+    ) -> Option<(usize, SegTri)> {
+        let bound = SegmentBound::new(s0, s1, self.scale);
         let hint = self.hints.get(s0, s1) as usize;
-        let start = (hint < self.triangles.len())
-            .then(|| (hint, closest_segment_triangle(s0, s1, &self.triangle(hint))));
-        let max = start.map_or(f64::INFINITY, |(_, st)| st.dist2.sqrt());
-        let found = self.bvh.find_best(
-            max,
-            |node, _| bound.lower_bound_support(node),
+        let exact = std::cell::Cell::new(0u32);
+        let start = (hint < self.triangles.len()).then(|| {
+            exact.set(1);
+            let st = closest_segment_triangle(s0, s1, &self.triangle(hint));
+            (hint as u32, st.dist2.sqrt(), st)
+        });
+        let found = self.bvh.nearest(
+            |node| bound.lower_bound(node),
+            limit,
+            start,
             |leaf, best| {
                 let k = leaf as usize;
                 let tri = self.triangle(k);
@@ -441,29 +476,68 @@ impl TriMesh {
                 // when the segment does not cross it.
                 let n = &self.face_normals[k];
                 let (da, db) = (n.dot(&(s0 - tri[0])), n.dot(&(s1 - tri[0])));
-                if da * db > 0.0 && da.abs().min(db.abs()) - LB_MARGIN >= best {
+                if da * db > 0.0 && da.abs().min(db.abs()) - LB_MARGIN > best {
                     return None;
                 }
-                if support_lower_bound(s0, s1, &tri) >= best {
+                if support_lower_bound(s0, s1, &tri) > best {
                     return None;
                 }
-                Some(Nearest(closest_segment_triangle(s0, s1, &tri)))
+                exact.set(exact.get() + 1);
+                let st = closest_segment_triangle(s0, s1, &tri);
+                Some((st.dist2.sqrt(), st))
             },
+            stats,
         );
-        let (k, st) = match (found, start) {
-            (Some((leaf, Nearest(st))), _) => (leaf as usize, st),
-            (None, Some(hinted)) => hinted,
-            // Unreachable: a mesh has at least one triangle.
-            (None, None) => (0, closest_segment_triangle(s0, s1, &self.triangle(0))),
-        };
-        self.hints.set(s0, s1, k as u32);
-        (k, st)
+        stats.exact += exact.get();
+        let (k, _, st) = found?;
+        self.hints.set(s0, s1, k);
+        Some((k as usize, st))
     }
 
     /// Signed distance, witnesses and normal to the capsule with axis
     /// s0-s1 and `radius` [m], in the mesh frame (see the module docs).
     pub(crate) fn proximity(&self, s0: &Vec3, s1: &Vec3, radius: f64) -> Proximity {
         let (k, st) = self.nearest(s0, s1);
+        self.signed(k, &st, radius)
+    }
+
+    /// [`TriMesh::proximity`] when its distance is at most `limit` [m];
+    /// None only when it is certainly above `limit`. The search for the
+    /// nearest surface point stops at the axis distance limit + radius
+    /// (an outside axis farther away is farther than `limit`); when it
+    /// finds nothing there, the axis is wholly outside (an open mesh, or a
+    /// segment box apart from the mesh's: None) or possibly wholly inside
+    /// (then the full search decides the sign).
+    pub(crate) fn proximity_within(
+        &self,
+        s0: &Vec3,
+        s1: &Vec3,
+        radius: f64,
+        limit: f64,
+        stats: &mut SearchStats,
+    ) -> Option<Proximity> {
+        let axis_limit = limit + radius;
+        // Room for the rounding of the sums (never prunes an answer that
+        // would compare <= limit).
+        let axis_limit = axis_limit + LB_MARGIN + 1e-15 * axis_limit.abs();
+        if axis_limit.is_nan() || axis_limit < 0.0 {
+            // Only an axis inside a closed mesh can be that close.
+            return self.closed.then(|| self.proximity(s0, s1, radius));
+        }
+        if let Some((k, st)) = self.nearest_within(s0, s1, axis_limit, stats) {
+            return Some(self.signed(k, &st, radius));
+        }
+        let (lo, hi) = &self.bounds;
+        let apart = (0..3).any(|i| s0[i].max(s1[i]) < lo[i] || s0[i].min(s1[i]) > hi[i]);
+        if !self.closed || apart {
+            return None;
+        }
+        stats.full_searches += 1;
+        Some(self.proximity(s0, s1, radius))
+    }
+
+    /// The signed answer for the nearest triangle k and its closest points.
+    fn signed(&self, k: usize, st: &SegTri, radius: f64) -> Proximity {
         let dist = st.dist2.sqrt();
         let (signed, normal) = if dist > 0.0 {
             let out = (st.p - st.q) / dist;
@@ -644,6 +718,34 @@ impl PlacedMesh {
         let r = &self.rotation;
         let to_local = |p: &Vec3| r.tr_mul(&(p - self.translation));
         let p = self.mesh.proximity(&to_local(a_w), &to_local(b_w), radius);
+        self.to_world(p)
+    }
+
+    /// [`PlacedMesh::distance_capsule`] when the distance is at most
+    /// `limit` [m]; None only when it is certainly above `limit`.
+    pub(crate) fn distance_capsule_within(
+        &self,
+        a_w: &Vec3,
+        b_w: &Vec3,
+        radius: f64,
+        limit: f64,
+    ) -> Option<Proximity> {
+        let r = &self.rotation;
+        let to_local = |p: &Vec3| r.tr_mul(&(p - self.translation));
+        let mut stats = SearchStats::default();
+        let p = self.mesh.proximity_within(
+            &to_local(a_w),
+            &to_local(b_w),
+            radius,
+            limit,
+            &mut stats,
+        )?;
+        Some(self.to_world(p))
+    }
+
+    /// A mesh-frame answer in the world frame.
+    fn to_world(&self, p: Proximity) -> Proximity {
+        let r = &self.rotation;
         Proximity {
             distance: p.distance,
             point_on_link: r * p.point_on_link + self.translation,
@@ -971,6 +1073,91 @@ pub(crate) mod tests {
         assert!(outside > 1000);
     }
 
+    /// Capsules inside the box, at depths 1 to 90 mm: the closed box mesh
+    /// gives minus the depth of the axis point nearest the surface minus
+    /// the radius, to 1e-12 m (min_k (h_k - |x_k|) is concave along the
+    /// axis, so that point is an endpoint: a closed form). Where the axis
+    /// is parallel to its nearest face every axis point is equally deep and
+    /// that depth is the penetration depth: the box primitive (through the
+    /// world's query, parry's EPA inside) gives the same.
+    #[test]
+    fn box_mesh_and_primitive_agree_inside() {
+        use crate::geometry::{Obstacle, ObstacleId, World};
+        let h = Vec3::new(0.1, 0.2, 0.3);
+        let rotation = rot_from_rpy(0.3, -0.4, 1.1);
+        let center = Vec3::new(0.4, -0.1, 0.25);
+        let world = |shape| {
+            World::new(&[Obstacle {
+                name: "box".into(),
+                shape,
+            }])
+            .unwrap()
+        };
+        let mesh_world = world(ObstacleShape::Mesh {
+            mesh: Arc::new(box_mesh(&h)),
+            rotation,
+            translation: center,
+        });
+        let box_world = world(ObstacleShape::Box {
+            center,
+            half_extents: h,
+            rotation,
+        });
+        let depth_of = |x: &Vec3| {
+            (0..3)
+                .map(|k| h[k] - x[k].abs())
+                .fold(f64::INFINITY, f64::min)
+        };
+        let to_world = |x: &Vec3| rotation * x + center;
+        let mut rng = Lcg::new(17);
+        let r = 0.02;
+        let (mut worst_mesh, mut worst_box, mut parallel, mut general) = (0.0_f64, 0.0_f64, 0, 0);
+        for depth in [0.001, 0.01, 0.03, 0.06, 0.09] {
+            for _ in 0..200 {
+                // Parallel to face k (side +-1), other faces farther away.
+                let (k, side) = (
+                    rng.uniform(0.0, 3.0) as usize % 3,
+                    rng.uniform(-1.0, 1.0).signum(),
+                );
+                let inner = |rng: &mut Lcg, j: usize| {
+                    let room = h[j] - depth - 1e-3;
+                    rng.uniform(-room, room)
+                };
+                let mut a = Vec3::zeros();
+                let mut b = Vec3::zeros();
+                for j in 0..3 {
+                    if j == k {
+                        a[j] = side * (h[j] - depth);
+                        b[j] = a[j];
+                    } else {
+                        a[j] = inner(&mut rng, j);
+                        b[j] = inner(&mut rng, j);
+                    }
+                }
+                let (a_w, b_w) = (to_world(&a), to_world(&b));
+                let want = -depth - r;
+                let m = mesh_world.proximity(&a_w, &b_w, r, ObstacleId(0));
+                let p = box_world.proximity(&a_w, &b_w, r, ObstacleId(0));
+                worst_mesh = worst_mesh.max((m.distance - want).abs());
+                worst_box = worst_box.max((p.distance - want).abs());
+                parallel += 1;
+                // Any segment inside at this depth or deeper: the mesh gives
+                // the shallower endpoint's depth.
+                let x = Vec3::new(inner(&mut rng, 0), inner(&mut rng, 1), inner(&mut rng, 2));
+                let y = Vec3::new(inner(&mut rng, 0), inner(&mut rng, 1), inner(&mut rng, 2));
+                let m = mesh_world.proximity(&to_world(&x), &to_world(&y), r, ObstacleId(0));
+                let want = -depth_of(&x).min(depth_of(&y)) - r;
+                worst_mesh = worst_mesh.max((m.distance - want).abs());
+                general += 1;
+            }
+        }
+        println!(
+            "inside the box: mesh vs closed form max |diff| {worst_mesh:.1e} m ({parallel} parallel + {general} general capsules, depths 1-90 mm); box primitive vs the same depth {worst_box:.1e} m ({parallel} parallel)"
+        );
+        assert!(worst_mesh < 1e-12, "{worst_mesh}");
+        assert!(worst_box < 1e-12, "{worst_box}");
+    }
+
     #[test]
     fn bad_meshes_name_the_element() {
         let v = vec![Vec3::zeros(), Vec3::x(), Vec3::y(), Vec3::z()];
@@ -1019,11 +1206,8 @@ pub(crate) mod tests {
 mod timing {
     use super::*;
 
-    /// Prints the build time, the time of one warm capsule-mesh query on a
-    /// 49,600-triangle sphere and how many nodes and leaves a cold search
-    /// visits (figures; the assertion is exactness against brute force).
-    #[test]
-    fn nearest_triangle_search_figures() {
+    /// The 49,600-triangle sphere of the `shapes` benchmark (radius 5 cm).
+    pub(crate) fn sphere_mesh() -> (Vec<Vec3>, Vec<[u32; 3]>) {
         let (lat, lon) = (125usize, 200usize);
         let mut v = vec![Vec3::z() * 0.05, -Vec3::z() * 0.05];
         for i in 1..lat {
@@ -1043,50 +1227,125 @@ mod timing {
                 t.push([ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)]);
             }
         }
+        (v, t)
+    }
+
+    /// Why our own BVH: on the benchmark's 49,600-triangle sphere, the
+    /// nodes bounded, primitives handed over and exact segment-triangle
+    /// evaluations per query of (1) parry's `find_best` (cold: it cannot
+    /// start from a known triangle), (2) ours cold, (3) ours warm (a
+    /// segment moving 0.1 mm per query, as a link does per 1 ms step), and
+    /// (4) ours with a caller's limit below the answer (a farther link of
+    /// the closest-pair scan). Asserts every answer equals brute force.
+    #[test]
+    fn nearest_triangle_search_figures() {
+        use parry3d_f64::partitioning::{BvhBuildStrategy, BvhLeafCost};
+        struct Leaf(f64);
+        impl BvhLeafCost for Leaf {
+            fn cost(&self) -> f64 {
+                self.0
+            }
+        }
+        let (v, t) = sphere_mesh();
         let started = std::time::Instant::now();
         let mesh = TriMesh::new(v, t).unwrap();
         let build = started.elapsed();
-        let (a, b) = (Vec3::new(0.12, -0.1, 0.02), Vec3::new(0.11, 0.2, 0.05));
-        let leaves = std::cell::Cell::new(0usize);
-        let bound = CapsuleBound::new(&a, &b, 0.0);
-        let nodes = std::cell::Cell::new(0usize);
-        let _ = mesh.bvh.find_best(
-            f64::INFINITY,
-            |node, _| {
-                nodes.set(nodes.get() + 1);
-                bound.lower_bound_support(node)
-            },
-            |leaf, _| {
-                leaves.set(leaves.get() + 1);
-                Some(Nearest(closest_segment_triangle(
-                    &a,
-                    &b,
-                    &mesh.triangle(leaf as usize),
-                )))
-            },
+        let brute = |a: &Vec3, b: &Vec3| {
+            (0..mesh.triangles.len())
+                .map(|k| {
+                    closest_segment_triangle(a, b, &mesh.triangle(k))
+                        .dist2
+                        .sqrt()
+                })
+                .fold(f64::INFINITY, f64::min)
+        };
+        // parry's BVH of the same triangle boxes, searched with the same
+        // box bound as before this change.
+        let aabbs = mesh.triangles.iter().enumerate().map(|(k, tr)| {
+            let [a, b, c] = tr.map(|i| mesh.vertices[i as usize]);
+            let aabb = Aabb::new(to_glam(&a.inf(&b).inf(&c)), to_glam(&a.sup(&b).sup(&c)));
+            (k, aabb)
+        });
+        let parry_bvh = parry3d_f64::partitioning::Bvh::from_iter(BvhBuildStrategy::Binned, aabbs);
+        let queries = 200;
+        let segment = |k: usize| {
+            let e = Vec3::new(0.0, 1e-4 * k as f64, 1e-4 * k as f64);
+            (
+                Vec3::new(0.08, -0.1, 0.02) + e,
+                Vec3::new(0.07, 0.2, 0.05) + e,
+            )
+        };
+        let (mut parry_nodes, mut parry_leaves) = (0usize, 0usize);
+        let (mut cold, mut warm, mut limited) = (
+            SearchStats::default(),
+            SearchStats::default(),
+            SearchStats::default(),
         );
+        let mut limited_found = 0;
         let started = std::time::Instant::now();
-        let mut d = 0.0;
-        for k in 0..1000 {
-            let e = Vec3::new(0.0, 0.0, 1e-5 * k as f64);
-            d += mesh.proximity(&(a + e), &(b + e), 0.0).distance;
+        for k in 0..queries {
+            let (a, b) = segment(k);
+            mesh.nearest_within(&a, &b, f64::INFINITY, &mut warm);
         }
-        let per = started.elapsed().as_secs_f64() * 1e3;
-        let brute = (0..mesh.triangles.len())
-            .map(|k| {
-                closest_segment_triangle(&a, &b, &mesh.triangle(k))
-                    .dist2
-                    .sqrt()
-            })
-            .fold(f64::INFINITY, f64::min);
+        let warm_us = started.elapsed().as_secs_f64() * 1e6 / queries as f64;
+        for k in 0..queries {
+            let (a, b) = segment(k);
+            let want = brute(&a, &b);
+            let bound = crate::geometry::broad_phase::CapsuleBound::new(&a, &b, 0.0);
+            let (nodes, leaves) = (std::cell::Cell::new(0), std::cell::Cell::new(0));
+            let got = parry_bvh.find_best(
+                f64::INFINITY,
+                |node, _| {
+                    nodes.set(nodes.get() + 1);
+                    bound.lower_bound_support(node)
+                },
+                |leaf, best| {
+                    // The same triangle bounds as ours before the exact routine.
+                    let k = leaf as usize;
+                    let tri = mesh.triangle(k);
+                    let n = &mesh.face_normals[k];
+                    let (da, db) = (n.dot(&(a - tri[0])), n.dot(&(b - tri[0])));
+                    if da * db > 0.0 && da.abs().min(db.abs()) - LB_MARGIN >= best {
+                        return None;
+                    }
+                    if support_lower_bound(&a, &b, &tri) >= best {
+                        return None;
+                    }
+                    leaves.set(leaves.get() + 1);
+                    Some(Leaf(closest_segment_triangle(&a, &b, &tri).dist2.sqrt()))
+                },
+            );
+            assert_eq!(got.map(|g| g.1 .0), Some(want));
+            parry_nodes += nodes.get();
+            parry_leaves += leaves.get();
+            // Cold: no warm start.
+            mesh.hints.set(&a, &b, u32::MAX);
+            let got = mesh.nearest_within(&a, &b, f64::INFINITY, &mut cold);
+            assert_eq!(got.map(|g| g.1.dist2.sqrt()), Some(want));
+            // Warm, below a limit of 90 % of the answer: nothing found.
+            let got = mesh.nearest_within(&a, &b, 0.9 * want, &mut limited);
+            limited_found += usize::from(got.is_some());
+            let got = mesh.nearest_within(&a, &b, f64::INFINITY, &mut SearchStats::default());
+            assert_eq!(got.map(|g| g.1.dist2.sqrt()), Some(want));
+        }
+        assert_eq!(limited_found, 0);
+        let per = |x: u32| x as f64 / queries as f64;
         println!(
-            "sphere mesh {} triangles: build {:.1} ms, one query {per:.2} us, leaves evaluated (cold) {}, nodes {}; d {:.6} brute {brute:.6}",
+            "sphere mesh {} triangles: build {:.1} ms, {} nodes; per query: parry find_best (cold) {:.0} nodes, {:.0} exact; ours cold {:.0} nodes, {:.0} handed over, {:.1} exact; ours warm {:.0} nodes, {:.1} handed over, {:.1} exact ({warm_us:.2} us); ours below a limit {:.0} nodes, {:.1} exact",
             mesh.triangles.len(),
             build.as_secs_f64() * 1e3,
-            leaves.get(),
-            nodes.get(),
-            d / 1000.0
+            mesh.bvh.node_count(),
+            parry_nodes as f64 / queries as f64,
+            parry_leaves as f64 / queries as f64,
+            per(cold.nodes),
+            per(cold.primitives),
+            per(cold.exact),
+            per(warm.nodes),
+            per(warm.primitives),
+            per(warm.exact),
+            per(limited.nodes),
+            per(limited.exact),
         );
-        assert!((mesh.proximity(&a, &b, 0.0).distance - brute).abs() < 1e-12);
+        assert!(warm.exact < cold.exact);
     }
 }

@@ -13,6 +13,7 @@
 //! solid primitive) falls back to parry's GJK/EPA ([`fallback`]), whose
 //! accuracy is stated and tested there.
 
+pub(crate) mod bvh;
 pub mod cache;
 mod capsule;
 mod cuboid;
@@ -203,6 +204,26 @@ impl Placed {
             }
             Placed::Mesh(m) => Some(m.distance_capsule(a_w, b_w, radius)),
             Placed::Cloud(c) => Some(c.distance_capsule(a_w, b_w, radius)),
+        }
+    }
+
+    /// [`Placed::distance_capsule`] for a caller that has no use for a
+    /// distance above `limit` [m]: `Some(None)` when the distance is
+    /// certainly above `limit` (the mesh and cloud searches then stop
+    /// early; a primitive answers in full), otherwise as
+    /// [`Placed::distance_capsule`].
+    #[inline]
+    pub(crate) fn distance_capsule_within(
+        &self,
+        a_w: &Vec3,
+        b_w: &Vec3,
+        radius: f64,
+        limit: f64,
+    ) -> Option<Option<Proximity>> {
+        match self {
+            Placed::Core(..) => self.distance_capsule(a_w, b_w, radius).map(Some),
+            Placed::Mesh(m) => Some(m.distance_capsule_within(a_w, b_w, radius, limit)),
+            Placed::Cloud(c) => Some(c.distance_capsule_within(a_w, b_w, radius, limit)),
         }
     }
 

@@ -2,10 +2,11 @@
 //! camera sees, inflated by its noise), in a BVH of the balls.
 //!
 //! The distance to a capsule is the exact minimum over the points of the
-//! closed-form point-segment distance minus both radii; the BVH search
-//! (depth-first, nearest child first, pruned by a lower bound of the
-//! distance to each node's box) only visits nodes that can hold a closer
-//! point. Signed like a sphere: a point inside the capsule gives a negative
+//! closed-form point-segment distance minus both radii; the search of our
+//! own BVH of the centres (`bvh.rs`: ordered depth-first, warm-started from
+//! the point last found near the segment, pruned by a lower bound of the
+//! distance to each node's box; a caller's limit passed down prunes the
+//! rest) only visits nodes that can hold a closer point. Signed like a sphere: a point inside the capsule gives a negative
 //! distance (minus the depth of its ball).
 //!
 //! Optional voxel down-sampling keeps one point per cubic voxel of edge
@@ -13,19 +14,20 @@
 //! largest distance from the centroid to those points, so the down-sampled
 //! balls still contain every original ball (a conservative cloud).
 //!
-//! Memory: 24 B per point, plus the BVH (parry's, about 2 nodes of 64 B per
-//! pair of leaves) and 8 B of ball radius per point when down-sampled; the
-//! measured figure is in the README (`cloud_memory_per_million_points`).
+//! Memory: 24 B per point, plus the BVH (4 B of leaf order per point and
+//! one 96 B node (box and slab) per leaf or inner node, leaves of at most
+//! 8 points) and
+//! 8 B of ball radius per point when down-sampled; the measured figure is
+//! in the README (the `shapes` benchmark prints it).
 
 use std::collections::HashMap;
 use std::sync::Arc;
 
 use parry3d_f64::bounding_volume::Aabb;
-use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhLeafCost};
 use parry3d_f64::shape::SharedShape;
 
+use super::bvh::{Bvh, SearchStats, SegmentBound};
 use super::{in_domain, positive, Collider, GeometryError, ObstacleShape, Outline, Placed};
-use crate::geometry::broad_phase::CapsuleBound;
 use crate::geometry::convert::to_glam;
 use crate::geometry::exact::{closest_points_segment_segment, Proximity};
 use crate::math::{Rot3, Vec3};
@@ -34,6 +36,11 @@ use crate::math::{Rot3, Vec3};
 pub const MAX_POINTS: usize = 5_000_000;
 /// Margin [m] of the lower bounds against rounding.
 const LB_MARGIN: f64 = 1e-12;
+/// Most points in a BVH leaf.
+const LEAF_POINTS: usize = 8;
+/// Squared segment length [m^2] below which a segment is its first point
+/// (as `closest_points_segment_segment`).
+const DEGENERATE_SQ: f64 = 1e-30;
 
 /// Why a cloud was refused.
 #[derive(Debug, thiserror::Error, PartialEq, Eq, Clone)]
@@ -53,8 +60,15 @@ pub struct PointCloud {
     /// One radius per point after down-sampling, else empty (all `radius`).
     radii: Vec<f64>,
     radius: f64,
+    /// The largest ball radius [m].
+    max_radius: f64,
+    /// The BVH of the ball centres.
     bvh: Bvh,
+    /// Box around every ball [m].
     bounds: (Vec3, Vec3),
+    /// Largest absolute centre coordinate [m] (the scale of the rounding
+    /// margins).
+    scale: f64,
     /// Warm starts (the nearest point last found near here).
     hints: super::mesh::HintTable,
 }
@@ -71,15 +85,6 @@ impl std::fmt::Debug for PointCloud {
 impl PartialEq for PointCloud {
     fn eq(&self, other: &Self) -> bool {
         self.points == other.points && self.radii == other.radii && self.radius == other.radius
-    }
-}
-
-struct Nearest(Proximity);
-
-impl BvhLeafCost for Nearest {
-    #[inline]
-    fn cost(&self) -> f64 {
-        self.0.distance
     }
 }
 
@@ -114,12 +119,17 @@ impl PointCloud {
             Some(v) if positive(v) => voxel_downsample(&points, radius, v),
             Some(_) => return bad("voxel_m", 0, "must be in [1e-9, 1e6] [m]"),
         };
-        let r_of = |i: usize| radii.get(i).copied().unwrap_or(radius);
-        let aabbs = points.iter().enumerate().map(|(i, p)| {
-            let h = Vec3::repeat(r_of(i) + 1e-9);
-            (i, Aabb::new(to_glam(&(p - h)), to_glam(&(p + h))))
-        });
-        let bvh = Bvh::from_iter(BvhBuildStrategy::Binned, aabbs);
+        let boxes: Vec<([f64; 3], [f64; 3])> = points
+            .iter()
+            .map(|p| ([p.x, p.y, p.z], [p.x, p.y, p.z]))
+            .collect();
+        // Slab normals: the least principal axis of a node's points.
+        let extent = |i: u32, n: &[f64; 3]| {
+            let x = Vec3::from(*n).dot(&points[i as usize]);
+            (x, x)
+        };
+        let bvh = Bvh::build(&boxes, None, extent, LEAF_POINTS);
+        drop(boxes);
         let big = radii.iter().copied().fold(radius, f64::max);
         let lo = points
             .iter()
@@ -131,8 +141,10 @@ impl PointCloud {
             points,
             radii,
             radius,
+            max_radius: big,
             bvh,
             bounds: (lo.add_scalar(-big), hi.add_scalar(big)),
+            scale: lo.amax().max(hi.amax()),
             hints: super::mesh::HintTable::new(),
         })
     }
@@ -147,69 +159,82 @@ impl PointCloud {
         self.radii.get(i).copied().unwrap_or(self.radius)
     }
 
-    /// Heap bytes held (points, radii, BVH nodes).
+    /// Heap bytes held (points, radii, BVH nodes and order).
     pub fn heap_bytes(&self) -> usize {
         self.points.capacity() * std::mem::size_of::<Vec3>()
             + self.radii.capacity() * 8
-            + self.bvh.leaf_count() as usize
-                * 2
-                * std::mem::size_of::<parry3d_f64::partitioning::BvhNode>()
+            + self.bvh.heap_bytes()
+    }
+
+    /// The answer for ball `i` (exact closed form).
+    fn ball(&self, i: usize, a: &Vec3, b: &Vec3, radius: f64) -> Proximity {
+        let c = self.points[i];
+        let rc = self.radius_of(i);
+        let (t, _, p, q) = closest_points_segment_segment(a, b, &c, &c);
+        let dist = (p - q).norm();
+        let normal = if dist > 0.0 {
+            (p - q) / dist
+        } else {
+            Vec3::z()
+        };
+        Proximity {
+            distance: dist - radius - rc,
+            point_on_link: p - normal * radius,
+            point_on_obstacle: q + normal * rc,
+            normal,
+            link_param: t,
+        }
     }
 
     /// Exact signed distance, witnesses and normal to the capsule a-b
     /// (`radius`) [m], in the cloud's frame.
     fn proximity(&self, a: &Vec3, b: &Vec3, radius: f64) -> Proximity {
-        let ball = |i: usize| {
-            let c = self.points[i];
-            let rc = self.radius_of(i);
-            let (t, _, p, q) = closest_points_segment_segment(a, b, &c, &c);
-            let dist = (p - q).norm();
-            let normal = if dist > 0.0 {
-                (p - q) / dist
-            } else {
-                Vec3::z()
-            };
-            Proximity {
-                distance: dist - radius - rc,
-                point_on_link: p - normal * radius,
-                point_on_obstacle: q + normal * rc,
-                normal,
-                link_param: t,
-            }
-        };
-        let bound = CapsuleBound::new(a, b, radius);
-        let hint = self.hints.get(a, b) as usize;
-        let start = (hint < self.points.len()).then(|| (hint, ball(hint)));
-        let max = start.map_or(f64::INFINITY, |(_, p)| p.distance);
-        let found = self.bvh.find_best(
-            max,
-            |node, _| bound.lower_bound_support(node),
-            |leaf, best| {
-                // A cheap bound first (closed-form point-segment distance
-                // less a rounding margin); the exact figures come from
-                // `ball` alone, so the answer is unchanged.
-                let i = leaf as usize;
-                let c = &self.points[i];
-                let d = b - a;
-                let len2 = d.norm_squared();
-                let t = if len2 > 0.0 {
-                    ((c - a).dot(&d) / len2).clamp(0.0, 1.0)
-                } else {
-                    0.0
-                };
-                let lb = (a + d * t - c).norm() - radius - self.radius_of(i);
-                let margin = LB_MARGIN + 1e-14 * c.amax().max(a.amax()).max(b.amax());
-                (lb - margin < best).then(|| Nearest(ball(i)))
-            },
-        );
-        let (i, p) = match (found, start) {
-            (Some((leaf, Nearest(p))), _) => (leaf as usize, p),
-            (None, Some(hinted)) => hinted,
+        self.proximity_within(a, b, radius, f64::INFINITY, &mut SearchStats::default())
             // Unreachable: a cloud has at least one point.
-            (None, None) => (0, ball(0)),
+            .unwrap_or_else(|| self.ball(0, a, b, radius))
+    }
+
+    /// [`PointCloud::proximity`] when its distance is at most `limit` [m];
+    /// None when every ball is farther.
+    pub(crate) fn proximity_within(
+        &self,
+        a: &Vec3,
+        b: &Vec3,
+        radius: f64,
+        limit: f64,
+        stats: &mut SearchStats,
+    ) -> Option<Proximity> {
+        let d = b - a;
+        let len2 = d.norm_squared();
+        // The distance of ball i as `ball` computes it, bit for bit
+        // (closest_points_segment_segment with a point as second segment).
+        let cost = |i: usize| {
+            let c = &self.points[i];
+            let s = if len2 <= DEGENERATE_SQ {
+                0.0
+            } else {
+                (-d.dot(&(a - c)) / len2).clamp(0.0, 1.0)
+            };
+            ((a + d * s) - c).norm() - radius - self.radius_of(i)
         };
-        self.hints.set(a, b, i as u32);
-        p
+        let bound = SegmentBound::new(a, b, self.scale);
+        let node_floor = radius + self.max_radius;
+        let hint = self.hints.get(a, b) as usize;
+        let start = (hint < self.points.len()).then(|| (hint as u32, cost(hint), ()));
+        let before = stats.primitives;
+        let found = self.bvh.nearest(
+            |node| bound.lower_bound(node) - node_floor,
+            limit,
+            start,
+            |leaf, _| Some((cost(leaf as usize), ())),
+            stats,
+        );
+        // Every primitive handed over is evaluated (the exact cost is
+        // cheaper than any bound), and the warm start.
+        stats.exact += stats.primitives - before + u32::from(start.is_some());
+        let (i, _, ()) = found?;
+        self.hints.set(a, b, i);
+        Some(self.ball(i as usize, a, b, radius))
     }
 }
 
@@ -292,6 +317,28 @@ impl PlacedCloud {
     pub(crate) fn distance_capsule(&self, a_w: &Vec3, b_w: &Vec3, radius: f64) -> Proximity {
         let (a, b) = (a_w - self.shift, b_w - self.shift);
         let p = self.cloud.proximity(&a, &b, radius);
+        self.to_world(p)
+    }
+
+    /// [`PlacedCloud::distance_capsule`] when the distance is at most
+    /// `limit` [m]; None when it is above `limit`.
+    pub(crate) fn distance_capsule_within(
+        &self,
+        a_w: &Vec3,
+        b_w: &Vec3,
+        radius: f64,
+        limit: f64,
+    ) -> Option<Proximity> {
+        let (a, b) = (a_w - self.shift, b_w - self.shift);
+        let mut stats = SearchStats::default();
+        let p = self
+            .cloud
+            .proximity_within(&a, &b, radius, limit, &mut stats)?;
+        Some(self.to_world(p))
+    }
+
+    /// A cloud-frame answer in the world frame.
+    fn to_world(&self, p: Proximity) -> Proximity {
         Proximity {
             point_on_link: p.point_on_link + self.shift,
             point_on_obstacle: p.point_on_obstacle + self.shift,
