@@ -106,15 +106,17 @@ pub(crate) fn shapes(data: &[u8]) -> Outcome {
                 return Outcome::Refused;
             }
         };
-        // One single-point cloud per (down-sampled) ball: the brute force.
+        // One single-point cloud per (down-sampled) ball: the brute force
+        // (none when a grown ball is beyond the accepted radius).
         let parts = (0..cloud.points().len())
-            .map(|i| ObstacleShape::PointCloud {
-                cloud: Arc::new(
-                    PointCloud::new(vec![cloud.points()[i]], cloud.radius_of(i), None)
-                        .expect("a ball of a valid cloud"),
-                ),
+            .map(|i| {
+                let ball = PointCloud::new(vec![cloud.points()[i]], cloud.radius_of(i), None);
+                ball.ok().map(|ball| ObstacleShape::PointCloud {
+                    cloud: Arc::new(ball),
+                })
             })
-            .collect();
+            .collect::<Option<Vec<_>>>()
+            .unwrap_or_default();
         (
             ObstacleShape::PointCloud {
                 cloud: Arc::new(cloud),
@@ -129,6 +131,11 @@ pub(crate) fn shapes(data: &[u8]) -> Outcome {
         return Outcome::Refused;
     };
     let closed = matches!(&shape, ObstacleShape::Mesh { mesh, .. } if mesh.is_closed());
+    let n_parts = match &shape {
+        ObstacleShape::Mesh { mesh, .. } => mesh.triangles().len(),
+        ObstacleShape::PointCloud { cloud } => cloud.points().len(),
+        _ => 0,
+    };
     let parts: Vec<World> = parts
         .into_iter()
         .filter_map(|shape| {
@@ -184,7 +191,7 @@ pub(crate) fn shapes(data: &[u8]) -> Outcome {
         } else {
             p.distance
         };
-        if brute.is_finite() {
+        if brute.is_finite() && parts.len() == n_parts {
             assert!(
                 (got - brute).abs() <= 1e-9 * (1.0 + brute.abs()),
                 "{got} vs brute force {brute}"

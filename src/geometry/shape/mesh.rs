@@ -527,9 +527,7 @@ impl TriMesh {
         if let Some((k, st)) = self.nearest_within(s0, s1, axis_limit, stats) {
             return Some(self.signed(k, &st, radius));
         }
-        let (lo, hi) = &self.bounds;
-        let apart = (0..3).any(|i| s0[i].max(s1[i]) < lo[i] || s0[i].min(s1[i]) > hi[i]);
-        if !self.closed || apart {
+        if !self.closed || !segment_meets_box(s0, s1, &self.bounds) {
             return None;
         }
         stats.full_searches += 1;
@@ -571,6 +569,32 @@ impl TriMesh {
         };
         (core, half.norm() * 2.0)
     }
+}
+
+/// True when the segment s0-s1 meets the closed box (lower, upper) [m]
+/// (slab clipping, Liang-Barsky; a segment outside the bounds of a closed
+/// mesh is outside the mesh). Conservative: rounding may say true for a
+/// segment that just misses.
+fn segment_meets_box(s0: &Vec3, s1: &Vec3, (lo, hi): &(Vec3, Vec3)) -> bool {
+    let d = s1 - s0;
+    let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
+    for i in 0..3 {
+        let pad = 1e-9 * (1.0 + lo[i].abs().max(hi[i].abs()));
+        let (l, h) = (lo[i] - pad, hi[i] + pad);
+        if d[i] == 0.0 {
+            if s0[i] < l || s0[i] > h {
+                return false;
+            }
+            continue;
+        }
+        let (a, b) = ((l - s0[i]) / d[i], (h - s0[i]) / d[i]);
+        t0 = t0.max(a.min(b));
+        t1 = t1.min(a.max(b));
+        if t0 > t1 {
+            return false;
+        }
+    }
+    true
 }
 
 /// True when every undirected edge is used by exactly two triangles that
