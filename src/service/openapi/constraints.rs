@@ -107,6 +107,36 @@ fn rules(limits: &Limits) -> Vec<Rule> {
         rule("PathSpec", "from", position()),
         rule("PathSpec", "to", position()),
         rule("PathSpec", "points", positions(2, 10_000)),
+        rule("PathSpec", "blend_radius", closed(0.0, MAX_SIZE_M)),
+        rule("PathSpec", "center", position()),
+        rule("PathSpec", "start", position()),
+        rule("PathSpec", "normal", position()),
+        rule("PathSpec", "through", positions(3, 3)),
+        rule(
+            "TimingSpec",
+            "cruise_fraction",
+            json!({"minimum": 0.0, "exclusiveMaximum": 1.0}),
+        ),
+        rule("TimingSpec", "stroke_time", open_low(0.0, MAX_TIME_S)),
+        rule("TimingSpec", "max_velocity", open_low(0.0, 1e3)),
+        rule("TimingSpec", "max_acceleration", open_low(0.0, 1e4)),
+        // A goal task.
+        rule(
+            "GoalSpec",
+            "q",
+            json!({"items": closed(-MAX_JOINT_RAD, MAX_JOINT_RAD)}),
+        ),
+        rule("GoalSpec", "position", fixed(3, closed(-1e3, 1e3))),
+        rule("GoalSpec", "orientation", fixed(4, json!({}))),
+        rule("GoalSpec", "rpy", fixed(3, closed(-1e3, 1e3))),
+        rule("GoalSpec", "position_tolerance_m", open_low(0.0, 0.1)),
+        rule("GoalSpec", "orientation_tolerance_rad", open_low(0.0, 0.5)),
+        // Retiming.
+        rule(
+            "RetimeSpec",
+            "acc_limits",
+            json!({"items": open_low(0.0, crate::task::retime::MAX_ACCELERATION_RAD_S2)}),
+        ),
         rule("TimingSpec", "half_period", open_low(0.0, MAX_TIME_S)),
         rule("TimingSpec", "t_start", closed(-1e9, 1e9)),
         rule("TimingSpec", "duration", open_low(0.0, max_duration)),
@@ -251,6 +281,8 @@ const CLOSED: &[&str] = &[
     "ClearanceRequest",
     "MoveitPlanRequest",
     "PlannerOptions",
+    "GoalSpec",
+    "RetimeSpec",
 ];
 
 /// Add the server's constraints to `doc` (the document utoipa generated).

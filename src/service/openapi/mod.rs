@@ -53,7 +53,8 @@ use crate::task::spec;
         crate::task::SceneRef,
         crate::task::SceneSpec,
         ErrorBody,
-        ErrorDetail
+        ErrorDetail,
+        crate::sim::PlannedRun
     ))
 )]
 pub(crate) struct ApiDoc;
@@ -67,6 +68,15 @@ pub(crate) fn document(limits: &crate::task::Limits) -> serde_json::Value {
     constraints::apply(&mut doc, limits);
     examples::apply(&mut doc);
     links(&mut doc);
+    // A goal task answers a planned run, a path task a run.
+    if let Some(schema) =
+        doc.pointer_mut("/paths/~1v1~1plan/post/responses/200/content/application~1json/schema")
+    {
+        *schema = serde_json::json!({"anyOf": [
+            {"$ref": "#/components/schemas/RunOutput"},
+            {"$ref": "#/components/schemas/PlannedRun"},
+        ]});
+    }
     doc
 }
 
