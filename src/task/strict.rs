@@ -142,7 +142,9 @@ mod tests {
             let e = serde_path_to_error::deserialize::<_, Outer>(de).unwrap_err();
             assert_eq!(e.path().to_string(), field, "{text}");
             assert!(
-                e.inner().to_string().contains("expected an object"),
+                e.inner()
+                    .to_string()
+                    .contains("expected a JSON object (Inner)"),
                 "{text}: {e}"
             );
         }
