@@ -401,27 +401,13 @@ fn merge(target: &mut Value, patch: &Value) {
 /// many it found.
 fn patch_property(s: &mut Value, property: &str, patch: &Value) -> usize {
     let mut found = 0;
-    if let Some(props) = s.get_mut("properties").and_then(Value::as_object_mut) {
-        if let Some(p) = props.get_mut(property) {
-            merge(p, patch);
-            found += 1;
-        }
-        for (name, p) in props.iter_mut() {
-            if name != property {
-                found += patch_property(p, property, patch);
-            }
-        }
+    if let Some(p) = s.pointer_mut(&format!("/properties/{property}")) {
+        merge(p, patch);
+        found += 1;
     }
-    for key in ["oneOf", "anyOf", "allOf"] {
-        if let Some(variants) = s.get_mut(key).and_then(Value::as_array_mut) {
-            for v in variants {
-                found += patch_property(v, property, patch);
-            }
-        }
-    }
-    if let Some(items) = s.get_mut("items") {
-        found += patch_property(items, property, patch);
-    }
+    children(s, Some(property), &mut |c| {
+        found += patch_property(c, property, patch)
+    });
     found
 }
 
@@ -432,20 +418,27 @@ fn close_objects(s: &mut Value) {
             o.insert("additionalProperties".into(), Value::Bool(false));
         }
     }
+    children(s, None, &mut close_objects);
+}
+
+/// Call `f` on each schema nested in `s` (not through `$ref`s): its
+/// properties but `skip`, its `oneOf` / `anyOf` / `allOf` variants and its
+/// `items`.
+fn children(s: &mut Value, skip: Option<&str>, f: &mut dyn FnMut(&mut Value)) {
     if let Some(props) = s.get_mut("properties").and_then(Value::as_object_mut) {
-        for p in props.values_mut() {
-            close_objects(p);
+        for (name, p) in props.iter_mut() {
+            if Some(name.as_str()) != skip {
+                f(p);
+            }
         }
     }
     for key in ["oneOf", "anyOf", "allOf"] {
         if let Some(variants) = s.get_mut(key).and_then(Value::as_array_mut) {
-            for v in variants {
-                close_objects(v);
-            }
+            variants.iter_mut().for_each(&mut *f);
         }
     }
     if let Some(items) = s.get_mut("items") {
-        close_objects(items);
+        f(items);
     }
 }
 
