@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzz smoke run (the last step of .ci/run): installs cargo-fuzz when it is
 # missing (`cargo install cargo-fuzz --locked`, about 1.5 min), builds the
-# `plan` target (`shapes` is out for now, see below; a sanitizer build of the crate: several
+# `plan` and `shapes` targets (a sanitizer build of the crate: several
 # minutes the first time) and fuzzes each for SECONDS (default 25) starting
 # from its committed corpus. New inputs go to a temporary directory, so
 # fuzz/corpus/* stays as committed; a crash is saved under
@@ -21,9 +21,7 @@ trap 'rm -rf "$tmp"' EXIT
 export RUSTC_BOOTSTRAP=1
 
 passed=0
-# `shapes` is left out until fuzz/known_failures/shapes-crash-15e4cda9.bin
-# (found by it in 25 s) is fixed: see fuzz/known_failures/README.md.
-for target in plan; do
+for target in plan shapes; do
     cargo fuzz build "$target"
     out="$tmp/$target"
     mkdir -p "$out"

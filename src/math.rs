@@ -60,6 +60,20 @@ pub fn all_finite(values: &[f64]) -> bool {
     values.iter().all(|v| v.is_finite())
 }
 
+/// The length [m] and unit direction of `v`, exact down to the smallest
+/// subnormal: the components are scaled by the largest before squaring, so
+/// a vector of length 1e-160 (whose squares underflow) still gives a unit
+/// direction. None for the zero vector or a non-finite one.
+pub fn length_and_unit(v: &Vec3) -> Option<(f64, Vec3)> {
+    let scale = v.amax();
+    if !(scale > 0.0 && scale.is_finite()) || v.iter().any(|x| x.is_nan()) {
+        return None;
+    }
+    let w = v / scale;
+    let n = w.norm();
+    Some((n * scale, w / n))
+}
+
 /// A small deterministic random generator (64-bit LCG, Knuth's MMIX
 /// constants), for reproducible random configurations and scenes.
 #[derive(Clone, Debug)]
@@ -91,6 +105,21 @@ impl Lcg {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn length_and_unit_survives_underflow_and_refuses_zero() {
+        use super::{length_and_unit, Vec3};
+        for scale in [1.0, 1e-160, 1e-300, 1e-320, 1e300] {
+            let v = Vec3::new(-3.0, 4.0, 0.0) * scale;
+            let (len, unit) = length_and_unit(&v).expect("non-zero");
+            assert!((unit.norm() - 1.0).abs() < 1e-15, "{scale}: {unit}");
+            if scale >= 1e-300 {
+                assert!((len / (5.0 * scale) - 1.0).abs() < 1e-15, "{scale}: {len}");
+            }
+        }
+        assert!(length_and_unit(&Vec3::zeros()).is_none());
+        assert!(length_and_unit(&Vec3::new(f64::NAN, 0.0, 1.0)).is_none());
+    }
+
     use super::*;
     use approx::assert_relative_eq;
 

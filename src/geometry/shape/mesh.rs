@@ -41,7 +41,7 @@ use super::bvh::{Bvh, SearchStats, SegmentBound};
 use super::{finite, in_domain, Collider, GeometryError, ObstacleShape, Outline, Placed};
 use crate::geometry::convert::to_glam;
 use crate::geometry::exact::{closest_points_segment_segment, Core, Proximity};
-use crate::math::{Mat3, Rot3, Vec3};
+use crate::math::{length_and_unit, Mat3, Rot3, Vec3};
 
 /// Largest number of triangles of one mesh.
 pub const MAX_TRIANGLES: usize = 2_000_000;
@@ -536,17 +536,19 @@ impl TriMesh {
 
     /// The signed answer for the nearest triangle k and its closest points.
     fn signed(&self, k: usize, st: &SegTri, radius: f64) -> Proximity {
-        let dist = st.dist2.sqrt();
-        let (signed, normal) = if dist > 0.0 {
-            let out = (st.p - st.q) / dist;
-            let outside = !self.closed || out.dot(&self.pseudo_normal(k, st.feature)) >= 0.0;
-            if outside {
-                (dist, out)
-            } else {
-                (-dist, -out)
+        // The length from the difference itself: dist2 underflows for
+        // separations below 1e-154 m, and dividing by its root would give
+        // a normal that is not unit (found by the shapes fuzz target).
+        let (signed, normal) = match length_and_unit(&(st.p - st.q)) {
+            Some((dist, out)) => {
+                let outside = !self.closed || out.dot(&self.pseudo_normal(k, st.feature)) >= 0.0;
+                if outside {
+                    (dist, out)
+                } else {
+                    (-dist, -out)
+                }
             }
-        } else {
-            (0.0, self.face_normals[k])
+            None => (0.0, self.face_normals[k]),
         };
         Proximity {
             distance: signed - radius,

@@ -30,7 +30,7 @@ use super::bvh::{Bvh, SearchStats, SegmentBound};
 use super::{in_domain, positive, Collider, GeometryError, ObstacleShape, Outline, Placed};
 use crate::geometry::convert::to_glam;
 use crate::geometry::exact::{closest_points_segment_segment, Proximity};
-use crate::math::{Rot3, Vec3};
+use crate::math::{length_and_unit, Rot3, Vec3};
 
 /// Largest number of points of one cloud.
 pub const MAX_POINTS: usize = 5_000_000;
@@ -171,12 +171,7 @@ impl PointCloud {
         let c = self.points[i];
         let rc = self.radius_of(i);
         let (t, _, p, q) = closest_points_segment_segment(a, b, &c, &c);
-        let dist = (p - q).norm();
-        let normal = if dist > 0.0 {
-            (p - q) / dist
-        } else {
-            Vec3::z()
-        };
+        let (dist, normal) = length_and_unit(&(p - q)).unwrap_or((0.0, Vec3::z()));
         Proximity {
             distance: dist - radius - rc,
             point_on_link: p - normal * radius,
