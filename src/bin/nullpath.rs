@@ -11,6 +11,16 @@ use nullpath::math::VecN;
 use nullpath::sim::{self, GradcheckOptions, RunOutput};
 use nullpath::task::{self, Limits, Task, TaskSpec};
 
+/// `println!` that returns the write's error instead of panicking: a
+/// reader that closes the pipe early (`nullpath retime ... | head`) ends the
+/// command quietly (see `main`).
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout().lock(), $($arg)*)
+    }};
+}
+
 #[path = "cli/moveit.rs"]
 mod moveit_cli;
 
@@ -295,22 +305,22 @@ fn robot_inspect(command: RobotCommand) -> Result<()> {
             "self_pairs": r.self_pairs.len(),
             "named_states": r.named_states,
         });
-        println!("{}", serde_json::to_string_pretty(&v)?);
+        outln!("{}", serde_json::to_string_pretty(&v)?)?;
         return Ok(());
     }
-    println!(
+    outln!(
         "robot '{}': {} joints, chain {} -> {}",
         r.name,
         r.dof(),
         r.base_link,
         r.tip_link
-    );
+    )?;
     for (i, j) in r.joints.iter().enumerate() {
         let (unit, kind) = match j.kind {
             JointKind::Revolute => ("rad", "revolute"),
             JointKind::Prismatic => ("m", "prismatic"),
         };
-        println!(
+        outln!(
             "  joint {} {:20} {:9} [{:+.4}, {:+.4}] {unit}, |v| <= {:.4} {unit}/s, child {}",
             i + 1,
             j.name,
@@ -319,12 +329,12 @@ fn robot_inspect(command: RobotCommand) -> Result<()> {
             j.upper,
             j.velocity_limit,
             r.frame_links[i + 1]
-        );
+        )?;
     }
-    println!(
+    outln!(
         "links ({}), capsules in the link's chain frame [m]:",
         r.links.len()
-    );
+    )?;
     for l in &r.links {
         let caps: Vec<_> = r.capsules.iter().filter(|c| c.link == l.name).collect();
         let fit = r.fits.iter().find(|f| f.link == l.name);
@@ -336,9 +346,9 @@ fn robot_inspect(command: RobotCommand) -> Result<()> {
                 f.volume_ratio.unwrap_or(f64::NAN)
             )
         });
-        println!("  {:20} frame {}{}", l.name, l.frame, fit_text);
+        outln!("  {:20} frame {}{}", l.name, l.frame, fit_text)?;
         for c in caps {
-            println!(
+            outln!(
                 "      capsule ({:+.4}, {:+.4}, {:+.4}) - ({:+.4}, {:+.4}, {:+.4}), r = {:.4}",
                 c.a_frame.x,
                 c.a_frame.y,
@@ -347,19 +357,19 @@ fn robot_inspect(command: RobotCommand) -> Result<()> {
                 c.b_frame.y,
                 c.b_frame.z,
                 c.radius
-            );
+            )?;
         }
     }
-    println!(
+    outln!(
         "self-collision: {} capsule pairs checked, {} link pairs disabled:",
         r.self_pairs.len(),
         r.disabled_pairs.len()
-    );
+    )?;
     for p in &r.disabled_pairs {
-        println!("  {:20} {:20} {}", p.link1, p.link2, p.reason);
+        outln!("  {:20} {:20} {}", p.link1, p.link2, p.reason)?;
     }
     for (name, q) in &r.named_states {
-        println!("named state '{name}': {q:?}");
+        outln!("named state '{name}': {q:?}")?;
     }
     Ok(())
 }
@@ -408,9 +418,9 @@ fn run_goal(
     if json {
         let stdout = std::io::stdout().lock();
         serde_json::to_writer(std::io::BufWriter::new(stdout), &run)?;
-        println!();
+        outln!()?;
     } else {
-        println!("{}", run.summary());
+        outln!("{}", run.summary())?;
     }
     Ok(())
 }
@@ -545,23 +555,23 @@ fn retime(input: &str, sample_dt: f64, waypoints_wanted: usize, json: bool) -> R
             "compute_ms": ms,
             "samples": r.samples,
         });
-        println!("{body}");
+        outln!("{body}")?;
     } else {
-        println!(
+        outln!(
             "{} waypoints retimed in {ms:.2} ms: duration {:.6} s; max |q_dot|/v_max {:.9}, max |q_ddot|/a_max {:.9} (finite differences of the samples every {sample_dt} s; {} tightening rounds)",
             waypoints.len(),
             r.duration_s,
             r.max_velocity_ratio,
             r.max_acceleration_ratio,
             r.rounds
-        );
+        )?;
         for b in r.binding.iter().take(6) {
-            println!(
+            outln!(
                 "  binding: joint {} {:?} at {:.1} % of the grid",
                 robot.joints[b.joint].name,
                 b.kind,
                 100.0 * b.fraction
-            );
+            )?;
         }
     }
     Ok(())
@@ -602,21 +612,21 @@ fn compare(scenario: Option<&str>, json: bool) -> Result<()> {
         });
     }
     if json {
-        println!("{}", serde_json::to_string_pretty(&rows)?);
+        outln!("{}", serde_json::to_string_pretty(&rows)?)?;
         return Ok(());
     }
-    println!(
+    outln!(
         "nullpath compare: scenario '{name}' (safety margin {} m)",
         spec.safety_margin
-    );
-    println!(
+    )?;
+    outln!(
         "| {:<18} | {:>13} | {:>14} | {:>15} | {:>12} | {:>13} | {:>17} | {:>13} | {:>13} | {:>9} |",
         "mode", "max error mm", "mean error mm", "min clearance mm", "below margin s", "max abs qd rad/s",
         "qd variation rad/s2", "switches /s", "limits crossed", "us/step"
-    );
-    println!("|{}|", ["-"; 10].map(|_| "---").join("|"));
+    )?;
+    outln!("|{}|", ["-"; 10].map(|_| "---").join("|"))?;
     for r in &rows {
-        println!(
+        outln!(
             "| {:<18} | {:>13.4} | {:>14.4} | {:>15} | {:>12.3} | {:>13.4} | {:>17.4} | {:>13.2} | {:>13} | {:>9.2} |",
             r.mode,
             r.max_error_m * 1e3,
@@ -628,7 +638,7 @@ fn compare(scenario: Option<&str>, json: bool) -> Result<()> {
             r.pair_switches_per_s,
             r.joint_limits_crossed,
             r.us_per_step
-        );
+        )?;
     }
     Ok(())
 }
@@ -637,75 +647,81 @@ fn mm(x: f64) -> String {
     format!("{:.4} mm", x * 1e3)
 }
 
-fn print_summary(task: &Task, out: &RunOutput) {
+fn print_summary(task: &Task, out: &RunOutput) -> std::io::Result<()> {
     let r = &out.report;
-    println!(
+    outln!(
         "nullpath: scenario '{}' on {} ({} joints)",
         r.scenario,
         r.robot,
         r.joint_names.len()
-    );
-    println!(
+    )?;
+    outln!(
         "  start: {} (converged {}, residual {:.2e} m, {} iterations)",
-        r.start.method, r.start.converged, r.start.residual_m, r.start.iterations
-    );
-    println!(
+        r.start.method,
+        r.start.converged,
+        r.start.residual_m,
+        r.start.iterations
+    )?;
+    outln!(
         "  run: {:.1} s at dt = {} ms: {} steps, {} samples every {} ms",
         r.timing.duration_s,
         r.timing.dt_s * 1e3,
         r.timing.steps,
         out.samples.len(),
         r.timing.sample_dt_s * 1e3
-    );
+    )?;
     let t = &r.tracking;
-    println!(
+    outln!(
         "  tracking error: max {} at t = {:.3} s, mean {}, rms {}",
         mm(t.max_error_m),
         t.max_error_t_s,
         mm(t.mean_error_m),
         mm(t.rms_error_m)
-    );
+    )?;
     let c = &r.clearance;
     match (c.min_m, c.min_t_s, &c.min_pair) {
-        (Some(m), Some(ts), Some(p)) => println!(
+        (Some(m), Some(ts), Some(p)) => outln!(
             "  minimum clearance: {} at t = {:.3} s between {} and {} (collision: {})",
             mm(m),
             ts,
             p.link,
             p.obstacle,
             c.collision
-        ),
-        _ => println!("  minimum clearance: no obstacles"),
+        )?,
+        _ => outln!("  minimum clearance: no obstacles")?,
     }
     for l in &c.per_link {
         if let (Some(m), Some(ts), Some(o)) = (l.min_m, l.t_s, &l.obstacle) {
-            println!(
+            outln!(
                 "    {:<10} min {:>10} at t = {:>7.2} s ({o})",
                 l.link,
                 mm(m),
                 ts
-            );
+            )?;
         }
     }
-    println!(
+    outln!(
         "  safety margin {}: {} interval(s) below, {:.3} s in total; closest pair switched {} times",
         mm(c.safety_margin_m),
         c.below_margin_count,
         c.time_below_margin_s,
         c.closest_pair_switches
-    );
+    )?;
     for j in &r.joints {
         let flag = if j.position_limit_violated || j.velocity_limit_exceeded {
             "  LIMIT"
         } else {
             ""
         };
-        println!(
+        outln!(
             "    {:<7} range [{:+.4}, {:+.4}] rad, max |q_dot| {:.4} rad/s{flag}",
-            j.name, j.min_rad, j.max_rad, j.max_abs_velocity_rad_s
-        );
+            j.name,
+            j.min_rad,
+            j.max_rad,
+            j.max_abs_velocity_rad_s
+        )?;
     }
-    println!(
+    outln!(
         "  compute: {:.3} s, {:.3} us per step ({} gradient)",
         r.timing.compute_s,
         r.timing.us_per_step,
@@ -713,7 +729,7 @@ fn print_summary(task: &Task, out: &RunOutput) {
             GradientMode::Analytic => "analytic",
             GradientMode::Numeric => "numeric",
         }
-    );
+    )
 }
 
 fn bench(task: &Task, steps: u64) -> Result<()> {
@@ -725,12 +741,12 @@ fn bench(task: &Task, steps: u64) -> Result<()> {
             nullpath::control::solve_task_ik(robot, seed, &task.control_task, &target, ik).q
         }
     };
-    println!(
+    outln!(
         "nullpath bench: scenario '{}', {} obstacles, {} steps per mode",
         task.name,
         task.world.len(),
         steps
-    );
+    )?;
     for gradient in [GradientMode::Analytic, GradientMode::Numeric] {
         let mut options = task.control;
         options.gradient = gradient;
@@ -754,23 +770,23 @@ fn bench(task: &Task, steps: u64) -> Result<()> {
             }
         }
         let secs = start.elapsed().as_secs_f64();
-        println!(
+        outln!(
             "  {:<8} gradient: {:>9.3} us per control step, {:>12.0} steps/s ({} steps)",
             format!("{gradient:?}").to_lowercase(),
             secs * 1e6 / n as f64,
             n as f64 / secs,
             n
-        );
+        )?;
     }
     let start = Instant::now();
     let out = sim::run(task)?;
     let secs = start.elapsed().as_secs_f64();
-    println!(
+    outln!(
         "  whole run (IK, loop, samples, report): {:.3} s for {} steps = {:.3} us per step",
         secs,
         out.report.timing.steps,
         secs * 1e6 / out.report.timing.steps as f64
-    );
+    )?;
     Ok(())
 }
 
@@ -827,11 +843,24 @@ fn main() -> std::process::ExitCode {
     // (anyhow would print one whenever RUST_BACKTRACE is set).
     match run_cli() {
         Ok(()) => std::process::ExitCode::SUCCESS,
+        // The reader went away (`| head`): what it wanted was written.
+        Err(e) if is_broken_pipe(&e) => std::process::ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("Error: {e:#}");
             std::process::ExitCode::FAILURE
         }
     }
+}
+
+/// True when the error comes from writing to a closed pipe.
+fn is_broken_pipe(e: &anyhow::Error) -> bool {
+    let pipe = std::io::ErrorKind::BrokenPipe;
+    e.chain().any(|c| {
+        c.downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == pipe)
+            || c.downcast_ref::<serde_json::Error>()
+                .is_some_and(|j| j.io_error_kind() == Some(pipe))
+    })
 }
 
 fn run_cli() -> Result<()> {
@@ -869,9 +898,9 @@ fn run_cli() -> Result<()> {
             if json {
                 let stdout = std::io::stdout().lock();
                 serde_json::to_writer(std::io::BufWriter::new(stdout), &out)?;
-                println!();
+                outln!()?;
             } else {
-                print_summary(&task, &out);
+                print_summary(&task, &out)?;
             }
         }
         Command::Gradcheck {
@@ -890,37 +919,42 @@ fn run_cli() -> Result<()> {
             };
             let report = sim::gradcheck(&task.robot, &task.world, &options);
             for tie in &report.excluded_ties {
-                println!(
+                outln!(
                     "  excluded (tie of the min): {}-{} {:.6} m vs {}-{} {:.6} m",
-                    tie.first.0, tie.first.1, tie.first.2, tie.second.0, tie.second.1, tie.second.2
-                );
+                    tie.first.0,
+                    tie.first.1,
+                    tie.first.2,
+                    tie.second.0,
+                    tie.second.1,
+                    tie.second.2
+                )?;
             }
             let worst = report
                 .checked
                 .iter()
                 .max_by(|a, b| a.rel_diff.total_cmp(&b.rel_diff));
-            println!(
+            outln!(
                 "gradcheck: {} random collision-free configurations ({} redrawn in collision, {} ties excluded), central differences h = {:e} rad",
                 report.checked.len(),
                 report.redrawn_in_collision,
                 report.excluded_ties.len(),
                 options.step
-            );
+            )?;
             if let Some(w) = worst {
-                println!(
+                outln!(
                     "  largest relative difference |analytic - numeric| / max(|analytic|, |numeric|) = {:.3e} (at V = {:.4} m, {}-{})",
                     report.max_rel_diff, w.clearance_m, w.link, w.obstacle
-                );
+                )?;
             }
             let target = 1e-6;
-            println!(
+            outln!(
                 "  target < {target:e}: {}",
                 if report.max_rel_diff < target {
                     "met"
                 } else {
                     "MISSED"
                 }
-            );
+            )?;
             if report.checked.len() < samples {
                 bail!(
                     "only {} of {samples} configurations could be checked",

@@ -265,3 +265,27 @@ fn non_finite_values_are_errors_with_time_and_cause() {
         }
     }
 }
+
+/// A reader that closes the pipe early (`nullpath retime study --json |
+/// head -c 64`) ends the command quietly: exit 0, no panic message.
+#[test]
+fn a_closed_stdout_pipe_ends_the_command_without_a_panic() {
+    use std::io::Read;
+    let exe = env!("CARGO_BIN_EXE_nullpath");
+    for args in [&["retime", "study", "--json"][..], &["run", "--json"][..]] {
+        let mut child = std::process::Command::new(exe)
+            .args(args)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut head = [0u8; 64];
+        child.stdout.take().unwrap().read_exact(&mut head).unwrap();
+        // stdout is dropped here: the pipe is closed mid-output.
+        let out = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(head.starts_with(b"{"), "{args:?}: {head:?}");
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+        assert!(out.status.success(), "{args:?}: {:?} {stderr}", out.status);
+    }
+}

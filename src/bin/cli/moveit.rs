@@ -87,47 +87,47 @@ pub(crate) fn moveit(
     if json {
         let stdout = std::io::stdout().lock();
         serde_json::to_writer(std::io::BufWriter::new(stdout), &out)?;
-        println!();
+        outln!()?;
         return Ok(());
     }
     if !out.solved {
-        println!(
+        outln!(
             "not solved: {} ({:.0} us)",
             out.failure.as_deref().unwrap_or("no path"),
             out.timing.total_us
-        );
+        )?;
         return Ok(());
     }
-    println!(
+    outln!(
         "solved: {} waypoints ({} before simplification), length {:.3} rad ({:.3} before), certified: {}",
         out.waypoints.len(),
         out.raw_waypoints.len(),
         out.length_rad,
         out.raw_length_rad,
         out.certified
-    );
-    println!(
+    )?;
+    outln!(
         "time: planning {:.0} us, simplification {:.0} us, total {:.0} us; {} clearance evaluations, {} nodes",
         out.timing.planning_us,
         out.timing.simplification_us,
         out.timing.total_us,
         out.evaluations,
         out.nodes
-    );
+    )?;
     if let Some(c) = &out.clearance {
-        println!(
+        outln!(
             "clearance: min {:.2} mm ({} - {}{})",
             c.min_m * 1e3,
             c.link,
             c.obstacle,
             if c.self_collision { ", self" } else { "" }
-        );
+        )?;
     }
-    println!(
+    outln!(
         "trajectory: {:.3} s, {} samples",
         out.duration_s,
         out.samples.len()
-    );
+    )?;
     Ok(())
 }
 
@@ -159,37 +159,46 @@ pub(crate) fn benchmark(
         let v = serde_json::json!({"problems": records, "summary": summarize(&records)});
         let stdout = std::io::stdout().lock();
         serde_json::to_writer(std::io::BufWriter::new(stdout), &v)?;
-        println!();
+        outln!()?;
         return Ok(());
     }
     for r in records.iter().filter(|r| !r.valid) {
-        println!(
+        outln!(
             "invalid {}/{}: {}",
             r.family,
             r.name,
             r.invalid.as_deref().unwrap_or("")
-        );
+        )?;
     }
     for s in summarize(&records) {
-        println!(
+        outln!(
             "{}: solved {} / valid {} / total {} (certified {})",
-            s.family, s.solved, s.valid, s.total, s.certified
-        );
-        println!(
+            s.family,
+            s.solved,
+            s.valid,
+            s.total,
+            s.certified
+        )?;
+        outln!(
             "  {:22} {:>10} {:>10} {:>10} {:>10} {:>10}",
-            "", "min", "median", "mean", "p95", "max"
-        );
-        println!("{}", row("planning [us]", &s.planning_us));
-        println!("{}", row("simplification [us]", &s.simplification_us));
-        println!("{}", row("total [us]", &s.total_us));
+            "",
+            "min",
+            "median",
+            "mean",
+            "p95",
+            "max"
+        )?;
+        outln!("{}", row("planning [us]", &s.planning_us))?;
+        outln!("{}", row("simplification [us]", &s.simplification_us))?;
+        outln!("{}", row("total [us]", &s.total_us))?;
         let len = |n: &str, s: &Stats| {
             format!(
                 "  {n:22} {:>10.3} {:>10.3} {:>10.3} {:>10.3} {:>10.3}",
                 s.min, s.median, s.mean, s.p95, s.max
             )
         };
-        println!("{}", len("length before [rad]", &s.raw_length_rad));
-        println!("{}", len("length after [rad]", &s.length_rad));
+        outln!("{}", len("length before [rad]", &s.raw_length_rad))?;
+        outln!("{}", len("length after [rad]", &s.length_rad))?;
     }
     Ok(())
 }
