@@ -183,7 +183,7 @@ print(json.dumps(b))' "$TMP/moveit.json" >"$TMP/moveit_opt.json"
 post_json mv3.out /v1/moveit/plan moveit_opt.json; check_error "moveit: bad planner setting" mv3.out "$STATUS" 422 "" planner.time_limit_s
 
 # Goal task: POST /v1/plan with `goal` instead of `path` plans a certified motion.
-cp tests/fixtures/goal/panda_post_goal.json "$TMP/goal.json"
+cp assets/scenarios/panda_post_goal.json "$TMP/goal.json"
 post_json goal.out /v1/plan goal.json
 check_status "POST /v1/plan (goal task)" 200 "$STATUS" goal.out
 check_json "goal task: solved, certified, samples from start to goal, clearance" goal.out 'd["report"]["kind"] == "plan"
@@ -202,6 +202,14 @@ print(json.dumps(b))' "$TMP/goal.json" >"$TMP/goal_time.json"
 post_json goal3.out /v1/plan goal_time.json
 check_json "goal task: no solution within the time limit is a 200 result" goal3.out 'd["report"]["solved"] is False
     and d["report"]["failure"] == "no solution within the time limit" and d["samples"] == []'
+post_json goal4.out "/v1/plan?include=geometry" goal.json
+check_json "goal task with geometry: each sample has the tip, clearance, closest pair and one segment per link" goal4.out 'len(d["report"]["links"]) == len(d["report"]["link_radii_m"]) > 0
+    and all(len(s["segments"]) == len(d["report"]["links"]) and len(s["p"]) == 3
+            and s["closest"]["link"] and s["clearance"] >= d["report"]["clearance"]["min_m"] - 1e-12 for s in d["samples"])'
+python3 -c 'import json, sys; b = json.load(open(sys.argv[1])); b["planner"].update(acceleration_limit=1.5e-4, sample_dt=1e-3)
+print(json.dumps(b))' "$TMP/goal.json" >"$TMP/goal_long.json"
+post_json goal5.out /v1/plan goal_long.json
+check_error "goal task: a motion of more samples than a planned answer may hold" goal5.out "$STATUS" 422 "" planner.sample_dt
 
 # clr_req OUT Q: a clearance request at Q against the study's obstacles.
 clr_req() { python3 -c 'import json, sys; s = json.load(open(sys.argv[1]))

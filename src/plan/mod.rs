@@ -54,6 +54,12 @@ pub struct PlannerOptions {
     pub default_velocity_limit: f64,
     /// Output sample interval of the timed trajectory [s].
     pub sample_dt: f64,
+    /// Most output samples (at most [`MAX_PLAN_SAMPLES`]). Not a setting of
+    /// the spec: the service lowers it to what its response cap holds, so
+    /// that a long motion is refused before its samples are made.
+    #[serde(skip)]
+    #[schema(ignore)]
+    pub max_samples: usize,
 }
 
 impl Default for PlannerOptions {
@@ -71,6 +77,7 @@ impl Default for PlannerOptions {
             acceleration_limit: 5.0,
             default_velocity_limit: 1.0,
             sample_dt: 0.01,
+            max_samples: MAX_PLAN_SAMPLES,
         }
     }
 }
@@ -417,12 +424,14 @@ pub fn solve(
         .all(|w| validator.check_motion(&w[0], &w[1]));
     let timed = TimedPath::new(&simplified, &options.timing_limits(robot));
     let samples = timed.duration() / options.sample_dt;
+    let limit = options.max_samples.min(MAX_PLAN_SAMPLES);
     // Also refuses a NaN duration (limits validated upstream make none).
-    if samples.is_nan() || samples > MAX_PLAN_SAMPLES as f64 {
+    // `sample` gives floor(samples) + 1 states, and the end state.
+    if samples.is_nan() || samples.floor() + 2.0 > limit as f64 {
         return Err(PlanError::TooManySamples {
             duration_s: timed.duration(),
             samples,
-            limit: MAX_PLAN_SAMPLES,
+            limit,
         });
     }
     let states = timed.sample(options.sample_dt);

@@ -1,14 +1,37 @@
 //! `POST /v1/plan` with a goal task (`goal` instead of `path`): validated
 //! before a worker is awaited, planned on one, answered as JSON
-//! `{"samples", "report"}` like a path run (the report of a planned run).
+//! `{"samples", "report"}` like a path run (the report of a planned run);
+//! `?include=geometry` adds what the viewer draws to each sample.
+//!
+//! A planned answer's size is known only once the motion is timed, so its
+//! bound is set before planning: the planner refuses a motion of more
+//! samples than a planned answer may hold (a quarter of the response cap
+//! and of the memory budget: 32 MiB and 128 MiB by default, about 100,000
+//! samples of a 7-joint arm, 100 s at the finest `sample_dt`), that much is
+//! reserved from the memory budget while it runs, and the answer is
+//! written under the response cap.
 
+use std::sync::atomic::AtomicBool;
+
+use axum::http::header;
 use axum::response::{IntoResponse, Response};
-use axum::Json;
 
-use super::routes::compute;
-use super::{ApiError, AppState};
-use crate::sim;
+use super::budget::{BudgetedBody, CappedWriter, Reservation, WriteStop};
+use super::routes::{compute, reserve_bound};
+use super::{ApiError, AppState, ErrorCode};
+use crate::geometry::World;
+use crate::plan::{PlannerOptions, MAX_PLAN_SAMPLES};
+use crate::robot::Robot;
+use crate::sim::{self, SizeBound};
 use crate::task::{GoalTask, TaskSpec};
+
+/// A planned answer may take 1 / PLANNED_SHARE of the response cap and of
+/// the memory budget.
+const PLANNED_SHARE: u64 = 4;
+
+/// Waypoints counted in a planned answer's bound (the report lists the
+/// simplified path; a longer one is still written under the response cap).
+const WAYPOINTS_IN_BOUND: u64 = 256;
 
 /// Plan a goal task. A start or goal in collision or outside the limits,
 /// an unreachable goal or bad planner settings: 422 naming the field; no
@@ -19,27 +42,100 @@ pub(super) async fn plan_goal(
     csv: bool,
     geometry: bool,
 ) -> Result<Response, ApiError> {
-    if csv || geometry {
+    if csv {
         return Err(ApiError::invalid(
             "goal",
-            "a goal task answers JSON only (no CSV or geometry)".to_string(),
+            "a goal task answers JSON only (no CSV)".to_string(),
         ));
     }
-    let task = GoalTask::from_spec_in(&spec, &state.config.limits, &*state.registry)?;
-    let max_samples = state.config.limits.max_samples;
-    let run = compute(state, move |_| {
+    let mut task = GoalTask::from_spec_in(&spec, &state.config.limits, &*state.registry)?;
+    let (bound, reservation) =
+        reserve_planned(state, &task.robot, &task.world, &mut task.planner, geometry).await?;
+    let st = state.clone();
+    let body = compute(state, move |cancel| {
         let run = sim::run_goal(&task)?;
-        if run.samples.len() as u64 > max_samples {
-            return Err(ApiError::invalid(
-                "planner.sample_dt",
-                format!(
-                    "gives {} samples, over the limit of {max_samples}",
-                    run.samples.len()
-                ),
-            ));
-        }
-        Ok(run)
+        write_planned(&st, &bound, cancel, |w| {
+            if geometry {
+                super::view::write_planned_with_geometry(
+                    &task.robot,
+                    &task.world,
+                    &run.samples,
+                    &run.report,
+                    w,
+                )
+            } else {
+                serde_json::to_writer(w, &run)
+            }
+        })
     })
     .await?;
-    Ok(Json(run).into_response())
+    Ok(planned_response(body, reservation))
+}
+
+/// Limit `options.max_samples` to what a planned answer for `robot` in
+/// `world` may hold and reserve its bound from the memory budget (503 busy
+/// when it stays spent past the queue timeout).
+pub(super) async fn reserve_planned(
+    state: &AppState,
+    robot: &Robot,
+    world: &World,
+    options: &mut PlannerOptions,
+    geometry: bool,
+) -> Result<(SizeBound, Reservation), ApiError> {
+    let one = SizeBound::of_planned(robot, world, 1, WAYPOINTS_IN_BOUND, geometry);
+    let most = one
+        .max_samples(
+            state.config.max_response_bytes / PLANNED_SHARE,
+            state.budget.total_bytes() / PLANNED_SHARE,
+        )
+        .min(state.config.limits.max_samples)
+        .min(MAX_PLAN_SAMPLES as u64);
+    // At least a start and an end sample.
+    let most = most.max(2);
+    options.max_samples = options.max_samples.min(most as usize);
+    let bound = SizeBound::of_planned(robot, world, most, WAYPOINTS_IN_BOUND, geometry);
+    reserve_bound(state, bound).await
+}
+
+/// Write a planned answer under the response cap and the cancel flag.
+pub(super) fn write_planned(
+    state: &AppState,
+    bound: &SizeBound,
+    cancel: &AtomicBool,
+    write: impl FnOnce(&mut CappedWriter<'_>) -> serde_json::Result<()>,
+) -> Result<Vec<u8>, ApiError> {
+    let cap = state.config.max_response_bytes as usize;
+    let reserve = (bound.response_bytes as usize).min(1 << 20);
+    let mut w = CappedWriter::new(cap, reserve, cancel);
+    let written = write(&mut w);
+    match (written, w.stopped()) {
+        (Ok(()), _) => Ok(w.into_inner()),
+        (Err(_), Some(WriteStop::Cancelled)) => Err(ApiError::unavailable(
+            ErrorCode::Timeout,
+            "the computation exceeded the time limit",
+            5,
+        )),
+        (Err(_), Some(WriteStop::Cap)) => Err(ApiError::invalid(
+            "planner.sample_dt",
+            format!(
+                "the planned answer is over the service's response cap of {} MB: raise planner.sample_dt",
+                cap / 1_000_000
+            ),
+        )),
+        (Err(e), None) => {
+            tracing::error!(error = %e, "serialising a planned motion failed");
+            Err(ApiError::internal())
+        }
+    }
+}
+
+/// The JSON response holding its reservation, shrunk to its size, until
+/// it is sent.
+pub(super) fn planned_response(body: Vec<u8>, mut reservation: Reservation) -> Response {
+    reservation.shrink_to(body.len() as u64);
+    (
+        [(header::CONTENT_TYPE, "application/json")],
+        axum::body::Body::new(BudgetedBody::new(body, Some(reservation))),
+    )
+        .into_response()
 }

@@ -7,11 +7,13 @@
 //! `solved: false`.
 
 use axum::extract::State;
+use axum::response::Response;
 use axum::routing::post;
-use axum::{Json, Router};
+use axum::Router;
 use serde::Deserialize;
 
 use super::dto::ErrorBody;
+use super::goal::{planned_response, reserve_planned, write_planned};
 use super::routes::{compute, JsonBody};
 use super::{ApiError, AppState};
 use crate::plan::{PlanOutcome, PlannerOptions};
@@ -54,20 +56,32 @@ pub(super) fn check_options(o: &PlannerOptions) -> Result<(), ApiError> {
 /// Plan a MoveIt PlanningScene + MotionPlanRequest with certified motions.
 #[utoipa::path(post, path = "/v1/moveit/plan", request_body = MoveitPlanRequest,
     responses((status = 200, body = PlanOutcome), (status = 400, body = ErrorBody),
-        (status = 404, body = ErrorBody), (status = 422, body = ErrorBody)))]
+        (status = 404, body = ErrorBody), (status = 422, body = ErrorBody),
+        (status = 503, body = ErrorBody, description = "busy or over the time limit; Retry-After")))]
 pub(super) async fn plan(
     State(state): State<AppState>,
     JsonBody(body): JsonBody<MoveitPlanRequest>,
-) -> Result<Json<PlanOutcome>, ApiError> {
+) -> Result<Response, ApiError> {
     check_options(&body.planner)?;
+    let mut options = body.planner;
+    // Phase 1 (a worker): the robot, the scene and the request into a
+    // problem; then its answer's bound is reserved (see `goal`).
     let inner = state.clone();
-    let out = compute(&state, move |_| {
+    let problem = compute(&state, move |_| {
         let robot = super::robots::resolve(&inner, &body.robot)?;
         let scene: PlanningScene = parse_value(&body.scene, "scene")?;
         let request: MotionPlanRequest = parse_value(&body.request, "request")?;
-        let problem = MoveitProblem::new(&robot, &scene, &request)?;
-        Ok(problem.solve(&body.planner)?)
+        Ok(MoveitProblem::new(&robot, &scene, &request)?)
     })
     .await?;
-    Ok(Json(out))
+    let (bound, reservation) =
+        reserve_planned(&state, &problem.robot, &problem.world, &mut options, false).await?;
+    // Phase 2 (a worker): plan, and write the answer under the cap.
+    let st = state.clone();
+    let body = compute(&state, move |cancel| {
+        let out = problem.solve(&options)?;
+        write_planned(&st, &bound, cancel, |w| serde_json::to_writer(w, &out))
+    })
+    .await?;
+    Ok(planned_response(body, reservation))
 }

@@ -8,7 +8,10 @@ use serde::Serialize;
 
 use super::ApiError;
 use crate::control::ClearanceEval;
-use crate::sim::{RunOutput, Sample};
+use crate::geometry::World;
+use crate::plan::PlanSample;
+use crate::robot::Robot;
+use crate::sim::{PairName, RunOutput, Sample};
 use crate::task::Task;
 
 const INDEX_HTML: &str = include_str!("../../web/dist/index.html");
@@ -77,6 +80,25 @@ struct ClosestPoints {
     normal: [f64; 3],
 }
 
+/// The world endpoints of each capsule's axis at the last update, rounded.
+fn segments(eval: &ClearanceEval) -> Vec<[f64; 6]> {
+    eval.segments_w
+        .iter()
+        .map(|(a, b)| {
+            let (a, b) = (v3(a), v3(b));
+            [a[0], a[1], a[2], b[0], b[1], b[2]]
+        })
+        .collect()
+}
+
+fn witnesses(p: &crate::geometry::Proximity) -> ClosestPoints {
+    ClosestPoints {
+        point_on_link: v3(&p.point_on_link),
+        point_on_obstacle: v3(&p.point_on_obstacle),
+        normal: v3(&p.normal),
+    }
+}
+
 /// One sample with its geometry.
 #[derive(Serialize)]
 struct GeometrySample<'a> {
@@ -107,19 +129,8 @@ impl Serialize for GeometrySamples<'_> {
                 w.set_time(s.t);
             }
             let world = moving_world.as_ref().unwrap_or(&task.world);
-            let segments = eval
-                .segments_w
-                .iter()
-                .map(|(a, b)| {
-                    let (a, b) = (v3(a), v3(b));
-                    [a[0], a[1], a[2], b[0], b[1], b[2]]
-                })
-                .collect();
-            let closest_points = eval.closest(world, None).map(|c| ClosestPoints {
-                point_on_link: v3(&c.proximity.point_on_link),
-                point_on_obstacle: v3(&c.proximity.point_on_obstacle),
-                normal: v3(&c.proximity.normal),
-            });
+            let segments = segments(&eval);
+            let closest_points = eval.closest(world, None).map(|c| witnesses(&c.proximity));
             let obstacle_offsets = moving_world.is_some().then(|| {
                 (0..world.len())
                     .map(|i| v3(&world.motion(crate::geometry::ObstacleId(i)).offset(s.t)))
@@ -158,6 +169,82 @@ pub(super) fn write_with_geometry(
         &GeometryDoc {
             samples: GeometrySamples { task, out },
             report: &out.report,
+        },
+    )
+}
+
+/// One sample of a planned motion with what the viewer draws: the tip
+/// position `p` [m], the clearance [m] and closest pair (link-obstacle or
+/// link-link), the capsule segments and the closest pair's witnesses.
+#[derive(Serialize)]
+struct PlannedGeometrySample<'a> {
+    #[serde(flatten)]
+    sample: &'a PlanSample,
+    p: [f64; 3],
+    clearance: Option<f64>,
+    closest: Option<PairName>,
+    segments: Vec<[f64; 6]>,
+    closest_points: Option<ClosestPoints>,
+}
+
+/// A planned motion's samples with their geometry, computed while written.
+struct PlannedGeometrySamples<'a> {
+    robot: &'a Robot,
+    world: &'a World,
+    samples: &'a [PlanSample],
+}
+
+impl Serialize for PlannedGeometrySamples<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let (robot, world) = (self.robot, self.world);
+        let mut eval = ClearanceEval::new(robot);
+        serializer.collect_seq(self.samples.iter().map(|s| {
+            eval.update(robot, &s.q);
+            let tip = eval
+                .poses_w
+                .last()
+                .map_or([0.0; 3], |pose| v3(&pose.translation.vector));
+            let pair = eval.closest(world, None);
+            PlannedGeometrySample {
+                sample: s,
+                p: tip,
+                clearance: pair.as_ref().map(|c| c.proximity.distance),
+                closest: pair
+                    .as_ref()
+                    .map(|c| crate::sim::pair_name(robot, world, c.capsule, c.other)),
+                segments: segments(&eval),
+                closest_points: pair.as_ref().map(|c| witnesses(&c.proximity)),
+            }
+        }))
+    }
+}
+
+#[derive(Serialize)]
+struct PlannedGeometryDoc<'a, R: Serialize> {
+    samples: PlannedGeometrySamples<'a>,
+    report: &'a R,
+}
+
+/// Write a planned motion as JSON `{"samples", "report"}` with, in each
+/// sample, `p` (the tip position [m]), `clearance` [m] and `closest` (the
+/// closest pair, link-obstacle or link-link), `segments` (capsule axis
+/// endpoints [m] in `report.links` order) and `closest_points`.
+pub(super) fn write_planned_with_geometry<R: Serialize>(
+    robot: &Robot,
+    world: &World,
+    samples: &[PlanSample],
+    report: &R,
+    w: &mut impl std::io::Write,
+) -> serde_json::Result<()> {
+    serde_json::to_writer(
+        w,
+        &PlannedGeometryDoc {
+            samples: PlannedGeometrySamples {
+                robot,
+                world,
+                samples,
+            },
+            report,
         },
     )
 }

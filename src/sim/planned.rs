@@ -42,6 +42,11 @@ pub struct PlannedReport {
     pub evaluations: u64,
     /// Nodes of both search trees.
     pub nodes: usize,
+    /// The link of each capsule, in the order of a geometry sample's
+    /// `segments` (`?include=geometry`).
+    pub links: Vec<String>,
+    /// Radius of each capsule [m], in `links` order.
+    pub link_radii_m: Vec<f64>,
 }
 
 /// Samples and report of a planned run.
@@ -73,6 +78,8 @@ impl PlannedRun {
                 duration_s: out.duration_s,
                 evaluations: out.evaluations,
                 nodes: out.nodes,
+                links: task.robot.capsules.iter().map(|c| c.link.clone()).collect(),
+                link_radii_m: task.robot.capsules.iter().map(|c| c.radius).collect(),
             },
             samples: out.samples,
         }

@@ -10,6 +10,8 @@
 //! sample against a bound of 1,423).
 
 use super::report::{Sample, MAX_BELOW_MARGIN_INTERVALS};
+use crate::geometry::World;
+use crate::robot::Robot;
 use crate::task::Task;
 
 /// The longest text of one f64 in JSON or CSV, with its separator.
@@ -134,6 +136,52 @@ impl SizeBound {
         by_response.min(by_peak)
     }
 
+    /// The bounds of a planned run (`{"samples", "report"}` of a goal task
+    /// or a MoveIt problem) of `samples` samples for `robot` in `world`;
+    /// `geometry` adds each sample's drawing (`?include=geometry`). The
+    /// report holds the waypoints: at most `waypoints` of them.
+    pub fn of_planned(
+        robot: &Robot,
+        world: &World,
+        samples: u64,
+        waypoints: u64,
+        geometry: bool,
+    ) -> Self {
+        let n = robot.dof() as u64;
+        let links = robot.capsules.len() as u64;
+        let link_name = robot
+            .capsules
+            .iter()
+            .map(|c| c.link.len())
+            .max()
+            .unwrap_or(0) as u64;
+        let obstacle_name = world
+            .obstacles()
+            .iter()
+            .map(|o| o.name.len())
+            .max()
+            .unwrap_or(0) as u64;
+        let names = 6 * (link_name.max(obstacle_name) + link_name);
+        // t, q, q_dot and the keys.
+        let mut per_sample = (1 + 2 * n) * NUMBER + 40;
+        if geometry {
+            // p, clearance, segments (6 per link), closest_points (9),
+            // rounded to 1 um (<= 17 chars), the closest pair's names.
+            per_sample += (3 + 1 + 6 * links + 9) * 17 + names + 160;
+        }
+        let report =
+            4096 + (waypoints + 2) * n * NUMBER + links * (6 * link_name + NUMBER + 4) + 2 * names;
+        let heap =
+            std::mem::size_of::<crate::plan::PlanSample>() as u64 + 2 * ALLOC_OVERHEAD + 16 * n;
+        Self {
+            samples,
+            response_bytes: per_sample * samples + report,
+            samples_bytes: samples * heap,
+            response_per_sample: per_sample,
+            memory_per_sample: heap,
+        }
+    }
+
     /// The bound of an answer already made, of `bytes` (no samples).
     pub fn of_bytes(bytes: u64) -> Self {
         Self {
@@ -186,6 +234,34 @@ mod tests {
             b.response_bytes
         );
         assert!(csv <= SizeBound::of(&task, OutputFormat::Csv).response_bytes);
+    }
+
+    #[test]
+    fn planned_bounds_hold_for_a_planned_run() {
+        let spec = TaskSpec::from_json(
+            r#"{"name": "post", "robot": "panda",
+                "start": {"q": [-2.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]},
+                "goal": {"q": [2.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]},
+                "obstacles": [{"name": "post", "shape": "box", "center": [0.35, 0.0, 0.4],
+                               "half_extents": [0.05, 0.05, 0.4]}],
+                "planner": {"seed": 1}}"#,
+        )
+        .unwrap();
+        let task = crate::task::GoalTask::from_spec(&spec, &Limits::default()).unwrap();
+        let run = crate::sim::run_goal(&task).unwrap();
+        assert!(run.report.solved);
+        let json = serde_json::to_vec(&run).unwrap().len() as u64;
+        let n = run.samples.len() as u64;
+        let b = SizeBound::of_planned(&task.robot, &task.world, n, 256, false);
+        assert!(json <= b.response_bytes, "{json} > {}", b.response_bytes);
+        assert!(
+            b.response_bytes < 6 * json,
+            "{} vs {json}",
+            b.response_bytes
+        );
+        let g = SizeBound::of_planned(&task.robot, &task.world, n, 256, true);
+        assert!(g.response_per_sample > b.response_per_sample);
+        assert!(b.samples_bytes >= n * std::mem::size_of::<crate::plan::PlanSample>() as u64);
     }
 
     #[test]

@@ -155,6 +155,7 @@ fn state_error(e: PlanError, robot: &Robot) -> SpecError {
             .iter()
             .position(|j| &j.name == joint)
             .map_or_else(|| format!("{which}.q"), |i| format!("{which}.q[{i}]")),
+        PlanError::TooManySamples { .. } => which.to_string(),
         _ => format!("{which}.q"),
     };
     SpecError::invalid(field, e.to_string())

@@ -48,6 +48,10 @@ pub const SCENARIOS: &[(&str, &str)] = &[
         "panda_arc",
         include_str!("../../assets/scenarios/panda_arc.json"),
     ),
+    (
+        "panda_post_goal",
+        include_str!("../../assets/scenarios/panda_post_goal.json"),
+    ),
 ];
 
 /// The JSON text of an embedded scenario.

@@ -12,8 +12,7 @@ use tower::ServiceExt;
 use nullpath::service::{app, AppState, ServiceConfig};
 
 fn fixture() -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/fixtures/goal/panda_post_goal.json")
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios/panda_post_goal.json")
 }
 
 fn spec() -> Value {
@@ -21,9 +20,13 @@ fn spec() -> Value {
 }
 
 async fn post(body: &Value) -> (StatusCode, Value) {
+    post_to("/v1/plan", body).await
+}
+
+async fn post_to(uri: &str, body: &Value) -> (StatusCode, Value) {
     let req = Request::builder()
         .method(Method::POST)
-        .uri("/v1/plan")
+        .uri(uri)
         .header(header::CONTENT_TYPE, "application/json")
         .body(Body::from(body.to_string()))
         .unwrap();
@@ -209,4 +212,70 @@ async fn no_solution_within_the_time_limit_is_a_result() {
     assert_eq!(r["solved"], false);
     assert_eq!(r["failure"], "no solution within the time limit");
     assert_eq!(out["samples"].as_array().unwrap().len(), 0);
+}
+
+/// A motion timed under a tiny acceleration limit lasts minutes: more
+/// samples than a planned answer may hold (a quarter of the response cap).
+/// It is refused before its samples are made, naming `planner.sample_dt`,
+/// on both planning routes (it was a 200 of 235 MB before).
+#[tokio::test]
+async fn a_planned_answer_over_its_share_of_the_response_cap_is_422() {
+    let mut s = spec();
+    s["planner"]["acceleration_limit"] = json!(1.5e-4);
+    s["planner"]["sample_dt"] = json!(1e-3);
+    let (status, body) = post(&s).await;
+    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY, "{body}");
+    assert_eq!(body["error"]["field"], "planner.sample_dt", "{body}");
+    let message = body["error"]["message"].as_str().unwrap();
+    assert!(message.contains("over the limit of"), "{message}");
+
+    let scene = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/fixtures/mbm/box_panda/scene0001.yaml"),
+    )
+    .unwrap();
+    let request = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/fixtures/mbm/box_panda/request0001.yaml"),
+    )
+    .unwrap();
+    let body = json!({"scene": scene, "request": request,
+        "planner": {"acceleration_limit": 1.5e-4, "sample_dt": 1e-3}});
+    let (status, body) = post_to("/v1/moveit/plan", &body).await;
+    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY, "{body}");
+    assert_eq!(body["error"]["field"], "planner.sample_dt", "{body}");
+}
+
+/// `?include=geometry` gives each planned sample what the viewer draws:
+/// the tip position, the clearance and closest pair, one segment per link
+/// of `report.links`, and the witnesses; the clearance matches the
+/// report's minimum (which also covers the waypoints) from above.
+#[tokio::test]
+async fn a_planned_run_with_geometry_has_what_the_viewer_draws() {
+    let (status, out) = post_to("/v1/plan?include=geometry", &spec()).await;
+    assert_eq!(status, StatusCode::OK, "{out}");
+    let links = out["report"]["links"].as_array().unwrap();
+    let radii = out["report"]["link_radii_m"].as_array().unwrap();
+    assert_eq!(links.len(), radii.len());
+    assert!(!links.is_empty());
+    let samples = out["samples"].as_array().unwrap();
+    assert!(samples.len() > 10);
+    let mut min = f64::INFINITY;
+    for s in samples {
+        assert_eq!(s["segments"].as_array().unwrap().len(), links.len());
+        assert_eq!(s["p"].as_array().unwrap().len(), 3);
+        assert!(s["closest"]["link"].is_string(), "{s}");
+        assert!(s["closest_points"]["normal"].is_array(), "{s}");
+        min = min.min(s["clearance"].as_f64().unwrap());
+    }
+    let report_min = out["report"]["clearance"]["min_m"].as_f64().unwrap();
+    assert!(min >= report_min - 1e-12, "{min} vs {report_min}");
+    assert!(min < report_min + 0.05, "{min} vs {report_min}");
+    // The tip of the last sample is where the goal configuration puts it.
+    let last = samples.last().unwrap();
+    let q_last: Vec<f64> = serde_json::from_value(last["q"].clone()).unwrap();
+    let goal: Vec<f64> = serde_json::from_value(out["report"]["goal_q"].clone()).unwrap();
+    for (a, b) in q_last.iter().zip(&goal) {
+        assert!((a - b).abs() < 1e-9, "{q_last:?} vs {goal:?}");
+    }
 }

@@ -127,13 +127,30 @@ async fn memory_grows_without_bound_a_stalled_reader_is_closed_and_its_budget_re
         }
         panic!("server did not start");
     };
+    // How long the answer takes to compute and send on this machine now
+    // (a loaded one takes seconds): the stalled reader waits that long
+    // plus the write timeout, so that the server must have given up.
+    let served_in = tokio::task::spawn_blocking({
+        let request = request.replacen("Host: x\r\n", "Host: x\r\nConnection: close\r\n", 1);
+        move || {
+            let began = std::time::Instant::now();
+            let mut s = connect();
+            s.write_all(request.as_bytes()).unwrap();
+            let mut got = Vec::new();
+            let _ = s.read_to_end(&mut got);
+            assert!(got.starts_with(b"HTTP/1.1 200"));
+            began.elapsed()
+        }
+    })
+    .await
+    .unwrap();
     let stalled = tokio::task::spawn_blocking({
         let request = request.clone();
         move || {
             let mut s = connect();
             s.write_all(request.as_bytes()).unwrap();
             // Do not read until the server must have given up on us.
-            std::thread::sleep(Duration::from_millis(4000));
+            std::thread::sleep(served_in * 2 + Duration::from_millis(2500));
             let mut got = Vec::new();
             s.set_read_timeout(Some(Duration::from_secs(5))).unwrap();
             let _ = s.read_to_end(&mut got);

@@ -134,6 +134,45 @@ test("viewer", { timeout: 240_000 }, async (t) => {
       await page.waitForFunction(() => document.body.dataset.state === "ready", null, { timeout: 60_000 });
     });
 
+    await t.test("a planned motion (the goal task panda_post_goal) plays", async () => {
+      await page.evaluate(() => (document.body.dataset.state = "stale"));
+      await page.locator("#scenario").selectOption("panda_post_goal");
+      await page.waitForFunction(() => ["ready", "error"].includes(document.body.dataset.state ?? ""), null, {
+        timeout: 60_000,
+      });
+      assert.equal(await page.evaluate(() => document.body.dataset.state), "ready", await page.locator("#status").innerText());
+      assert.equal(await page.locator("#report-solved").innerText(), "yes");
+      assert.equal(await page.locator("#report-certified").innerText(), "yes");
+      assert.equal(await page.locator("#report-collision").innerText(), "no");
+      // The report's minimum clearance is the server's.
+      const spec = await (await fetch(`${BASE}/v1/scenarios/panda_post_goal`)).json();
+      const run = await (await fetch(`${BASE}/v1/plan`, {
+        method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(spec),
+      })).json();
+      assert.equal(await minClearance(page), `${(run.report.clearance.min_m * 1e3).toFixed(2)} mm`);
+      assert.equal(await page.locator("#scrub").getAttribute("max"), String(run.samples.length - 1));
+      // The goal task has no controller or time law: those fields are off.
+      assert.equal(await page.locator("#k0").isDisabled(), true);
+      assert.equal(await page.locator("#half-period").isDisabled(), true);
+      // It plays (paused by the earlier test? make sure it runs).
+      if ((await page.locator("#play").innerText()) === "Play") await page.click("#play");
+      const t0 = await tNow(page);
+      await page.waitForTimeout(700);
+      const t1 = await tNow(page);
+      assert.ok(t1 !== t0, `time cursor moves: ${t0} -> ${t1}`);
+      assert.match(await page.locator("#now-joint-speed").innerText(), /rad\/s$/);
+      // Scrubbing to the last sample shows the goal.
+      await page.click("#play"); // pause
+      await page.locator("#scrub").fill(String(run.samples.length - 1));
+      await page.waitForTimeout(200);
+      assert.ok(Math.abs((await tNow(page)) - run.report.duration_s) < 1e-3);
+      await page.click("#play");
+      assert.ok(consoleErrors.every((e) => /status of 422/.test(e)), consoleErrors.join("\n"));
+      // Back to the study for the screenshot.
+      await page.goto(`${BASE}/`);
+      await page.waitForFunction(() => document.body.dataset.state === "ready", null, { timeout: 60_000 });
+    });
+
     await t.test("screenshot", async () => {
       await page.click("#play"); // pause
       await page.locator("#scrub").fill("250"); // 10 s: the arm between the cylinders

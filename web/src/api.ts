@@ -43,9 +43,12 @@ export interface ClosestPoints { point_on_link: V3; point_on_obstacle: V3; norma
 
 export interface Sample {
   t: number;
+  q?: number[];
+  q_dot?: number[];
   p: V3;
-  p_desired: V3;
-  error_m: number;
+  /** Absent in a planned motion (no path to follow). */
+  p_desired?: V3;
+  error_m?: number;
   clearance: number | null;
   closest: PairName | null;
   segments: number[][];
@@ -70,7 +73,27 @@ export interface Report {
   timing: { steps: number; sample_dt_s: number; duration_s: number; compute_s: number };
 }
 
-export interface Plan { samples: Sample[]; report: Report }
+/** The report of a planned run (a goal task: `goal` instead of `path`). */
+export interface PlannedReport {
+  kind: "plan";
+  name: string;
+  solved: boolean;
+  failure?: string;
+  certified: boolean;
+  clearance: { min_m: number; link: string; obstacle: string; self_collision: boolean } | null;
+  timing: { planning_us: number; simplification_us: number; total_us: number };
+  duration_s: number;
+  length_rad: number;
+  waypoints: number[][];
+  evaluations: number;
+  nodes: number;
+  links: string[];
+  link_radii_m: number[];
+}
+
+export interface Plan { samples: Sample[]; report: Report | PlannedReport }
+
+export const isPlanned = (r: Report | PlannedReport): r is PlannedReport => (r as PlannedReport).kind === "plan";
 export interface Robot { capsules: { link: string; radius_m: number }[] }
 export interface ApiErrorBody { error: { code: string; message: string; field: string | null } }
 

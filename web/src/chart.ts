@@ -17,6 +17,11 @@ export class Chart {
     this.ctx = ctx;
   }
 
+  /// A new title (the curve's quantity and unit).
+  setTitle(title: string): void {
+    this.title = title;
+  }
+
   setData(t: number[], y: (number | null)[], lines: HLine[] = []): void {
     this.t = t;
     this.y = y;

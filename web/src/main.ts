@@ -1,6 +1,6 @@
 // The viewer page: load a scenario or a spec, edit it, plan, and play the result.
 
-import { api, ApiError, Plan, Spec, V3 } from "./api";
+import { api, ApiError, isPlanned, Plan, PlannedReport, Report, Spec, V3 } from "./api";
 import { Chart } from "./chart";
 import { View, webglAvailable } from "./scene";
 
@@ -71,11 +71,15 @@ function num(id: string, v: number | undefined): void {
 }
 
 function renderForm(s: Spec): void {
-  const c = s.control;
+  const c = s.control ?? {};
+  // A goal task has no controller: its fields are off.
+  for (const id of ["mode", "k", "k0"]) $<HTMLInputElement>(id).disabled = isGoalTask(s);
   $<HTMLSelectElement>("mode").value = c.mode ?? "nullspace_gradient";
   $<HTMLInputElement>("k").value = c.k === undefined ? "" : Array.isArray(c.k) ? c.k.join(", ") : String(c.k);
   num("k0", c.k0);
-  num("half-period", s.timing.half_period);
+  // A goal task has no time law: its field is off.
+  num("half-period", s.timing?.half_period);
+  $<HTMLInputElement>("half-period").disabled = s.timing === undefined;
   const box = $("obstacles");
   box.innerHTML = "";
   s.obstacles.forEach((o, i) => {
@@ -131,9 +135,14 @@ function readNumber(el: HTMLInputElement): number {
   return x;
 }
 
-/// The spec with the form's values.
+/// The spec with the form's values (a goal task takes only the obstacles:
+/// it has no path to follow, so no controller and no time law).
 function readForm(base: Spec): Spec {
   const s: Spec = JSON.parse(JSON.stringify(base));
+  if (isGoalTask(s)) {
+    readObstacles(s);
+    return s;
+  }
   s.control.mode = $<HTMLSelectElement>("mode").value;
   const kText = $<HTMLInputElement>("k").value.trim();
   const ks = kText.split(/[\s,]+/).filter((x) => x !== "").map(Number);
@@ -142,7 +151,15 @@ function readForm(base: Spec): Spec {
   }
   s.control.k = ks.length === 1 ? ks[0] : (ks as V3);
   s.control.k0 = readNumber($("k0"));
-  s.timing.half_period = readNumber($("half-period"));
+  if (s.timing) s.timing.half_period = readNumber($("half-period"));
+  readObstacles(s);
+  return s;
+}
+
+const isGoalTask = (s: Spec) => (s as { goal?: unknown }).goal !== undefined;
+
+/// The obstacle inputs into `s.obstacles`.
+function readObstacles(s: Spec): void {
   document.querySelectorAll<HTMLInputElement>("#obstacles input[data-field]").forEach((el) => {
     const m = /^obstacles\[(\d+)\]\.(\w+)(?:\[(\d)\])?$/.exec(el.dataset.field!);
     if (!m) return;
@@ -150,7 +167,6 @@ function readForm(base: Spec): Spec {
     if (m[3] !== undefined) (o[m[2]] as number[])[Number(m[3])] = readNumber(el);
     else o[m[2]] = readNumber(el);
   });
-  return s;
 }
 
 // --- planning --------------------------------------------------------------------------
@@ -172,8 +188,10 @@ async function replan(): Promise<void> {
   // Fewer samples than the spec asks for keeps the response small; the
   // report's figures cover every control step all the same.
   const req: Spec = JSON.parse(JSON.stringify(edited));
-  const want = edited.output?.sample_dt ?? 0.01;
-  req.output = { sample_dt: Math.max(want, edited.timing.duration / MAX_SAMPLES) };
+  if (!isGoalTask(edited)) {
+    const want = edited.output?.sample_dt ?? 0.01;
+    req.output = { sample_dt: Math.max(want, edited.timing.duration / MAX_SAMPLES) };
+  }
   document.body.dataset.state = "planning";
   setStatus("planning…");
   const started = performance.now();
@@ -196,10 +214,31 @@ async function replan(): Promise<void> {
 
 function setPlan(p: Plan, s: Spec): void {
   plan = p;
+  const r = p.report;
+  if (isPlanned(r)) {
+    // A planned motion: no task error; the joint speed instead, and no margin line.
+    if (p.samples.length === 0) {
+      renderPlannedReport(r);
+      return;
+    }
+    const t = p.samples.map((x) => x.t);
+    view.setPlan(p.samples, r.links, r.link_radii_m, s.obstacles ?? []);
+    errChart.setTitle("|q_dot| [rad/s]");
+    errChart.setData(t, p.samples.map((x) => Math.hypot(...(x.q_dot ?? []))));
+    clrChart.setData(t, p.samples.map((x) => (x.clearance === null ? null : x.clearance * 1e3)), [
+      { y: 0, color: "#b00020", label: "contact" },
+    ]);
+    const scrub = $<HTMLInputElement>("scrub");
+    scrub.max = String(p.samples.length - 1);
+    tNow = Math.min(tNow, t[t.length - 1]);
+    renderPlannedReport(r);
+    return;
+  }
   const t = p.samples.map((x) => x.t);
-  view.setPlan(p.samples, p.report.links, s.link_radius ?? robotRadius, s.obstacles);
-  errChart.setData(t, p.samples.map((x) => x.error_m * 1e3));
-  const margin = p.report.clearance.safety_margin_m * 1e3;
+  view.setPlan(p.samples, r.links, s.link_radius ?? robotRadius, s.obstacles);
+  errChart.setTitle("|e| [mm]");
+  errChart.setData(t, p.samples.map((x) => (x.error_m ?? 0) * 1e3));
+  const margin = r.clearance.safety_margin_m * 1e3;
   clrChart.setData(t, p.samples.map((x) => (x.clearance === null ? null : x.clearance * 1e3)), [
     { y: margin, color: "#e67700", label: "safety margin" },
     { y: 0, color: "#b00020", label: "contact" },
@@ -207,7 +246,7 @@ function setPlan(p: Plan, s: Spec): void {
   const scrub = $<HTMLInputElement>("scrub");
   scrub.max = String(p.samples.length - 1);
   tNow = Math.min(tNow, t[t.length - 1]);
-  renderReport(p);
+  renderReport(r);
 }
 
 const mm = (m: number | null | undefined) => (m === null || m === undefined ? "–" : `${(m * 1e3).toFixed(2)} mm`);
@@ -226,8 +265,7 @@ function dl(id: string, rows: [string, string, string?][]): void {
   }
 }
 
-function renderReport(p: Plan): void {
-  const r = p.report;
+function renderReport(r: Report): void {
   const c = r.clearance;
   dl("report", [
     ["scenario", r.scenario],
@@ -244,19 +282,45 @@ function renderReport(p: Plan): void {
   ]);
 }
 
+/// The report of a planned motion (ids match the path run's where the
+/// quantity is the same: min clearance, pair, collision).
+function renderPlannedReport(r: PlannedReport): void {
+  const c = r.clearance;
+  const us = (x: number) => (x < 1e4 ? `${x.toFixed(0)} us` : `${(x / 1e3).toFixed(1)} ms`);
+  dl("report", [
+    ["scenario", r.name],
+    ["mode", "planned (RRT-Connect, certified)"],
+    ["solved", r.solved ? "yes" : `no: ${r.failure ?? "no solution"}`, r.solved ? "good" : "bad"],
+    ["certified", r.certified ? "yes" : "no", r.certified ? "good" : "bad"],
+    ["duration", `${r.duration_s.toFixed(2)} s`],
+    ["path length", `${r.length_rad.toFixed(3)} rad (${r.waypoints.length} waypoints)`],
+    ["min clearance", mm(c?.min_m)],
+    ["pair", c ? `${c.link} / ${c.obstacle}${c.self_collision ? " (self)" : ""}` : "–"],
+    ["collision", c && c.min_m <= 0 ? "yes" : "no", c && c.min_m <= 0 ? "bad" : "good"],
+    ["planning", `${us(r.timing.total_us)} (${r.evaluations} clearance evaluations, ${r.nodes} nodes)`],
+  ]);
+}
+
 // --- playback ----------------------------------------------------------------------------
 
+/// The last sample at or before `t` (samples are in time order).
 function sampleAt(t: number): number {
-  if (!plan) return 0;
-  const dt = plan.report.timing.sample_dt_s;
-  return Math.max(0, Math.min(plan.samples.length - 1, Math.round(t / dt)));
+  if (!plan || plan.samples.length === 0) return 0;
+  const s = plan.samples;
+  let lo = 0, hi = s.length - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (s[mid].t <= t + 1e-9) lo = mid;
+    else hi = mid - 1;
+  }
+  return lo;
 }
 
 let last = performance.now();
 function frame(now: number): void {
   const dtReal = Math.min(0.1, (now - last) / 1000);
   last = now;
-  if (plan) {
+  if (plan && plan.samples.length > 0) {
     const end = plan.samples[plan.samples.length - 1].t;
     if (playing) {
       tNow += dtReal * Number($<HTMLSelectElement>("speed").value);
@@ -271,7 +335,7 @@ function frame(now: number): void {
     errChart.draw(tNow);
     clrChart.draw(tNow);
     dl("now", [
-      ["|e|", mm(s.error_m)],
+      s.error_m === undefined ? ["joint speed", `${Math.hypot(...(s.q_dot ?? [])).toFixed(3)} rad/s`] : ["|e|", mm(s.error_m)],
       ["clearance", mm(s.clearance)],
       ["closest", s.closest ? `${s.closest.link} / ${s.closest.obstacle}` : "–"],
     ]);
@@ -331,7 +395,7 @@ async function useText(): Promise<void> {
     return;
   }
   if (!Array.isArray(spec.obstacles)) spec.obstacles = [];
-  spec.control ??= {};
+  if (!isGoalTask(spec)) spec.control ??= {};
   renderForm(spec);
   tNow = 0;
   await replan();

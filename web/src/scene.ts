@@ -91,7 +91,8 @@ export class View {
   }
 
   /// New plan: rebuild the links, obstacles and path.
-  setPlan(samples: Sample[], links: string[], linkRadius: number, obstacles: Obstacle[]): void {
+  /// `linkRadius`: one radius for every link, or one per link [m].
+  setPlan(samples: Sample[], links: string[], linkRadius: number | number[], obstacles: Obstacle[]): void {
     for (const o of this.dynamic.children.slice()) this.dynamic.remove(o);
     this.links = [];
     this.linkNames = links;
@@ -101,7 +102,7 @@ export class View {
       const len = vec(seg, 0).distanceTo(vec(seg, 3));
       // Every other link drawn 1.5 % thinner (above the 32-gon's 0.5 % sag):
       // no z-fighting where equal capsules overlap at a joint.
-      const r = linkRadius * (i % 2 ? 0.985 : 1);
+      const r = (Array.isArray(linkRadius) ? linkRadius[i] ?? 0.05 : linkRadius) * (i % 2 ? 0.985 : 1);
       const geo = len > 1e-6 ? new CapsuleGeometry(r, len, 8, 32) : new SphereGeometry(r, 32, 16);
       const m = new Mesh(geo, new MeshStandardMaterial({ color: LINK, roughness: 0.6 }));
       this.links.push(m);
@@ -116,7 +117,11 @@ export class View {
     const line = (pts: Vector3[], color: number) =>
       new Line(new BufferGeometry().setFromPoints(pts), new LineBasicMaterial({ color }));
     // The path as a thin tube (WebGL lines are 1 px), the flange's trace as a line.
-    const path = samples.map((s) => vec(s.p_desired)).filter((p, i, a) => i === 0 || p.distanceTo(a[i - 1]) > 1e-4);
+    // (A planned motion has no path to follow: no tube.)
+    const path = samples
+      .filter((s) => s.p_desired !== undefined)
+      .map((s) => vec(s.p_desired!))
+      .filter((p, i, a) => i === 0 || p.distanceTo(a[i - 1]) > 1e-4);
     if (path.length > 1) {
       const curve = new CatmullRomCurve3(path, false, "catmullrom", 0);
       this.dynamic.add(new Mesh(new TubeGeometry(curve, Math.min(400, 4 * path.length), 0.003, 6),
@@ -142,7 +147,8 @@ export class View {
       ((o.mesh as Mesh).material as MeshStandardMaterial).color.setHex(hot ? OBST_HOT : OBST);
     });
     this.flange.position.copy(vec(s.p));
-    this.desired.position.copy(vec(s.p_desired));
+    this.desired.visible = s.p_desired !== undefined;
+    if (s.p_desired) this.desired.position.copy(vec(s.p_desired));
     const cp = s.closest_points;
     this.witness.visible = cp !== null;
     if (cp) {
