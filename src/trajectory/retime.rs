@@ -223,33 +223,37 @@ pub fn topp_ra(
             &mut ddq[k * n..(k + 1) * n],
         );
     }
+    let table = RowTable::new(&grid, &dq, &ddq, n);
     let mut v_lim = vel_max.to_vec();
     let mut a_lim = acc_max.to_vec();
-    let mut rounds = 0;
+    let mut out = Retimed {
+        spline,
+        grid_s: grid,
+        grid_t: Vec::new(),
+        sdot: Vec::new(),
+        sddot: Vec::new(),
+        duration_s: 0.0,
+        binding: Vec::new(),
+        max_velocity_ratio: 0.0,
+        max_acceleration_ratio: 0.0,
+        rounds: 0,
+        samples: Vec::new(),
+    };
+    let (mut times, mut positions) = (Vec::new(), Vec::new());
     loop {
-        let (sdot, sddot, grid_t, binding) = solve_grid(&grid, &dq, &ddq, n, &v_lim, &a_lim)?;
-        let duration_s = *grid_t.last().unwrap_or(&0.0);
-        let mut out = Retimed {
-            spline: spline.clone(),
-            grid_s: grid.clone(),
-            grid_t,
-            sdot,
-            sddot,
-            duration_s,
-            binding,
-            max_velocity_ratio: 0.0,
-            max_acceleration_ratio: 0.0,
-            rounds,
-            samples: Vec::new(),
-        };
+        let (sdot, sddot, grid_t, binding) =
+            solve_grid(&out.grid_s, &table, &dq, &ddq, n, &v_lim, &a_lim)?;
+        out.duration_s = *grid_t.last().unwrap_or(&0.0);
+        (out.sdot, out.sddot, out.grid_t, out.binding) = (sdot, sddot, grid_t, binding);
         // The check on the sample positions alone (no per-sample vectors).
-        let (times, positions) = out.positions_every(options.sample_dt);
+        out.positions_every(options.sample_dt, &mut times, &mut positions);
         let (rv, ra) = position_ratios(&times, &positions, vel_max, acc_max);
         out.max_velocity_ratio = rv;
         out.max_acceleration_ratio = ra;
         // Rounding of the differences themselves is ~1e-10 relative: below
         // CHECK_SLACK an excess is not one.
-        if (rv <= 1.0 + CHECK_SLACK && ra <= 1.0 + CHECK_SLACK) || rounds >= options.max_rounds {
+        if (rv <= 1.0 + CHECK_SLACK && ra <= 1.0 + CHECK_SLACK) || out.rounds >= options.max_rounds
+        {
             out.samples = out.sample_every(options.sample_dt);
             return Ok(out);
         }
@@ -260,7 +264,7 @@ pub fn topp_ra(
         for a in a_lim.iter_mut() {
             *a /= ra.max(1.0) * (1.0 + 1e-9);
         }
-        rounds += 1;
+        out.rounds += 1;
     }
 }
 
@@ -269,47 +273,130 @@ pub fn topp_ra(
 /// the end samples are at rest by construction and enter through their
 /// neighbours' differences).
 pub fn sample_ratios(samples: &[RetimedSample], vel_max: &[f64], acc_max: &[f64]) -> (f64, f64) {
-    let (mut rv, mut ra): (f64, f64) = (0.0, 0.0);
+    let mut check = RatioCheck::new(vel_max, acc_max);
     for w in samples.windows(3) {
         let (a, b, c) = (&w[0], &w[1], &w[2]);
-        let (h0, h1) = (b.t - a.t, c.t - b.t);
-        if h0 <= 0.0 || h1 <= 0.0 {
-            continue;
-        }
-        for j in 0..vel_max.len() {
-            // Non-uniform central differences (the last step is shorter).
-            let v = (c.q[j] - a.q[j]) / (h0 + h1);
-            let acc = 2.0 * ((c.q[j] - b.q[j]) / h1 - (b.q[j] - a.q[j]) / h0) / (h0 + h1);
-            rv = rv.max(v.abs() / vel_max[j]);
-            ra = ra.max(acc.abs() / acc_max[j]);
-        }
+        check.add(b.t - a.t, c.t - b.t, &a.q, &b.q, &c.q);
     }
-    (rv, ra)
+    (check.rv, check.ra)
 }
 
 /// [`sample_ratios`] on sample times `t` [s] and positions `q` (row-major,
 /// samples x joints) [rad].
 fn position_ratios(t: &[f64], q: &[f64], vel_max: &[f64], acc_max: &[f64]) -> (f64, f64) {
     let n = vel_max.len();
-    let (mut rv, mut ra): (f64, f64) = (0.0, 0.0);
+    let mut check = RatioCheck::new(vel_max, acc_max);
     for i in 1..t.len().saturating_sub(1) {
-        let (h0, h1) = (t[i] - t[i - 1], t[i + 1] - t[i]);
-        if h0 <= 0.0 || h1 <= 0.0 {
-            continue;
-        }
-        let (a, b, c) = (
+        check.add(
+            t[i] - t[i - 1],
+            t[i + 1] - t[i],
             &q[(i - 1) * n..i * n],
             &q[i * n..(i + 1) * n],
             &q[(i + 1) * n..(i + 2) * n],
         );
-        for j in 0..n {
-            let v = (c[j] - a[j]) / (h0 + h1);
-            let acc = 2.0 * ((c[j] - b[j]) / h1 - (b[j] - a[j]) / h0) / (h0 + h1);
-            rv = rv.max(v.abs() / vel_max[j]);
-            ra = ra.max(acc.abs() / acc_max[j]);
+    }
+    (check.rv, check.ra)
+}
+
+/// The running maxima of |q_dot_j| / v_j and |q_ddot_j| / a_j by central
+/// differences of three samples (the reciprocals of the limits and steps
+/// taken once: no division per joint).
+struct RatioCheck {
+    inv_v: Vec<f64>,
+    inv_a: Vec<f64>,
+    rv: f64,
+    ra: f64,
+}
+
+impl RatioCheck {
+    fn new(vel_max: &[f64], acc_max: &[f64]) -> Self {
+        Self {
+            inv_v: vel_max.iter().map(|v| 1.0 / v).collect(),
+            inv_a: acc_max.iter().map(|a| 1.0 / a).collect(),
+            rv: 0.0,
+            ra: 0.0,
         }
     }
-    (rv, ra)
+
+    /// Samples a, b, c with steps h0 = t_b - t_a, h1 = t_c - t_b [s]
+    /// (skipped unless both are > 0).
+    fn add(&mut self, h0: f64, h1: f64, a: &[f64], b: &[f64], c: &[f64]) {
+        if h0 <= 0.0 || h1 <= 0.0 {
+            return;
+        }
+        // Non-uniform central differences (the last step is shorter).
+        let (i01, i0, i1) = (1.0 / (h0 + h1), 1.0 / h0, 1.0 / h1);
+        let (mut rv, mut ra) = (self.rv, self.ra);
+        for j in 0..self.inv_v.len() {
+            let v = (c[j] - a[j]) * i01;
+            let acc = 2.0 * ((c[j] - b[j]) * i1 - (b[j] - a[j]) * i0) * i01;
+            rv = rv.max(v.abs() * self.inv_v[j]);
+            ra = ra.max(acc.abs() * self.inv_a[j]);
+        }
+        (self.rv, self.ra) = (rv, ra);
+    }
+}
+
+/// One row -a_j <= d1 u + d2 x <= a_j of a grid point without its limit
+/// a_j: `inv` = 1/d1 and `slope` = -d2/d1 (u between -a_j |inv| + slope x
+/// and a_j |inv| + slope x), or, when |d1| <= 1e-12, `inv` = 0 and
+/// `inv_d2` = 1/|d2| (x <= a_j inv_d2; 0: no bound).
+#[derive(Clone, Copy, Debug, Default)]
+struct Row {
+    inv: f64,
+    slope: f64,
+    inv_d2: f64,
+}
+
+/// The limit-free part of every grid point's rows, computed once for all
+/// tightening rounds (the divisions out of the rounds' inner loops): per
+/// grid point k and joint j the row at k, then TOPP-RA's first-order
+/// interpolation of the row at k + 1 with x_{k+1} = x_k + 2 D_k u_k (so the
+/// acceleration holds at both ends; absent at the last point).
+struct RowTable {
+    n: usize,
+    rows: Vec<Row>,
+}
+
+impl RowTable {
+    fn new(grid: &[f64], dq: &[f64], ddq: &[f64], n: usize) -> Self {
+        let row = |d1: f64, d2: f64| {
+            if d1.abs() > 1e-12 {
+                let inv = 1.0 / d1;
+                Row {
+                    inv,
+                    slope: -d2 * inv,
+                    inv_d2: 0.0,
+                }
+            } else if d2.abs() > 0.0 {
+                Row {
+                    inv_d2: 1.0 / d2.abs(),
+                    ..Row::default()
+                }
+            } else {
+                Row::default()
+            }
+        };
+        let mut rows = Vec::with_capacity(grid.len() * 2 * n);
+        for k in 0..grid.len() {
+            for j in 0..n {
+                rows.push(row(dq[k * n + j], ddq[k * n + j]));
+                rows.push(if k + 1 < grid.len() {
+                    let d2_next = ddq[(k + 1) * n + j];
+                    let d1_next = dq[(k + 1) * n + j] + 2.0 * (grid[k + 1] - grid[k]) * d2_next;
+                    row(d1_next, d2_next)
+                } else {
+                    Row::default()
+                });
+            }
+        }
+        Self { n, rows }
+    }
+
+    /// Grid point k's rows: (at k, at k + 1) per joint.
+    fn rows_of(&self, k: usize) -> &[Row] {
+        &self.rows[k * 2 * self.n..(k + 1) * 2 * self.n]
+    }
 }
 
 /// Bounds u >= alpha + beta x (lower) and u <= gamma + delta x (upper) at
@@ -321,32 +408,41 @@ struct Lines {
 }
 
 impl Lines {
-    /// The rows of interval k: the limits at grid point k with (x_k, u_k)
-    /// and, TOPP-RA's first-order interpolation, those at k + 1 with
-    /// x_{k+1} = x_k + 2 D_k u_k (so the acceleration holds at both ends).
-    #[allow(clippy::too_many_arguments)]
-    fn at(k: usize, grid: &[f64], dq: &[f64], ddq: &[f64], n: usize, v: &[f64], a: &[f64]) -> Self {
-        let mut lines = Lines {
+    /// Room for the rows of `n` joints and the next set's row.
+    fn with_capacity(n: usize) -> Self {
+        Lines {
             lower: Vec::with_capacity(2 * n + 1),
             upper: Vec::with_capacity(2 * n + 1),
             x_max: f64::INFINITY,
-        };
-        for j in 0..n {
-            let (d1, d2) = (dq[k * n + j], ddq[k * n + j]);
-            if d1.abs() > 1e-12 {
-                lines.x_max = lines.x_max.min((v[j] / d1).powi(2));
-            }
-            lines.push_row(d1, d2, a[j]);
-            if k + 1 < grid.len() {
-                let d2_next = ddq[(k + 1) * n + j];
-                let d1_next = dq[(k + 1) * n + j] + 2.0 * (grid[k + 1] - grid[k]) * d2_next;
-                lines.push_row(d1_next, d2_next, a[j]);
+        }
+    }
+
+    /// The rows of interval k into `self` (its buffers reused: no
+    /// allocation per grid point) from the table's limit-free part and the
+    /// limits `v`, `a`.
+    fn fill(&mut self, table: &RowTable, k: usize, v: &[f64], a: &[f64]) {
+        self.lower.clear();
+        self.upper.clear();
+        self.x_max = f64::INFINITY;
+        let rows = table.rows_of(k);
+        for (j, pair) in rows.chunks_exact(2).enumerate() {
+            for (end, row) in pair.iter().enumerate() {
+                if row.inv != 0.0 {
+                    if end == 0 {
+                        self.x_max = self.x_max.min((v[j] * row.inv).powi(2));
+                    }
+                    let c = a[j] * row.inv.abs();
+                    self.lower.push((-c, row.slope));
+                    self.upper.push((c, row.slope));
+                } else if row.inv_d2 > 0.0 {
+                    self.x_max = self.x_max.min(a[j] * row.inv_d2);
+                }
             }
         }
-        lines
     }
 
     /// -a <= d1 u + d2 x <= a as bounds on u (or on x when d1 = 0).
+    #[cfg(test)]
     fn push_row(&mut self, d1: f64, d2: f64, a: f64) {
         if d1.abs() > 1e-12 {
             let (lo, hi) = (-a / d1, a / d1);
@@ -380,24 +476,39 @@ impl Lines {
         (lo <= hi).then_some((lo, hi))
     }
 
+    /// The interval of [`Lines::feasible_x`] when x = 0 is known to be
+    /// feasible (TOPP-RA's rows here: u = 0 meets every acceleration row at
+    /// x = 0, the limits being symmetric, and the next set contains 0):
+    /// [0, hi], with only the right edge searched.
+    fn feasible_from_rest(&self) -> Option<(f64, f64)> {
+        if self.lower.is_empty() || self.upper.is_empty() || !self.x_max.is_finite() {
+            return self.feasible_x();
+        }
+        Some((0.0, self.newton_edge(self.x_max, true)?))
+    }
+
     /// The feasible edge reached from `x` moving left (`from_right`) or
     /// right; None when no feasible x lies on that side.
     fn newton_edge(&self, mut x: f64, from_right: bool) -> Option<f64> {
         let mut previous: Option<[f64; 4]> = None;
         for _ in 0..4 * (self.lower.len() + self.upper.len()) {
+            // The active lines, by selects rather than branches (which
+            // way a comparison goes is not predictable).
             let (mut al, mut be, mut lmax) = (0.0, 0.0, f64::NEG_INFINITY);
             for &(a, b) in &self.lower {
                 let v = a + b * x;
-                if v > lmax {
-                    (al, be, lmax) = (a, b, v);
-                }
+                let more = v > lmax;
+                al = if more { a } else { al };
+                be = if more { b } else { be };
+                lmax = if more { v } else { lmax };
             }
             let (mut ga, mut de, mut umin) = (0.0, 0.0, f64::INFINITY);
             for &(g, d) in &self.upper {
                 let v = g + d * x;
-                if v < umin {
-                    (ga, de, umin) = (g, d, v);
-                }
+                let less = v < umin;
+                ga = if less { g } else { ga };
+                de = if less { d } else { de };
+                umin = if less { v } else { umin };
             }
             // The pairwise form's tolerance: (be - de) x <= ga - al + slack.
             let slack = 1e-12 * (ga.abs() + al.abs()).max(1.0);
@@ -456,8 +567,10 @@ type GridSolution = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<Binding>);
 
 /// TOPP-RA on the grid: backward controllable sets, greedy forward pass,
 /// times and binding constraints.
+#[allow(clippy::too_many_arguments)]
 fn solve_grid(
     grid: &[f64],
+    table: &RowTable,
     dq: &[f64],
     ddq: &[f64],
     n: usize,
@@ -465,22 +578,20 @@ fn solve_grid(
     a: &[f64],
 ) -> Result<GridSolution, RetimeError> {
     let last = grid.len() - 1;
-    let mut lines: Vec<Lines> = (0..=last)
-        .map(|k| Lines::at(k, grid, dq, ddq, n, v, a))
-        .collect();
+    // One buffer of rows, refilled per grid point.
+    let mut l = Lines::with_capacity(n);
     // Backward: K_last = {0}; K_k = {x: exists u, x + 2 D u in K_{k+1}}.
     let mut lo = vec![0.0; grid.len()];
     let mut hi = vec![0.0; grid.len()];
     for k in (0..last).rev() {
         let d2 = 2.0 * (grid[k + 1] - grid[k]);
-        // The next set's bounds as two more rows, removed again after.
-        let l = &mut lines[k];
+        l.fill(table, k, v, a);
+        // The next set's bounds as two more rows.
         l.lower.push((lo[k + 1] / d2, -1.0 / d2));
         l.upper.push((hi[k + 1] / d2, -1.0 / d2));
-        let feasible = l.feasible_x();
-        l.lower.pop();
-        l.upper.pop();
-        let (a_k, b_k) = feasible.ok_or(RetimeError::Infeasible { index: k })?;
+        let (a_k, b_k) = l
+            .feasible_from_rest()
+            .ok_or(RetimeError::Infeasible { index: k })?;
         lo[k] = a_k;
         hi[k] = b_k;
     }
@@ -493,7 +604,8 @@ fn solve_grid(
     for k in 0..last {
         let d2 = 2.0 * (grid[k + 1] - grid[k]);
         let u_next = (hi[k + 1] - x[k]) / d2;
-        let uk = lines[k].u_max(x[k]).min(u_next);
+        l.fill(table, k, v, a);
+        let uk = l.u_max(x[k]).min(u_next);
         let x_next = (x[k] + d2 * uk).clamp(lo[k + 1], hi[k + 1]).max(0.0);
         x[k + 1] = x_next;
         u[k] = (x_next - x[k]) / d2;
@@ -583,6 +695,26 @@ impl Retimed {
             .partition_point(|x| *x <= t)
             .saturating_sub(1)
             .min(last);
+        self.path_state_in(k, t)
+    }
+
+    /// The grid interval containing `t` searched from `from` (a previous
+    /// answer): the index [`Retimed::path_state`] finds by bisection, in
+    /// O(1) steps for samples in time order.
+    fn interval_from(&self, from: usize, t: f64) -> usize {
+        let last = self.grid_t.len() - 2;
+        let mut k = from.min(last);
+        while k > 0 && self.grid_t[k] > t {
+            k -= 1;
+        }
+        while k < last && self.grid_t[k + 1] <= t {
+            k += 1;
+        }
+        k
+    }
+
+    /// [`Retimed::path_state`] on grid interval `k` (t already clamped).
+    fn path_state_in(&self, k: usize, t: f64) -> (f64, f64, f64) {
         let tau = t - self.grid_t[k];
         let u = self.sddot[k];
         let s = (self.grid_s[k] + self.sdot[k] * tau + 0.5 * u * tau * tau)
@@ -591,37 +723,52 @@ impl Retimed {
         (s, sd, u)
     }
 
-    /// The sample times of [`Retimed::sample_every`] and q at each
-    /// (row-major, samples x joints) [rad].
-    fn positions_every(&self, dt: f64) -> (Vec<f64>, Vec<f64>) {
+    /// The sample times of [`Retimed::sample_every`] into `times` and q at
+    /// each into `q` (row-major, samples x joints) [rad]; both buffers are
+    /// reused. The grid interval and the spline piece are followed from
+    /// sample to sample instead of searched.
+    fn positions_every(&self, dt: f64, times: &mut Vec<f64>, q: &mut Vec<f64>) {
         let n = self.spline.dim();
-        let times = self.sample_times(dt);
-        let mut q = vec![0.0; times.len() * n];
-        let (mut d1, mut d2) = (vec![0.0; n], vec![0.0; n]);
+        self.sample_times_into(dt, times);
+        q.clear();
+        q.resize(times.len() * n, 0.0);
+        let (mut k, mut piece) = (0, 0);
+        let (s_first, s_last) = (self.grid_s[0], self.grid_s[self.grid_s.len() - 1]);
         for (i, &t) in times.iter().enumerate() {
-            let (s, _, _) = self.path_state(t);
+            let t = t.clamp(0.0, self.duration_s);
+            k = self.interval_from(k, t);
+            let (s, _, _) = self.path_state_in(k, t);
+            let s = s.clamp(s_first, s_last);
+            piece = self.spline.piece_from(piece, s);
             self.spline
-                .eval_into(s, &mut q[i * n..(i + 1) * n], &mut d1, &mut d2);
+                .value_piece_into(piece, s, &mut q[i * n..(i + 1) * n]);
         }
-        (times, q)
     }
 
-    /// Sample times every `dt` [s] from 0, the last at the duration.
-    fn sample_times(&self, dt: f64) -> Vec<f64> {
+    /// Sample times every `dt` [s] from 0, the last at the duration, into
+    /// `times` (cleared first).
+    fn sample_times_into(&self, dt: f64, times: &mut Vec<f64>) {
         let regular = ((self.duration_s / dt - 0.5).floor().max(0.0)) as usize;
-        (0..=regular)
-            .map(|i| i as f64 * dt)
-            .chain(std::iter::once(self.duration_s))
-            .collect()
+        times.clear();
+        times.extend((0..=regular).map(|i| i as f64 * dt));
+        times.push(self.duration_s);
     }
 
     /// (q, q_dot, q_ddot) at time `t` [s] (clamped to [0, duration]).
     pub fn eval(&self, t: f64) -> RetimedSample {
         let t = t.clamp(0.0, self.duration_s);
         let (s, sd, u) = self.path_state(t);
+        let s = s.clamp(self.grid_s[0], self.grid_s[self.grid_s.len() - 1]);
+        self.eval_at(self.spline.piece(s), t, s, sd, u)
+    }
+
+    /// The sample at time `t` [s] from its path state (s in piece `piece`
+    /// of the spline, s_dot, s_ddot).
+    fn eval_at(&self, piece: usize, t: f64, s: f64, sd: f64, u: f64) -> RetimedSample {
         let n = self.spline.dim();
         let (mut q, mut d1, mut d2) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        self.spline.eval_into(s, &mut q, &mut d1, &mut d2);
+        self.spline
+            .eval_piece_into(piece, s, &mut q, &mut d1, &mut d2);
         let q_dot = d1.iter().map(|v| v * sd).collect();
         let q_ddot = d1
             .iter()
@@ -639,9 +786,20 @@ impl Retimed {
     /// Samples every `dt` [s] from 0, the last at the duration (the last
     /// step between dt/2 and 3 dt/2, so that differences stay well scaled).
     pub fn sample_every(&self, dt: f64) -> Vec<RetimedSample> {
-        self.sample_times(dt)
+        let mut times = Vec::new();
+        self.sample_times_into(dt, &mut times);
+        let (mut k, mut piece) = (0, 0);
+        let (s_first, s_last) = (self.grid_s[0], self.grid_s[self.grid_s.len() - 1]);
+        times
             .into_iter()
-            .map(|t| self.eval(t))
+            .map(|t| {
+                let t = t.clamp(0.0, self.duration_s);
+                k = self.interval_from(k, t);
+                let (s, sd, u) = self.path_state_in(k, t);
+                let s = s.clamp(s_first, s_last);
+                piece = self.spline.piece_from(piece, s);
+                self.eval_at(piece, t, s, sd, u)
+            })
             .collect()
     }
 }
@@ -703,8 +861,13 @@ mod tests {
         let (rv, ra) = sample_ratios(&r.samples, &v, &a);
         assert!(rv <= 1.0 + 1e-6 && ra <= 1.0 + 1e-6, "{rv} {ra}");
         // The retimer's own check (positions only) sees the same figures.
-        let (times, qs) = r.positions_every(RetimeOptions::default().sample_dt);
+        let (mut times, mut qs) = (Vec::new(), Vec::new());
+        r.positions_every(RetimeOptions::default().sample_dt, &mut times, &mut qs);
         assert_eq!(position_ratios(&times, &qs, &v, &a), (rv, ra));
+        // Followed intervals and pieces give the bisection's samples.
+        for (i, sample) in r.samples.iter().enumerate().step_by(97) {
+            assert_eq!(&r.eval(sample.t), sample, "sample {i}");
+        }
         assert!(
             rv > 0.9 || ra > 0.9,
             "time-optimal: some limit binds ({rv}, {ra})"

@@ -134,6 +134,42 @@ impl CubicSpline {
         self.eval_piece_into(self.piece(s), s, y, dy, ddy);
     }
 
+    /// The piece containing `s` searched from `from` (a previous answer):
+    /// the same index as [`CubicSpline::piece`], in O(1) steps for a slowly
+    /// moving `s` (samples in path order).
+    pub fn piece_from(&self, from: usize, s: f64) -> usize {
+        let last = self.s.len() - 2;
+        let mut i = from.min(last);
+        while i > 0 && self.s[i] > s {
+            i -= 1;
+        }
+        while i < last && self.s[i + 1] <= s {
+            i += 1;
+        }
+        i
+    }
+
+    /// y(s) alone of the cubic of piece `i` (the value of
+    /// [`CubicSpline::eval_piece_into`], bit for bit).
+    pub fn value_piece_into(&self, i: usize, s: f64, y: &mut [f64]) {
+        let h = self.s[i + 1] - self.s[i];
+        let (a, b) = ((self.s[i + 1] - s) / h, (s - self.s[i]) / h);
+        let dim = self.dim;
+        let (y0, y1) = (
+            &self.y[i * dim..(i + 1) * dim],
+            &self.y[(i + 1) * dim..(i + 2) * dim],
+        );
+        let (m0, m1) = (
+            &self.m[i * dim..(i + 1) * dim],
+            &self.m[(i + 1) * dim..(i + 2) * dim],
+        );
+        for d in 0..dim {
+            y[d] = a * y0[d]
+                + b * y1[d]
+                + ((a * a * a - a) * m0[d] + (b * b * b - b) * m1[d]) * h * h / 6.0;
+        }
+    }
+
     /// y(s), y'(s), y''(s) of the cubic of piece `i` (knots i and i + 1,
     /// `i` < knots - 1), at any `s`: checks continuity at a knot from both
     /// sides.
@@ -229,6 +265,28 @@ mod tests {
             sp.eval_into(x, &mut y, &mut dy, &mut ddy);
             assert!((y[0] - (3.0 * x - 1.0)).abs() < 1e-13);
             assert!((dy[0] - 3.0).abs() < 1e-12 && ddy[0].abs() < 1e-12);
+        }
+    }
+
+    /// The cursor search and the value-only evaluation agree with the
+    /// binary search and the full evaluation, bit for bit, moving both ways.
+    #[test]
+    fn cursor_search_and_value_match_the_full_evaluation() {
+        let sp = sample();
+        let (mut y, mut dy, mut ddy, mut v) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+        let mut piece = 0;
+        let xs = (0..400).map(|k| -0.1 + 0.006 * k as f64);
+        for x in xs
+            .clone()
+            .chain(xs.rev())
+            .chain([0.3, 1.2, 2.0, 0.0, 5.0, -1.0])
+        {
+            piece = sp.piece_from(piece, x);
+            assert_eq!(piece, sp.piece(x), "at s = {x}");
+            let xc = x.clamp(0.0, 2.0);
+            sp.eval_piece_into(piece, xc, &mut y, &mut dy, &mut ddy);
+            sp.value_piece_into(piece, xc, &mut v);
+            assert_eq!(y, v);
         }
     }
 
