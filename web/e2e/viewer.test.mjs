@@ -134,6 +134,27 @@ test("viewer", { timeout: 240_000 }, async (t) => {
       await page.waitForFunction(() => document.body.dataset.state === "ready", null, { timeout: 60_000 });
     });
 
+    await t.test("a pose run shows the tool frame as axes at the tool pose", async () => {
+      // The study's position task has no rotation: no tool axes.
+      assert.equal(await page.evaluate(() => document.body.dataset.toolAxes), "hidden");
+      await page.evaluate(() => (document.body.dataset.state = "stale"));
+      await page.selectOption("#scenario", "pose_study");
+      await page.waitForFunction(() => ["ready", "error"].includes(document.body.dataset.state ?? ""), null, {
+        timeout: 60_000,
+      });
+      assert.equal(await page.evaluate(() => document.body.dataset.state), "ready");
+      await page.waitForFunction(() => document.body.dataset.toolAxes === "shown", null, { timeout: 10_000 });
+      // pose_study keeps the tool pointing straight down: its z axis is -z.
+      const z = (await page.evaluate(() => document.body.dataset.toolZ)).split(",").map(Number);
+      assert.equal(z.length, 3);
+      assert.ok(Math.hypot(z[0], z[1], z[2] + 1) < 1e-3, `tool z axis ${z}`);
+      assert.deepEqual(consoleErrors.filter((e) => !/status of 422/.test(e)), []);
+      await page.evaluate(() => (document.body.dataset.state = "stale"));
+      await page.selectOption("#scenario", "study");
+      await page.waitForFunction(() => document.body.dataset.state === "ready", null, { timeout: 60_000 });
+      await page.waitForFunction(() => document.body.dataset.toolAxes === "hidden", null, { timeout: 10_000 });
+    });
+
     await t.test("screenshot", async () => {
       await page.click("#play"); // pause
       await page.locator("#scrub").fill("250"); // 10 s: the arm between the cylinders

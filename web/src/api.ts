@@ -51,6 +51,8 @@ export interface Sample {
   segments: number[][];
   closest_points: ClosestPoints | null;
   obstacle_offsets?: V3[];
+  /** Tool orientation, unit quaternion [x, y, z, w] (world); tasks with orientation rows only. */
+  rotation?: [number, number, number, number];
 }
 
 export interface Report {

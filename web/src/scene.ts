@@ -40,6 +40,8 @@ export class View {
   private witnessA: Mesh;
   private witnessB: Mesh;
   private normal: ArrowHelper;
+  /// The tool frame (x red, y green, z blue) at the tool point, for samples with a rotation.
+  private toolAxes: AxesHelper;
 
   constructor(private host: HTMLElement) {
     this.renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -78,7 +80,11 @@ export class View {
     this.witness = new Group();
     this.witness.add(this.witnessA, this.witnessB, this.witnessLine, this.normal);
     for (const o of [this.flange, this.desired, this.witness]) o.traverse((c) => (c.renderOrder = 10));
-    this.scene.add(this.flange, this.desired, this.witness);
+    this.toolAxes = new AxesHelper(0.08);
+    (this.toolAxes.material as LineBasicMaterial).depthTest = false;
+    this.toolAxes.renderOrder = 10;
+    this.toolAxes.visible = false;
+    this.scene.add(this.flange, this.desired, this.witness, this.toolAxes);
     new ResizeObserver(() => this.resize()).observe(host);
     this.resize();
   }
@@ -143,6 +149,7 @@ export class View {
     });
     this.flange.position.copy(vec(s.p));
     this.desired.position.copy(vec(s.p_desired));
+    this.showTool(s);
     const cp = s.closest_points;
     this.witness.visible = cp !== null;
     if (cp) {
@@ -153,6 +160,22 @@ export class View {
       this.normal.position.copy(b);
       this.normal.setDirection(vec(cp.normal));
     }
+  }
+
+  /// The tool axes at the sample's tool pose (hidden without a rotation); the
+  /// page's data-tool-axes says which, and data-tool-z the tool z axis (world).
+  private showTool(s: Sample): void {
+    const r = s.rotation;
+    this.toolAxes.visible = !!r;
+    document.body.dataset.toolAxes = r ? "shown" : "hidden";
+    if (!r) {
+      delete document.body.dataset.toolZ;
+      return;
+    }
+    this.toolAxes.position.copy(vec(s.p));
+    this.toolAxes.quaternion.set(r[0], r[1], r[2], r[3]).normalize();
+    const z = new Vector3(0, 0, 1).applyQuaternion(this.toolAxes.quaternion);
+    document.body.dataset.toolZ = [z.x, z.y, z.z].map((c) => c.toFixed(4)).join(",");
   }
 
   render(): void {
