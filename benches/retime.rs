@@ -2,7 +2,7 @@
 //! 1000-waypoint 7-joint path (the synthetic case of `tests/toppra_check.py`:
 //! q_j(i) = sin(0.1 i (1 + 0.3 j)), the xArm-like limits of that script),
 //! retimed with output samples every 10 ms (the script's case) and every
-//! 1 ms (the default), and the 201-waypoint first stroke of the study.
+//! 1 ms (the default).
 //!
 //! `cargo bench --bench retime` runs them all. With
 //! `NULLPATH_PROFILE_RETIMES=N` the binary instead retimes the 1000-waypoint
