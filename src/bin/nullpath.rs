@@ -197,6 +197,8 @@ enum Command {
         json: bool,
         #[command(flatten)]
         planner: moveit_cli::PlannerArgs,
+        #[command(flatten)]
+        bench: moveit_cli::BenchArgs,
     },
 }
 
@@ -849,7 +851,8 @@ fn run_cli() -> Result<()> {
             robot,
             json,
             planner,
-        } => moveit_cli::benchmark(&dirs, &robot, json, &planner)?,
+            bench,
+        } => moveit_cli::benchmark(&dirs, &robot, json, &planner, &bench)?,
         Command::Run {
             scenario,
             json,

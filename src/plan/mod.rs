@@ -6,6 +6,7 @@
 //! into a collision-free configuration by [`goal`].
 
 pub mod goal;
+pub mod profile;
 pub mod retime;
 pub mod rrt_connect;
 pub mod simplify;
@@ -19,6 +20,7 @@ use crate::control::ClearanceEval;
 use crate::geometry::{Counterpart, World};
 use crate::robot::Robot;
 
+pub use profile::{PhaseCost, PlanProfile};
 pub use retime::{TimedPath, TimedState, TimingLimits};
 pub use rrt_connect::{rrt_connect, RrtOptions, SearchFailure, SearchResult};
 pub use simplify::{path_length, simplify, SimplifyOptions};
@@ -301,6 +303,10 @@ pub struct PlanOutcome {
     pub evaluations: u64,
     /// Nodes of both trees.
     pub nodes: usize,
+    /// Time and evaluations per phase (the benchmark's `--profile`; not
+    /// part of the HTTP answer).
+    #[serde(skip)]
+    pub profile: PlanProfile,
 }
 
 /// Check a configuration for planning: length, limits, collision.
@@ -363,15 +369,38 @@ pub fn solve(
     goal: &[f64],
     options: &PlannerOptions,
 ) -> Result<PlanOutcome, PlanError> {
+    let mut profile = PlanProfile::default();
+    let mut clock = profile::PhaseClock::start(0);
     check_state(robot, world, start, "start", options.clearance_m)?;
     check_state(robot, world, goal, "goal", options.clearance_m)?;
+    profile.check_states = clock.lap(2);
     let mut validator = MotionValidator::new(robot, world, options.validator());
+    profile.validator = clock.lap(validator.evaluations());
     let began = Instant::now();
-    let search = rrt_connect(start, goal, &mut validator, &options.rrt());
+    let direct = validator.check_motion(start, goal);
+    profile.direct = clock.lap(validator.evaluations());
+    let search = if direct {
+        SearchResult {
+            path: Ok(vec![start.to_vec(), goal.to_vec()]),
+            nodes: 2,
+            iterations: 0,
+        }
+    } else {
+        let rrt = RrtOptions {
+            try_direct: false,
+            ..options.rrt()
+        };
+        rrt_connect(start, goal, &mut validator, &rrt)
+    };
+    profile.search = clock.lap(validator.evaluations());
     let planning_us = began.elapsed().as_secs_f64() * 1e6;
     let raw = match search.path {
         Ok(p) => p,
         Err(failure) => {
+            profile.solve_us = profile.check_states.us
+                + profile.validator.us
+                + profile.direct.us
+                + profile.search.us;
             return Ok(PlanOutcome {
                 solved: false,
                 failure: Some(
@@ -396,7 +425,8 @@ pub fn solve(
                 samples: Vec::new(),
                 evaluations: validator.evaluations(),
                 nodes: search.nodes,
-            })
+                profile,
+            });
         }
     };
     let simplify_began = Instant::now();
@@ -411,10 +441,12 @@ pub fn solve(
     );
     let simplification_us = simplify_began.elapsed().as_secs_f64() * 1e6;
     let total_us = began.elapsed().as_secs_f64() * 1e6;
+    profile.simplify = clock.lap(validator.evaluations());
     let evaluations = validator.evaluations();
     let certified = simplified
         .windows(2)
         .all(|w| validator.check_motion(&w[0], &w[1]));
+    profile.certify = clock.lap(validator.evaluations());
     let timed = TimedPath::new(&simplified, &options.timing_limits(robot));
     let samples = timed.duration() / options.sample_dt;
     // Also refuses a NaN duration (limits validated upstream make none).
@@ -426,11 +458,22 @@ pub fn solve(
         });
     }
     let states = timed.sample(options.sample_dt);
+    profile.timing = clock.lap(validator.evaluations());
     let clearance = closest_over(
         robot,
         world,
         simplified.iter().chain(states.iter().map(|s| &s.q)),
     );
+    profile.report = clock.lap(validator.evaluations());
+    profile.report.evaluations = (simplified.len() + states.len()) as u64;
+    profile.solve_us = profile.check_states.us
+        + profile.validator.us
+        + profile.direct.us
+        + profile.search.us
+        + profile.simplify.us
+        + profile.certify.us
+        + profile.timing.us
+        + profile.report.us;
     Ok(PlanOutcome {
         solved: true,
         failure: None,
@@ -456,6 +499,7 @@ pub fn solve(
             .collect(),
         evaluations,
         nodes: search.nodes,
+        profile,
     })
 }
 

@@ -21,6 +21,9 @@ pub struct RrtOptions {
     pub time_limit_s: f64,
     /// Node cap per tree (memory bound).
     pub max_nodes: usize,
+    /// Try the direct start-goal motion before growing the trees (off when
+    /// the caller already tried it).
+    pub try_direct: bool,
 }
 
 impl Default for RrtOptions {
@@ -31,6 +34,7 @@ impl Default for RrtOptions {
             seed: 1,
             time_limit_s: 1.0,
             max_nodes: 100_000,
+            try_direct: true,
         }
     }
 }
@@ -185,7 +189,7 @@ pub fn rrt_connect(
 ) -> SearchResult {
     let began = Instant::now();
     // The direct motion first: it is free in some problems.
-    if validator.check_motion(start, goal) {
+    if options.try_direct && validator.check_motion(start, goal) {
         return SearchResult {
             path: Ok(vec![start.to_vec(), goal.to_vec()]),
             nodes: 2,

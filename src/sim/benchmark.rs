@@ -6,10 +6,11 @@
 //! before and after simplification).
 
 use std::path::{Path, PathBuf};
+use std::time::Instant;
 
 use serde::Serialize;
 
-use crate::plan::{PlanOutcome, PlannerOptions};
+use crate::plan::{PlanOutcome, PlanProfile, PlannerOptions};
 use crate::robot::Robot;
 use crate::task::moveit::MoveitProblem;
 
@@ -106,6 +107,26 @@ pub struct ProblemRecord {
     /// The plan (valid problems).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub plan: Option<PlanOutcome>,
+    /// Where the time went (valid problems).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub profile: Option<ProblemProfile>,
+}
+
+/// Wall-clock time [us] of every phase of one problem, from reading its
+/// files to the clearance report.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct ProblemProfile {
+    /// Reading the two files [us].
+    pub read_us: f64,
+    /// Parsing the YAML, building the world and the allowed-collision
+    /// matrix, the start state [us].
+    pub parse_us: f64,
+    /// The goal configuration (IK for a workspace goal) [us].
+    pub goal_us: f64,
+    /// The phases of the plan itself.
+    pub solve: PlanProfile,
+    /// Everything: read, parse, goal and solve [us].
+    pub end_to_end_us: f64,
 }
 
 impl ProblemRecord {
@@ -127,26 +148,67 @@ pub fn run_problem(
         valid: false,
         invalid: Some(invalid),
         plan: None,
+        profile: None,
     };
+    let began = Instant::now();
     let read = |p: &Path| std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()));
     let (scene, request) = match (read(&problem.scene), read(&problem.request)) {
         (Ok(s), Ok(r)) => (s, r),
         (Err(e), _) | (_, Err(e)) => return record(e),
     };
+    let read_done = Instant::now();
     let parsed = match MoveitProblem::from_yaml(robot, &scene, &request) {
         Ok(p) => p,
         Err(e) => return record(e.to_string()),
     };
-    match parsed.solve(options) {
-        Ok(plan) => ProblemRecord {
-            family: problem.family.clone(),
-            name: problem.name.clone(),
-            valid: true,
-            invalid: None,
-            plan: Some(plan),
-        },
+    let parse_done = Instant::now();
+    let goal = match parsed.goal_configuration(options) {
+        Ok(g) => g,
+        Err(e) => return record(e.to_string()),
+    };
+    let goal_done = Instant::now();
+    match parsed.solve_to(&goal, options) {
+        Ok(plan) => {
+            let us = |a: Instant, b: Instant| (b - a).as_secs_f64() * 1e6;
+            let profile = ProblemProfile {
+                read_us: us(began, read_done),
+                parse_us: us(read_done, parse_done),
+                goal_us: us(parse_done, goal_done),
+                solve: plan.profile,
+                end_to_end_us: us(began, Instant::now()),
+            };
+            ProblemRecord {
+                family: problem.family.clone(),
+                name: problem.name.clone(),
+                valid: true,
+                invalid: None,
+                plan: Some(plan),
+                profile: Some(profile),
+            }
+        }
         Err(e) => record(e.to_string()),
     }
+}
+
+/// Plan one problem `repeat` times (at least once) and keep the run of the
+/// smallest total time: the search is deterministic for a seed, so the runs
+/// differ only by the machine's noise (other processes on its cores).
+pub fn run_problem_best_of(
+    robot: &Robot,
+    problem: &BenchmarkProblem,
+    options: &PlannerOptions,
+    repeat: usize,
+) -> ProblemRecord {
+    let mut best = run_problem(robot, problem, options);
+    for _ in 1..repeat {
+        let next = run_problem(robot, problem, options);
+        let total =
+            |r: &ProblemRecord| r.plan.as_ref().map_or(f64::INFINITY, |p| p.timing.total_us);
+        if total(&next) < total(&best) {
+            best = next;
+        }
+    }
+    best
 }
 
 /// min, median, mean, p95, max of some values.

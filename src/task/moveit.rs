@@ -793,7 +793,17 @@ impl MoveitProblem {
     /// `request.goal_constraints[0]`; running out of time is an outcome.
     pub fn solve(&self, options: &PlannerOptions) -> Result<PlanOutcome, SpecError> {
         let goal = self.goal_configuration(options)?;
-        plan::solve(&self.robot, &self.world, &self.start, &goal, options).map_err(|e| {
+        self.solve_to(&goal, options)
+    }
+
+    /// Plan from the start to the goal configuration `goal` [rad] (that of
+    /// [`Self::goal_configuration`]); errors as [`Self::solve`].
+    pub fn solve_to(
+        &self,
+        goal: &[f64],
+        options: &PlannerOptions,
+    ) -> Result<PlanOutcome, SpecError> {
+        plan::solve(&self.robot, &self.world, &self.start, goal, options).map_err(|e| {
             let field = match e.which() {
                 "start" => "request.start_state.joint_state",
                 "goal" => "request.goal_constraints[0]",

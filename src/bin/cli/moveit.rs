@@ -7,7 +7,7 @@ use clap::Args;
 
 use nullpath::plan::PlannerOptions;
 use nullpath::robot::{self, Robot};
-use nullpath::sim::benchmark::{problems_in, run_problem, summarize, Stats};
+use nullpath::sim::benchmark::{problems_in, run_problem_best_of, summarize, ProblemRecord, Stats};
 use nullpath::task::moveit::MoveitProblem;
 
 /// Planner settings on the command line (defaults: `PlannerOptions`).
@@ -28,6 +28,21 @@ pub(crate) struct PlannerArgs {
     /// Random shortcut attempts of the simplification.
     #[arg(long)]
     simplify_attempts: Option<usize>,
+}
+
+/// Benchmark settings on the command line.
+#[derive(Args, Clone, Debug)]
+pub(crate) struct BenchArgs {
+    /// Also print where the time goes: per phase (read, parse, goal,
+    /// checks, search, simplification, certification, timing, report),
+    /// time [us] and clearance evaluations over the solved problems.
+    #[arg(long)]
+    profile: bool,
+    /// Plan each problem this many times and keep the fastest run (the
+    /// search is deterministic for a seed: the runs differ by machine noise
+    /// only).
+    #[arg(long, default_value_t = 1)]
+    repeat: usize,
 }
 
 impl PlannerArgs {
@@ -144,16 +159,21 @@ pub(crate) fn benchmark(
     robot: &str,
     json: bool,
     planner: &PlannerArgs,
+    bench: &BenchArgs,
 ) -> Result<()> {
     let model = robot_named(robot)?;
     let options = planner.options()?;
+    anyhow::ensure!(
+        (1..=1000).contains(&bench.repeat),
+        "--repeat must be in [1, 1000]"
+    );
     let mut problems = Vec::new();
     for d in dirs {
         problems.extend(problems_in(d)?);
     }
     let records: Vec<_> = problems
         .iter()
-        .map(|p| run_problem(&model, p, &options))
+        .map(|p| run_problem_best_of(&model, p, &options, bench.repeat))
         .collect();
     if json {
         let v = serde_json::json!({"problems": records, "summary": summarize(&records)});
@@ -191,5 +211,67 @@ pub(crate) fn benchmark(
         println!("{}", len("length before [rad]", &s.raw_length_rad));
         println!("{}", len("length after [rad]", &s.length_rad));
     }
+    if bench.profile {
+        print_profile(&records);
+    }
     Ok(())
+}
+
+/// The phase table of `--profile`: time [us] and evaluations per phase over
+/// the solved problems.
+fn print_profile(records: &[ProblemRecord]) {
+    let solved: Vec<_> = records
+        .iter()
+        .filter(|r| r.solved())
+        .filter_map(|r| r.profile.as_ref())
+        .collect();
+    println!(
+        "profile over {} solved problems: time [us] (median, p95, mean) and evaluations (median, p95, mean)",
+        solved.len()
+    );
+    type Phase = (
+        &'static str,
+        fn(&nullpath::sim::benchmark::ProblemProfile) -> (f64, f64),
+    );
+    let phases: [Phase; 12] = [
+        ("read files", |p| (p.read_us, 0.0)),
+        ("parse + world", |p| (p.parse_us, 0.0)),
+        ("goal (IK)", |p| (p.goal_us, 0.0)),
+        ("check start, goal", |p| {
+            (
+                p.solve.check_states.us,
+                p.solve.check_states.evaluations as f64,
+            )
+        }),
+        ("validator setup", |p| (p.solve.validator.us, 0.0)),
+        ("direct motion", |p| {
+            (p.solve.direct.us, p.solve.direct.evaluations as f64)
+        }),
+        ("search", |p| {
+            (p.solve.search.us, p.solve.search.evaluations as f64)
+        }),
+        ("simplify", |p| {
+            (p.solve.simplify.us, p.solve.simplify.evaluations as f64)
+        }),
+        ("certify", |p| {
+            (p.solve.certify.us, p.solve.certify.evaluations as f64)
+        }),
+        ("timing + samples", |p| (p.solve.timing.us, 0.0)),
+        ("clearance report", |p| {
+            (p.solve.report.us, p.solve.report.evaluations as f64)
+        }),
+        ("end to end", |p| (p.end_to_end_us, 0.0)),
+    ];
+    println!(
+        "  {:22} {:>10} {:>10} {:>10} {:>8} {:>8} {:>8}",
+        "", "median", "p95", "mean", "ev med", "ev p95", "ev mean"
+    );
+    for (name, f) in phases {
+        let t = Stats::of(&solved.iter().map(|p| f(p).0).collect::<Vec<_>>());
+        let e = Stats::of(&solved.iter().map(|p| f(p).1).collect::<Vec<_>>());
+        println!(
+            "  {name:22} {:>10.1} {:>10.1} {:>10.1} {:>8.0} {:>8.0} {:>8.0}",
+            t.median, t.p95, t.mean, e.median, e.p95, e.mean
+        );
+    }
 }
