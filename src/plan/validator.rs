@@ -75,6 +75,12 @@ impl Default for ValidatorOptions {
     }
 }
 
+/// Growth cap of [`MotionValidator::advance`]'s steps: a step's covering
+/// radius is sought up to this multiple of the previous one only, so that
+/// pairs far beyond the reach of such a step cost no bound at all (a
+/// shorter radius is always sound; the steps still grow geometrically).
+const ADVANCE_GROWTH: f64 = 2.0;
+
 /// Shrink factor of a covering radius, so that covered motions keep the
 /// clearance strictly above the floor.
 const COVER_SHRINK: f64 = 1.0 - 1e-9;
@@ -824,7 +830,7 @@ impl<'a> MotionValidator<'a> {
             let next = s + h;
             self.lerp(q0, q1, next);
             let q = std::mem::take(&mut self.q);
-            let cover = self.cover(&q, 1.0 - next);
+            let cover = self.cover(&q, (1.0 - next).min(ADVANCE_GROWTH * h));
             self.q = q;
             checks += 1;
             match cover {

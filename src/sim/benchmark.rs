@@ -270,6 +270,9 @@ pub struct Summary {
     pub simplification_us: Stats,
     /// Total times [us].
     pub total_us: Stats,
+    /// CPU times of the calling thread over what `total_us` times [us]
+    /// (on a shared machine: the wall-clock time less the waits for a core).
+    pub total_cpu_us: Stats,
     /// Joint-space path lengths before simplification [rad].
     pub raw_length_rad: Stats,
     /// Joint-space path lengths after simplification [rad].
@@ -302,6 +305,7 @@ pub fn summarize(records: &[ProblemRecord]) -> Vec<Summary> {
             planning_us: stat(&|p| p.timing.planning_us),
             simplification_us: stat(&|p| p.timing.simplification_us),
             total_us: stat(&|p| p.timing.total_us),
+            total_cpu_us: stat(&|p| p.profile.total_cpu_us()),
             raw_length_rad: stat(&|p| p.raw_length_rad),
             length_rad: stat(&|p| p.length_rad),
         }

@@ -202,6 +202,7 @@ pub(crate) fn benchmark(
         println!("{}", row("planning [us]", &s.planning_us));
         println!("{}", row("simplification [us]", &s.simplification_us));
         println!("{}", row("total [us]", &s.total_us));
+        println!("{}", row("total CPU [us]", &s.total_cpu_us));
         let len = |n: &str, s: &Stats| {
             format!(
                 "  {n:22} {:>10.3} {:>10.3} {:>10.3} {:>10.3} {:>10.3}",
@@ -266,6 +267,20 @@ fn print_profile(records: &[ProblemRecord]) {
         "  {:22} {:>10} {:>10} {:>10} {:>8} {:>8} {:>8}",
         "", "median", "p95", "mean", "ev med", "ev p95", "ev mean"
     );
+    type Cpu = (&'static str, fn(&nullpath::plan::PlanProfile) -> f64);
+    let cpu: [Cpu; 4] = [
+        ("direct CPU", |p| p.direct.cpu_us),
+        ("search CPU", |p| p.search.cpu_us),
+        ("simplify CPU", |p| p.simplify.cpu_us),
+        ("certify CPU", |p| p.certify.cpu_us),
+    ];
+    for (name, f) in cpu {
+        let t = Stats::of(&solved.iter().map(|p| f(&p.solve)).collect::<Vec<_>>());
+        println!(
+            "  {name:22} {:>10.1} {:>10.1} {:>10.1}",
+            t.median, t.p95, t.mean
+        );
+    }
     for (name, f) in phases {
         let t = Stats::of(&solved.iter().map(|p| f(p).0).collect::<Vec<_>>());
         let e = Stats::of(&solved.iter().map(|p| f(p).1).collect::<Vec<_>>());
