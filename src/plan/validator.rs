@@ -81,6 +81,10 @@ impl Default for ValidatorOptions {
 /// shorter radius is always sound; the steps still grow geometrically).
 const ADVANCE_GROWTH: f64 = 2.0;
 
+/// [`MotionValidator::advance`] evaluates its target's covering interval
+/// once it has come this far [s units].
+const TARGET_COVER_FROM: f64 = 0.5;
+
 /// Shrink factor of a covering radius, so that covered motions keep the
 /// clearance strictly above the floor.
 const COVER_SHRINK: f64 = 1.0 - 1e-9;
@@ -192,6 +196,10 @@ struct Candidate {
 /// bound, so the certificate holds; the covering radius is at most this
 /// fraction shorter).
 const TIGHT: f64 = 0.05;
+
+/// Rounding margin [m] of the squared bounding-sphere test in
+/// [`MotionValidator::cover`].
+const SQUARED_MARGIN: f64 = 1e-9;
 
 /// Rounding margin [m] subtracted from the separating-axis bound.
 const SAT_MARGIN: f64 = 1e-9;
@@ -644,7 +652,15 @@ impl<'a> MotionValidator<'a> {
             // Only pairs closer than floor + reach can limit h below cap.
             let limit = floor + self.reach_at_cap[c];
             for (o, (oc, or)) in self.obstacle_spheres.iter().enumerate() {
-                let sphere_lb = (center - oc).norm() - half - or;
+                // sphere_lb >= limit without the square root where it holds
+                // (most pairs): |center - oc| >= limit + half + or, squared,
+                // with a rounding margin so that no closer pair is skipped.
+                let reach = limit + half + or + SQUARED_MARGIN;
+                let d2 = (center - oc).norm_squared();
+                if reach <= 0.0 || d2 >= reach * reach {
+                    continue;
+                }
+                let sphere_lb = d2.sqrt() - half - or;
                 if sphere_lb >= limit {
                     continue;
                 }
@@ -766,13 +782,32 @@ impl<'a> MotionValidator<'a> {
         if h0 >= 1.0 {
             return true;
         }
-        let Some(h1) = self.cover(q1, 1.0) else {
-            return false;
-        };
-        let mut checks = 2usize;
         // Intervals (s_a, h_a, s_b, h_b) whose inside is not yet covered.
         let mut queue = std::collections::VecDeque::new();
-        queue.push_back((0.0, h0, 1.0, h1));
+        let mut checks = 2usize;
+        if h0 < 0.5 {
+            // The midpoint before the far end: a blocked motion (most of
+            // the simplification's candidates) is usually blocked there,
+            // and a free one needs the midpoint anyway.
+            self.lerp(q0, q1, 0.5);
+            let q = std::mem::take(&mut self.q);
+            let cover = self.cover(&q, 0.5);
+            self.q = q;
+            let Some(hm) = cover else {
+                return false;
+            };
+            let Some(h1) = self.cover(q1, 0.5) else {
+                return false;
+            };
+            checks += 1;
+            queue.push_back((0.0, h0, 0.5, hm));
+            queue.push_back((0.5, hm, 1.0, h1));
+        } else {
+            let Some(h1) = self.cover(q1, 1.0) else {
+                return false;
+            };
+            queue.push_back((0.0, h0, 1.0, h1));
+        }
         while let Some((sa, ha, sb, hb)) = queue.pop_front() {
             if sa + ha >= sb - hb {
                 continue;
@@ -810,17 +845,23 @@ impl<'a> MotionValidator<'a> {
         }
         // The target's own covering interval, when it is valid: the
         // advancement is done once it meets it (a target close to an
-        // obstacle is still reached).
-        let end = if self.robot.within_limits(q1) {
-            self.cover(q1, 1.0).map_or(1.0, |h| 1.0 - h)
-        } else {
-            1.0
-        };
+        // obstacle is still reached). Evaluated only once the advancement
+        // has come halfway (most blocked advancements stop before: a
+        // random sample is usually far inside an obstacle).
+        let mut end = None;
         let mut s = 0.0;
         let mut h = cover0;
-        let mut checks = 2usize;
+        let mut checks = 1usize;
         loop {
-            if s + h >= end {
+            if end.is_none() && s + h >= TARGET_COVER_FROM {
+                checks += 1;
+                end = Some(if self.robot.within_limits(q1) {
+                    self.cover(q1, 1.0).map_or(1.0, |h| 1.0 - h)
+                } else {
+                    1.0
+                });
+            }
+            if s + h >= end.unwrap_or(1.0) {
                 return Some(1.0);
             }
             // h B_max below the stop distance: the margin is nearly used up.
