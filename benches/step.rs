@@ -299,6 +299,116 @@ fn cylinder_cloud(n: usize) -> Vec<Vec3> {
         .collect()
 }
 
+/// The study's two cylinders (radius 5 cm, 80 cm tall, at (0.3, -+0.2,
+/// 0.4)) as one closed mesh of 50,000 triangles: per cylinder 250 segments
+/// around, 49 rings of side quads and two capped fans.
+fn cylinders_mesh() -> TriMesh {
+    let (seg, rings) = (250usize, 49usize);
+    let (mut v, mut t) = (Vec::new(), Vec::new());
+    for y in [-0.2, 0.2] {
+        let base = v.len() as u32;
+        let ring = |i: usize, j: usize| base + (i * seg + j % seg) as u32;
+        for i in 0..=rings {
+            let z = 0.8 * i as f64 / rings as f64;
+            for j in 0..seg {
+                let th = std::f64::consts::TAU * j as f64 / seg as f64;
+                v.push(Vec3::new(0.3 + 0.05 * th.cos(), y + 0.05 * th.sin(), z));
+            }
+        }
+        let (bottom, top) = (v.len() as u32, v.len() as u32 + 1);
+        v.push(Vec3::new(0.3, y, 0.0));
+        v.push(Vec3::new(0.3, y, 0.8));
+        for j in 0..seg {
+            for i in 0..rings {
+                t.push([ring(i, j), ring(i, j + 1), ring(i + 1, j + 1)]);
+                t.push([ring(i, j), ring(i + 1, j + 1), ring(i + 1, j)]);
+            }
+            t.push([bottom, ring(0, j + 1), ring(0, j)]);
+            t.push([top, ring(rings, j), ring(rings, j + 1)]);
+        }
+    }
+    TriMesh::new(v, t).expect("valid cylinders")
+}
+
+/// 100,000 points on the lateral surfaces of the study's two cylinders
+/// (50,000 each) [m].
+fn cylinders_cloud() -> Vec<Vec3> {
+    let mut points = cylinder_cloud(50_000);
+    points.extend(
+        cylinder_cloud(50_000)
+            .iter()
+            .map(|p| p + Vec3::new(0.0, 0.4, 0.0)),
+    );
+    points
+}
+
+/// The study with its two cylinders replaced by `shape` (the only obstacle).
+fn study_only(shape: ObstacleShape) -> Task {
+    let mut task = study();
+    task.world = World::new(&[Obstacle {
+        name: "shape".into(),
+        shape,
+    }])
+    .unwrap();
+    task
+}
+
+/// One clearance + analytic gradient evaluation as `Controller::step` makes
+/// it in the study's mode (nullspace_gradient): forward kinematics, the
+/// closest pair warm-started from the last step's (the hint the controller
+/// keeps), J_p^T n at its witness point.
+struct WarmClearance {
+    eval: nullpath::control::ClearanceEval,
+    hint: Option<(usize, ObstacleId)>,
+    jac: Jac3,
+    grad: VecN,
+}
+
+impl WarmClearance {
+    fn new(task: &Task) -> Self {
+        Self {
+            eval: nullpath::control::ClearanceEval::new(&task.robot),
+            hint: None,
+            jac: Jac3::zeros(task.robot.dof()),
+            grad: VecN::zeros(task.robot.dof()),
+        }
+    }
+
+    /// The closest pair's distance [m] at `q` (its gradient in `self.grad`).
+    fn eval(&mut self, task: &Task, q: &[f64]) -> f64 {
+        let robot = &task.robot;
+        self.eval.update(robot, q);
+        let Some(c) = task
+            .world
+            .closest_pair(&self.eval.segments_w, &self.eval.radii, self.hint)
+        else {
+            return f64::INFINITY;
+        };
+        self.hint = Some((c.capsule, c.obstacle));
+        let frame = robot.capsules[c.capsule].frame;
+        robot.point_jacobian_into(
+            &self.eval.poses_w,
+            frame,
+            &c.proximity.point_on_link,
+            &mut self.jac,
+        );
+        self.grad.gemv_tr(1.0, &self.jac, &c.proximity.normal, 0.0);
+        c.proximity.distance
+    }
+}
+
+/// Consecutive configurations (1 ms apart) of one 40 s period of the
+/// study run with `task`'s obstacles.
+fn period_configurations(task: &Task) -> Vec<Vec<f64>> {
+    let mut lp = Loop::new(task, task.control.mode, GradientMode::Analytic);
+    (0..40_000)
+        .map(|_| {
+            lp.advance();
+            lp.q.clone()
+        })
+        .collect()
+}
+
 /// The study with its left cylinder replaced by `shape`.
 fn study_with(shape: ObstacleShape) -> Task {
     let mut task = study();
@@ -355,6 +465,8 @@ fn shapes(c: &mut Criterion) {
             },
         ),
     ] {
+        // Cold: no hint (the clearance_gradient call alone keeps none), in
+        // a scene where the shape is the farther obstacle most of the time.
         let task = study_with(shape);
         let mut lp = Loop::new(&task, task.control.mode, GradientMode::Analytic);
         for _ in 0..2000 {
@@ -380,6 +492,40 @@ fn shapes(c: &mut Criterion) {
             })
         });
     }
+    // Warm: the study with both cylinders as one 50,000-triangle mesh or
+    // one 100,000-point cloud (the only obstacle, so every closest pair is
+    // a mesh or cloud pair), consecutive configurations over a whole
+    // period; one clearance + gradient as the step makes it (warm hint),
+    // and the whole control step.
+    for (name, shape) in [
+        (
+            "mesh_50k_triangles",
+            ObstacleShape::Mesh {
+                mesh: Arc::new(cylinders_mesh()),
+                rotation: nullpath::math::Rot3::identity(),
+                translation: Vec3::zeros(),
+            },
+        ),
+        (
+            "cloud_100k_points",
+            ObstacleShape::PointCloud {
+                cloud: Arc::new(PointCloud::new(cylinders_cloud(), 0.002, None).unwrap()),
+            },
+        ),
+    ] {
+        let task = study_only(shape);
+        let qs = period_configurations(&task);
+        let mut warm = WarmClearance::new(&task);
+        let mut i = 0;
+        group.bench_function(format!("clearance_gradient_warm_{name}"), |b| {
+            b.iter(|| {
+                i = (i + 1) % qs.len();
+                warm.eval(&task, black_box(&qs[i]))
+            })
+        });
+        let mut lp = Loop::new(&task, task.control.mode, GradientMode::Analytic);
+        group.bench_function(format!("step_{name}"), |b| b.iter(|| lp.advance()));
+    }
     group.finish();
 }
 
@@ -390,6 +536,111 @@ fn whole_run(c: &mut Criterion) {
     group.measurement_time(Duration::from_secs(5));
     group.bench_function("study", |b| b.iter(|| sim::run(&task).unwrap()));
     group.finish();
+}
+
+/// `NULLPATH_PROFILE_SHAPE=mesh|cloud`: where a clearance + gradient step
+/// against the `shapes` group's mesh or cloud goes (no criterion): the
+/// time of the whole call and of its pieces (forward kinematics, the
+/// closest-pair scan), and the search counts per step and per capsule (a
+/// full search, and one below the step's minimum as a perfect limit).
+fn profile_shape(kind: &str) {
+    use nullpath::control::ClearanceEval;
+    use nullpath::geometry::shape::take_search_stats;
+    use std::sync::Arc;
+    use std::time::Instant;
+    let shape = match kind {
+        "mesh" => ObstacleShape::Mesh {
+            mesh: Arc::new(cylinders_mesh()),
+            rotation: nullpath::math::Rot3::identity(),
+            translation: Vec3::zeros(),
+        },
+        _ => ObstacleShape::PointCloud {
+            cloud: Arc::new(PointCloud::new(cylinders_cloud(), 0.002, None).unwrap()),
+        },
+    };
+    let task = study_only(shape);
+    let qs = period_configurations(&task);
+    let robot = &task.robot;
+    let mut warm = WarmClearance::new(&task);
+    let passes = 2;
+    let mut min = f64::INFINITY;
+    take_search_stats();
+    let started = Instant::now();
+    for _ in 0..passes {
+        for q in &qs {
+            min = min.min(warm.eval(&task, black_box(q)));
+        }
+    }
+    let calls = (passes * qs.len()) as f64;
+    let step_us = started.elapsed().as_secs_f64() * 1e6 / calls;
+    let s = take_search_stats();
+    println!(
+        "{kind}: warm clearance + gradient {step_us:.2} us (min {min:.5} m); per step {:.2} searches, {:.1} nodes, {:.1} primitives, {:.1} exact, {:.4} full",
+        s.queries as f64 / calls,
+        s.nodes as f64 / calls,
+        s.primitives as f64 / calls,
+        s.exact as f64 / calls,
+        s.full_searches as f64 / calls
+    );
+    let mut eval = ClearanceEval::new(robot);
+    let started = Instant::now();
+    for _ in 0..passes {
+        for q in &qs {
+            eval.update(robot, black_box(q));
+        }
+    }
+    let fk_us = started.elapsed().as_secs_f64() * 1e6 / calls;
+    println!("{kind}: of which fk + segments {fk_us:.2} us");
+    // Per capsule against the shape, every 10th configuration.
+    let n = robot.capsules.len();
+    let (mut full, mut limited) = (vec![(0u64, 0u64, 0u64); n], vec![(0u64, 0u64, 0u64); n]);
+    let mut closest = vec![0usize; n];
+    let (mut t_full, mut t_lim) = (vec![0.0; n], vec![0.0; n]);
+    let mut m = 0.0;
+    for q in qs.iter().step_by(10) {
+        m += 1.0;
+        eval.update(robot, q);
+        let c = task
+            .world
+            .closest_pair(&eval.segments_w, &eval.radii, None)
+            .unwrap();
+        closest[c.capsule] += 1;
+        take_search_stats();
+        for k in 0..n {
+            let (a, b) = &eval.segments_w[k];
+            let r = eval.radii[k];
+            let t = Instant::now();
+            black_box(task.world.proximity(a, b, r, ObstacleId(0)));
+            t_full[k] += t.elapsed().as_secs_f64();
+            let s = take_search_stats();
+            full[k].0 += u64::from(s.nodes);
+            full[k].1 += u64::from(s.exact);
+            full[k].2 += u64::from(s.queries);
+            let t = Instant::now();
+            black_box(
+                task.world
+                    .proximity_within(a, b, r, ObstacleId(0), c.proximity.distance),
+            );
+            t_lim[k] += t.elapsed().as_secs_f64();
+            let s = take_search_stats();
+            limited[k].0 += u64::from(s.nodes);
+            limited[k].1 += u64::from(s.exact);
+            limited[k].2 += u64::from(s.queries);
+        }
+    }
+    for k in 0..n {
+        println!(
+            "{kind}: capsule {k}: closest in {:.0} %; full {:.0} nodes {:.1} exact {:.2} us; below the minimum {:.2} searches {:.0} nodes {:.1} exact {:.2} us",
+            100.0 * closest[k] as f64 / m,
+            full[k].0 as f64 / m,
+            full[k].1 as f64 / m,
+            t_full[k] * 1e6 / m,
+            limited[k].2 as f64 / m,
+            limited[k].0 as f64 / m,
+            limited[k].1 as f64 / m,
+            t_lim[k] * 1e6 / m,
+        );
+    }
 }
 
 /// `NULLPATH_PROFILE_STEPS=N`: N analytic steps, no criterion (for callgrind).
@@ -420,6 +671,10 @@ fn profile(steps: u64) {
 }
 
 fn main() {
+    if let Ok(kind) = std::env::var("NULLPATH_PROFILE_SHAPE") {
+        profile_shape(&kind);
+        return;
+    }
     if let Ok(steps) = std::env::var("NULLPATH_PROFILE_STEPS") {
         profile(steps.parse().expect("NULLPATH_PROFILE_STEPS: a count"));
         return;

@@ -65,20 +65,72 @@ pub(crate) struct Node {
     count: u32,
 }
 
-/// What one search did: nodes whose box bound was computed and primitives
-/// handed to the leaf test (for the figures).
+/// What mesh and cloud searches did: nodes whose bound was computed and
+/// primitives handed to the leaf test (for the figures; see
+/// [`take_search_stats`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub(crate) struct SearchStats {
-    /// Node boxes bounded.
-    pub(crate) nodes: u32,
+pub struct SearchStats {
+    /// Searches (one per capsule-mesh or capsule-cloud query, two for a
+    /// query searched again in full).
+    pub queries: u32,
+    /// Node bounds computed.
+    pub nodes: u32,
     /// Primitives handed to the leaf callback.
-    pub(crate) primitives: u32,
+    pub primitives: u32,
     /// Exact distance evaluations (primitives a cheaper bound did not rule
     /// out, and the warm start).
-    pub(crate) exact: u32,
+    pub exact: u32,
     /// Searches of a closed mesh run again without the limit (the limited
     /// one found no surface near an axis that may be inside).
-    pub(crate) full_searches: u32,
+    pub full_searches: u32,
+}
+
+impl SearchStats {
+    /// The counts of `self` since `before` (an earlier copy).
+    pub(crate) fn since(&self, before: &SearchStats) -> SearchStats {
+        SearchStats {
+            queries: self.queries - before.queries,
+            nodes: self.nodes - before.nodes,
+            primitives: self.primitives - before.primitives,
+            exact: self.exact - before.exact,
+            full_searches: self.full_searches - before.full_searches,
+        }
+    }
+}
+
+thread_local! {
+    /// Every search's counts on this thread since the last
+    /// [`take_search_stats`].
+    static TOTALS: std::cell::Cell<SearchStats> = const {
+        std::cell::Cell::new(SearchStats {
+            queries: 0,
+            nodes: 0,
+            primitives: 0,
+            exact: 0,
+            full_searches: 0,
+        })
+    };
+}
+
+/// Adds one query's counts to this thread's totals.
+#[inline]
+pub(crate) fn record(stats: &SearchStats) {
+    TOTALS.with(|t| {
+        let mut sum = t.get();
+        sum.queries = sum.queries.wrapping_add(stats.queries);
+        sum.nodes = sum.nodes.wrapping_add(stats.nodes);
+        sum.primitives = sum.primitives.wrapping_add(stats.primitives);
+        sum.exact = sum.exact.wrapping_add(stats.exact);
+        sum.full_searches = sum.full_searches.wrapping_add(stats.full_searches);
+        t.set(sum);
+    });
+}
+
+/// The counts of every mesh and cloud search made on this thread since the
+/// last call (counters wrap at 2^32), reset to zero: what a step costs, for
+/// benchmarks and figures.
+pub fn take_search_stats() -> SearchStats {
+    TOTALS.with(|t| t.replace(SearchStats::default()))
 }
 
 /// A BVH over primitives given by their boxes.

@@ -457,6 +457,8 @@ impl TriMesh {
         limit: f64,
         stats: &mut SearchStats,
     ) -> Option<(usize, SegTri)> {
+        let before = *stats;
+        stats.queries += 1;
         let bound = SegmentBound::new(s0, s1, self.scale);
         let hint = self.hints.get(s0, s1) as usize;
         let exact = std::cell::Cell::new(0u32);
@@ -489,6 +491,7 @@ impl TriMesh {
             stats,
         );
         stats.exact += exact.get();
+        super::bvh::record(&stats.since(&before));
         let (k, _, st) = found?;
         self.hints.set(s0, s1, k);
         Some((k as usize, st))
@@ -531,6 +534,10 @@ impl TriMesh {
             return None;
         }
         stats.full_searches += 1;
+        super::bvh::record(&SearchStats {
+            full_searches: 1,
+            ..SearchStats::default()
+        });
         Some(self.proximity(s0, s1, radius))
     }
 

@@ -23,6 +23,7 @@ pub mod mesh;
 pub mod point_cloud;
 mod sphere;
 
+pub use bvh::{take_search_stats, SearchStats};
 pub use mesh::{MeshError, TriMesh};
 pub use point_cloud::{CloudError, PointCloud};
 use std::sync::Arc;

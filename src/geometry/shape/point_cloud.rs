@@ -216,7 +216,8 @@ impl PointCloud {
         let node_floor = radius + self.max_radius;
         let hint = self.hints.get(a, b) as usize;
         let start = (hint < self.points.len()).then(|| (hint as u32, cost(hint), ()));
-        let before = stats.primitives;
+        let before = *stats;
+        stats.queries += 1;
         let found = self.bvh.nearest(
             |node| bound.lower_bound(node) - node_floor,
             limit,
@@ -226,7 +227,8 @@ impl PointCloud {
         );
         // Every primitive handed over is evaluated (the exact cost is
         // cheaper than any bound), and the warm start.
-        stats.exact += stats.primitives - before + u32::from(start.is_some());
+        stats.exact += stats.primitives - before.primitives + u32::from(start.is_some());
+        super::bvh::record(&stats.since(&before));
         let (i, _, ()) = found?;
         self.hints.set(a, b, i);
         Some(self.ball(i as usize, a, b, radius))
