@@ -355,11 +355,12 @@ fn study_only(shape: ObstacleShape) -> Task {
 
 /// One clearance + analytic gradient evaluation as `Controller::step` makes
 /// it in the study's mode (nullspace_gradient): forward kinematics, the
-/// closest pair warm-started from the last step's (the hint the controller
-/// keeps), J_p^T n at its witness point.
+/// closest pair warm-started from the last step's (the hint and the
+/// proximity cache the controller keeps), J_p^T n at its witness point.
 struct WarmClearance {
     eval: nullpath::control::ClearanceEval,
     hint: Option<(usize, ObstacleId)>,
+    cache: nullpath::geometry::ProximityCache,
     jac: Jac3,
     grad: VecN,
 }
@@ -369,6 +370,7 @@ impl WarmClearance {
         Self {
             eval: nullpath::control::ClearanceEval::new(&task.robot),
             hint: None,
+            cache: nullpath::geometry::ProximityCache::new(),
             jac: Jac3::zeros(task.robot.dof()),
             grad: VecN::zeros(task.robot.dof()),
         }
@@ -378,10 +380,12 @@ impl WarmClearance {
     fn eval(&mut self, task: &Task, q: &[f64]) -> f64 {
         let robot = &task.robot;
         self.eval.update(robot, q);
-        let Some(c) = task
-            .world
-            .closest_pair(&self.eval.segments_w, &self.eval.radii, self.hint)
-        else {
+        let Some(c) = task.world.closest_pair_cached(
+            &self.eval.segments_w,
+            &self.eval.radii,
+            self.hint,
+            &mut self.cache,
+        ) else {
             return f64::INFINITY;
         };
         self.hint = Some((c.capsule, c.obstacle));
@@ -562,7 +566,10 @@ fn profile_shape(kind: &str) {
     let qs = period_configurations(&task);
     let robot = &task.robot;
     let mut warm = WarmClearance::new(&task);
-    let passes = 2;
+    let passes: usize = std::env::var("NULLPATH_PROFILE_PASSES")
+        .ok()
+        .and_then(|p| p.parse().ok())
+        .unwrap_or(2);
     let mut min = f64::INFINITY;
     take_search_stats();
     let started = Instant::now();
@@ -591,6 +598,9 @@ fn profile_shape(kind: &str) {
     }
     let fk_us = started.elapsed().as_secs_f64() * 1e6 / calls;
     println!("{kind}: of which fk + segments {fk_us:.2} us");
+    if std::env::var("NULLPATH_PROFILE_PASSES").is_ok() {
+        return;
+    }
     // Per capsule against the shape, every 10th configuration.
     let n = robot.capsules.len();
     let (mut full, mut limited) = (vec![(0u64, 0u64, 0u64); n], vec![(0u64, 0u64, 0u64); n]);

@@ -60,17 +60,84 @@ pub struct BroadPhase {
 
 /// Per-caller scratch of [`super::World::closest_pair_cached`] (temporal
 /// coherence): per link capsule, the obstacles that were within reach when
-/// the capsule was last queried in full.
+/// the capsule was last queried in full (above [`LINEAR_SCAN_MAX`]
+/// obstacles), or per (capsule, obstacle) pair a lower bound of its
+/// distance where the capsule last was (up to [`LINEAR_SCAN_MAX`]).
 #[derive(Clone, Debug, Default)]
 pub struct ProximityCache {
     version: u64,
     capsules: Vec<CapsuleCache>,
+    /// The tree version the pair bounds belong to.
+    pair_version: u64,
+    /// Pair (capsule c, obstacle o) at c * obstacles + o.
+    pairs: Vec<PairBound>,
+}
+
+/// A lower bound `lower` [m] of one (capsule, obstacle) pair's signed
+/// distance when the capsule's axis was a-b (radius `radius`).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct PairBound {
+    a: Vec3,
+    b: Vec3,
+    radius: f64,
+    lower: f64,
+}
+
+impl PairBound {
+    /// No bound.
+    const NONE: PairBound = PairBound {
+        a: Vec3::new(0.0, 0.0, 0.0),
+        b: Vec3::new(0.0, 0.0, 0.0),
+        radius: f64::NAN,
+        lower: f64::NEG_INFINITY,
+    };
+
+    /// A lower bound [m] of the pair's distance now that the capsule is
+    /// at a-b (radius r): the stored one minus how far the capsule moved
+    /// (the signed distance is 1-Lipschitz in the largest endpoint
+    /// displacement) and a rounding margin; -inf for another radius.
+    #[inline]
+    pub(crate) fn now(&self, a: &Vec3, b: &Vec3, r: f64) -> f64 {
+        if self.radius != r {
+            return f64::NEG_INFINITY;
+        }
+        let moved = (a - self.a).norm().max((b - self.b).norm());
+        let scale = a.amax().max(b.amax()).max(self.lower.abs());
+        self.lower - moved - (LB_MARGIN + 1e-15 * scale)
+    }
 }
 
 impl ProximityCache {
     /// An empty cache (filled by the first query).
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// `count` pair bounds, all unknown if the tree changed.
+    pub(crate) fn prepare_pairs(&mut self, count: usize, version: u64) {
+        if self.pairs.len() != count || self.pair_version != version {
+            self.pairs.clear();
+            self.pairs.resize(count, PairBound::NONE);
+            self.pair_version = version;
+        }
+    }
+
+    /// The bound of pair `slot` now that its capsule is at a-b (radius r).
+    #[inline]
+    pub(crate) fn pair_bound(&self, slot: usize, a: &Vec3, b: &Vec3, r: f64) -> f64 {
+        self.pairs[slot].now(a, b, r)
+    }
+
+    /// Pair `slot`'s distance is at least `lower` [m] with its capsule at
+    /// a-b (radius r).
+    #[inline]
+    pub(crate) fn set_pair_bound(&mut self, slot: usize, a: &Vec3, b: &Vec3, r: f64, lower: f64) {
+        self.pairs[slot] = PairBound {
+            a: *a,
+            b: *b,
+            radius: r,
+            lower,
+        };
     }
 
     /// One entry per capsule; every entry invalid if the tree changed.
@@ -304,6 +371,11 @@ impl BroadPhase {
         } else {
             f64::NEG_INFINITY
         }
+    }
+
+    /// The tree version (changes with every build and refit).
+    pub(crate) fn version(&self) -> u64 {
+        self.version
     }
 
     /// Number of obstacles (leaves).

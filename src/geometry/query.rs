@@ -9,6 +9,12 @@ use super::shape::fallback::proximity_parry;
 use super::world::{ClosestPair, ObstacleId, World};
 use crate::math::Vec3;
 
+/// How far above the best distance so far [m] a linear closest-pair scan
+/// with a [`ProximityCache`] searches a pair it has to query: the answer
+/// (or "above best + reach") bounds the pair while its capsule moves less
+/// than the difference, so the pair is skipped for that long.
+pub const PAIR_BOUND_REACH_M: f64 = 0.002;
+
 /// What is on the other side of a pair from its link capsule.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Counterpart {
@@ -216,9 +222,13 @@ impl World {
     }
 
     /// [`World::closest_pair`] with the caller's [`ProximityCache`] (temporal
-    /// coherence between calls for slowly moving capsules): the same minimum,
-    /// each capsule rescanning only its cached candidates while they are
-    /// provably conclusive. Above [`LINEAR_SCAN_MAX`] obstacles only.
+    /// coherence between calls for slowly moving capsules): the same minimum.
+    /// Above [`LINEAR_SCAN_MAX`] obstacles each capsule rescans only its
+    /// cached candidates while they are provably conclusive; up to it, a
+    /// pair is skipped while a lower bound of its distance from an earlier
+    /// call, less how far its capsule has moved since, is above the best
+    /// distance so far (a pair queried again is searched up to
+    /// [`PAIR_BOUND_REACH_M`] above the best, so the bound it leaves lasts).
     pub fn closest_pair_cached(
         &self,
         segments_w: &[(Vec3, Vec3)],
@@ -227,7 +237,7 @@ impl World {
         cache: &mut ProximityCache,
     ) -> Option<ClosestPair> {
         if self.len() <= LINEAR_SCAN_MAX {
-            return self.closest_pair(segments_w, radii, hint);
+            return self.closest_pair_bounded(segments_w, radii, hint, cache);
         }
         let hint = hint.filter(|(c, o)| *c < segments_w.len() && o.0 < self.len());
         let best = self.hint_pair(segments_w, radii, hint);
@@ -242,6 +252,66 @@ impl World {
             cache,
             exact,
         )
+    }
+
+    /// The linear scan of [`World::closest_pair`] with the pair bounds of
+    /// `cache` (see [`World::closest_pair_cached`]).
+    fn closest_pair_bounded(
+        &self,
+        segments_w: &[(Vec3, Vec3)],
+        radii: &[f64],
+        hint: Option<(usize, ObstacleId)>,
+        cache: &mut ProximityCache,
+    ) -> Option<ClosestPair> {
+        let n = self.len();
+        cache.prepare_pairs(segments_w.len() * n, self.broad.version());
+        let hint = hint.filter(|(c, o)| *c < segments_w.len() && o.0 < n);
+        let mut best = self.hint_pair(segments_w, radii, hint);
+        if let Some(h) = &best {
+            let (a, b) = &segments_w[h.capsule];
+            let slot = h.capsule * n + h.obstacle.0;
+            cache.set_pair_bound(slot, a, b, radii[h.capsule], h.proximity.distance);
+        }
+        for (c, (a, b)) in segments_w.iter().enumerate() {
+            let r = radii[c];
+            for (o, placed) in self.placed.iter().enumerate() {
+                let id = ObstacleId(o);
+                let slot = c * n + o;
+                if let Some(best) = &best {
+                    let d = best.proximity.distance;
+                    if hint == Some((c, id))
+                        || cache.pair_bound(slot, a, b, r) > d
+                        || self.broad.box_lower_bound(o, a, b, r) > d
+                        || placed.lower_bound_capsule(a, b, r) > d
+                    {
+                        continue;
+                    }
+                }
+                // Only a pair at or below the best can beat it; up to the
+                // reach above it, the answer is a lasting bound.
+                let limit =
+                    best.map_or(f64::INFINITY, |b| b.proximity.distance) + PAIR_BOUND_REACH_M;
+                let Some(proximity) = self.proximity_within(a, b, r, id, limit) else {
+                    // Certainly above the limit (finite: none is above +inf).
+                    let lower = if limit.is_finite() {
+                        limit
+                    } else {
+                        f64::NEG_INFINITY
+                    };
+                    cache.set_pair_bound(slot, a, b, r, lower);
+                    continue;
+                };
+                cache.set_pair_bound(slot, a, b, r, proximity.distance);
+                if best.is_none_or(|b| beats(proximity.distance, c, id, &b, &self.ranks)) {
+                    best = Some(ClosestPair {
+                        capsule: c,
+                        obstacle: id,
+                        proximity,
+                    });
+                }
+            }
+        }
+        best
     }
 
     /// Every pair (capsule i: segment `segments_w[i]`, radius `radii[i]`;

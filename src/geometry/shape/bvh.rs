@@ -299,17 +299,64 @@ impl Bvh {
         self.nodes.capacity() * std::mem::size_of::<Node>() + self.order.capacity() * 4
     }
 
+    /// True when the ray from `p` [m] along coordinate axis `axis`
+    /// (towards +infinity when `positive`, else -infinity) meets no leaf
+    /// box, so no primitive: comparisons only, no rounding. A point not
+    /// finite meets nothing.
+    pub(crate) fn axis_ray_misses(
+        &self,
+        p: &[f64; 3],
+        axis: usize,
+        positive: bool,
+        stats: &mut SearchStats,
+    ) -> bool {
+        let (j, k) = ((axis + 1) % 3, (axis + 2) % 3);
+        let meets = |n: &Node| {
+            n.lo[j] <= p[j]
+                && p[j] <= n.hi[j]
+                && n.lo[k] <= p[k]
+                && p[k] <= n.hi[k]
+                && if positive {
+                    p[axis] <= n.hi[axis]
+                } else {
+                    n.lo[axis] <= p[axis]
+                }
+        };
+        if self.nodes.is_empty() {
+            return true;
+        }
+        // Both children pushed per level: at most MAX_DEPTH + 1 entries.
+        let mut stack = [0u32; MAX_DEPTH + 2];
+        let mut top = 1;
+        while top > 0 {
+            top -= 1;
+            let node = &self.nodes[stack[top] as usize];
+            stats.nodes += 1;
+            if !meets(node) {
+                continue;
+            }
+            if node.count > 0 {
+                return false;
+            }
+            stack[top] = node.first;
+            stack[top + 1] = node.first + 1;
+            top += 2;
+        }
+        true
+    }
+
     /// The primitive of least cost, exact: an ordered depth-first search
     /// from `start` (a primitive, its cost and its data, or None) below
-    /// `limit`. `node_lb` is a lower bound of the cost of every primitive
-    /// in a node's box; `leaf(p, best)` returns the cost and data of
+    /// `limit`. `node_lb(node, best)` is a lower bound of the cost of every
+    /// primitive in a node's box (it may return a weaker one when that is
+    /// already above `best`, the least cost so far); `leaf(p, best)` returns the cost and data of
     /// primitive `p`, or None when it cannot cost `best` or less. Returns
     /// the least-cost primitive with cost <= `limit` (ties: the first
     /// found, the start first), or None when every cost is above `limit`.
     #[inline]
     pub(crate) fn nearest<T>(
         &self,
-        node_lb: impl Fn(&Node) -> f64,
+        node_lb: impl Fn(&Node, f64) -> f64,
         limit: f64,
         start: Option<(u32, f64, T)>,
         mut leaf: impl FnMut(u32, f64) -> Option<(f64, T)>,
@@ -321,7 +368,7 @@ impl Bvh {
             return found;
         };
         stats.nodes += 1;
-        let root_lb = node_lb(root);
+        let root_lb = node_lb(root, best);
         if root_lb.is_nan() || root_lb > best {
             return found;
         }
@@ -345,7 +392,7 @@ impl Bvh {
                 let left = node.first as usize;
                 let (l, r) = (&self.nodes[left], &self.nodes[left + 1]);
                 stats.nodes += 2;
-                let (lb_l, lb_r) = (node_lb(l), node_lb(r));
+                let (lb_l, lb_r) = (node_lb(l, best), node_lb(r, best));
                 let (near, lb_near, far, lb_far) = if lb_l <= lb_r {
                     (left, lb_l, left + 1, lb_r)
                 } else {
@@ -579,13 +626,30 @@ impl SegmentBound {
     /// u.(y - c) >= |p - c| since p is a projection on a convex set, every
     /// point x of K has u.(x - c) <= h_K(u)); minus the rounding margin.
     #[inline]
+    #[cfg(test)]
     pub(crate) fn lower_bound(&self, node: &Node) -> f64 {
+        self.lower_bound_above(node, f64::INFINITY)
+    }
+
+    /// [`SegmentBound::lower_bound`], or the box gap alone (minus the
+    /// margin) when that is already above `floor` [m]: the box is tested
+    /// first, the slab and the support bound only for a node the box does
+    /// not rule out.
+    #[inline]
+    pub(crate) fn lower_bound_above(&self, node: &Node, floor: f64) -> f64 {
         let (lo, hi) = (&node.lo, &node.hi);
-        let (mut gap2, mut dot) = (0.0, 0.0);
-        let (mut rel, mut half) = ([0.0; 3], [0.0; 3]);
+        let mut gap2 = 0.0;
         for i in 0..3 {
             let gap = (lo[i] - self.hi[i]).max(self.lo[i] - hi[i]).max(0.0);
             gap2 += gap * gap;
+        }
+        let box_bound = gap2.sqrt() - self.margin;
+        if box_bound > floor {
+            return box_bound;
+        }
+        let mut dot = 0.0;
+        let (mut rel, mut half) = ([0.0; 3], [0.0; 3]);
+        for i in 0..3 {
             half[i] = 0.5 * (hi[i] - lo[i]);
             rel[i] = 0.5 * (lo[i] + hi[i]) - self.a[i];
             dot += rel[i] * self.d[i];
@@ -599,31 +663,29 @@ impl SegmentBound {
         let w = [0, 1, 2].map(|i| t * self.d[i] - rel[i]);
         let dist = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
         let support_bound = if dist > 0.0 {
-            let u = w.map(|x| x / dist);
-            // h_K(u) = min over lambda of f(lambda) at its breakpoints 0
-            // and u_i / n_i.
-            let f = |lambda: f64| {
-                let slab = if lambda >= 0.0 {
-                    lambda * node.s_hi
+            // h_K(w) = min over mu of f(mu) (the infimal convolution of
+            // the box's and the slab's support functions); every mu gives
+            // an upper bound: 0 (the box) and w.n (w without its normal
+            // part, the minimiser for a thin slab facing the segment), so
+            // no division. The bound is |w| - h_K(w) / |w|.
+            let f = |mu: f64| {
+                let slab = if mu >= 0.0 {
+                    mu * node.s_hi
                 } else {
-                    lambda * node.s_lo
+                    mu * node.s_lo
                 };
-                half[0] * (u[0] - lambda * n[0]).abs()
-                    + half[1] * (u[1] - lambda * n[1]).abs()
-                    + half[2] * (u[2] - lambda * n[2]).abs()
+                half[0] * (w[0] - mu * n[0]).abs()
+                    + half[1] * (w[1] - mu * n[1]).abs()
+                    + half[2] * (w[2] - mu * n[2]).abs()
                     + slab
             };
-            let mut support = f(0.0);
-            for i in 0..3 {
-                if n[i] != 0.0 {
-                    support = support.min(f(u[i] / n[i]));
-                }
-            }
-            dist - support
+            let wn = w[0] * n[0] + w[1] * n[1] + w[2] * n[2];
+            let support = f(0.0).min(f(wn));
+            (dist * dist - support) / dist
         } else {
             f64::NEG_INFINITY
         };
-        gap2.sqrt().max(slab_gap).max(support_bound) - self.margin
+        box_bound.max(slab_gap.max(support_bound) - self.margin)
     }
 }
 
@@ -826,7 +888,7 @@ mod tests {
             let start = Some((hinted, cost(hinted, 0.0).unwrap().0, ()));
             for start in [None, start] {
                 let got = bvh.nearest(
-                    |n| bound.lower_bound(n),
+                    |n, _| bound.lower_bound(n),
                     f64::INFINITY,
                     start,
                     cost,
@@ -835,7 +897,13 @@ mod tests {
                 assert_eq!(got.map(|g| g.1), Some(brute));
             }
             let limit = brute * [0.5, 1.0, 2.0][i % 3];
-            let got = bvh.nearest(|n| bound.lower_bound(n), limit, None, cost, &mut stats);
+            let got = bvh.nearest(
+                |n, best| bound.lower_bound_above(n, best),
+                limit,
+                None,
+                cost,
+                &mut stats,
+            );
             assert_eq!(got.map(|g| g.1), (brute <= limit).then_some(brute));
         }
     }

@@ -468,7 +468,7 @@ impl TriMesh {
             (hint as u32, st.dist2.sqrt(), st)
         });
         let found = self.bvh.nearest(
-            |node| bound.lower_bound(node),
+            |node, best| bound.lower_bound_above(node, best),
             limit,
             start,
             |leaf, best| {
@@ -533,12 +533,32 @@ impl TriMesh {
         if !self.closed || !segment_meets_box(s0, s1, &self.bounds) {
             return None;
         }
+        // No surface within axis_limit >= 0 of the axis: it is wholly
+        // outside or wholly inside, as s0 is; outside when a ray from s0
+        // meets no triangle (a closed surface around s0 meets every ray).
+        let before = *stats;
+        let outside = self.ray_escapes(s0, stats);
+        super::bvh::record(&stats.since(&before));
+        if outside {
+            return None;
+        }
         stats.full_searches += 1;
         super::bvh::record(&SearchStats {
             full_searches: 1,
             ..SearchStats::default()
         });
         Some(self.proximity(s0, s1, radius))
+    }
+
+    /// True when one of the six axis rays from `p` (mesh frame [m]) meets
+    /// no triangle's box, so `p` is outside a closed mesh (a conservative
+    /// test: false says nothing).
+    fn ray_escapes(&self, p: &Vec3, stats: &mut SearchStats) -> bool {
+        if !finite(p) {
+            return false;
+        }
+        let p = [p.x, p.y, p.z];
+        (0..6).any(|d| self.bvh.axis_ray_misses(&p, d % 3, d < 3, stats))
     }
 
     /// The signed answer for the nearest triangle k and its closest points.
@@ -1232,6 +1252,49 @@ pub(crate) mod tests {
         let p = hull.proximity(&Vec3::new(1.0, 0.0, 0.0), &Vec3::new(1.0, 0.3, 0.0), 0.1);
         assert_relative_eq!(p.distance, 0.4, epsilon = 1e-12);
         assert_relative_eq!(p.normal, Vec3::x(), epsilon = 1e-12);
+    }
+
+    /// A limited query of a closed mesh equals the full answer wherever
+    /// that is at or below the limit and is None only when it is above,
+    /// for axes inside, outside and between the two parts of a mesh of two
+    /// boxes (inside its bounding box, outside the mesh: where the axis-ray
+    /// test decides), and a ray that escapes leaves from outside points only.
+    #[test]
+    fn limited_queries_of_a_two_box_mesh_equal_the_full_answer() {
+        let one = box_mesh(&Vec3::new(0.1, 0.05, 0.2));
+        let mut v = one.vertices().to_vec();
+        let n = v.len() as u32;
+        v.extend(one.vertices().iter().map(|p| p + Vec3::new(0.0, 0.5, 0.0)));
+        let mut t = one.triangles().to_vec();
+        t.extend(one.triangles().iter().map(|t| t.map(|i| i + n)));
+        let mesh = TriMesh::new(v, t).unwrap();
+        assert!(mesh.is_closed());
+        let mut rng = Lcg::new(15);
+        let (mut escaped, mut inside, mut pruned, mut searched) = (0, 0, 0, 0);
+        let mut stats = SearchStats::default();
+        for k in 0..4000 {
+            let a = vec(&mut rng, -0.3, 0.3) + Vec3::new(0.0, 0.25, 0.0);
+            let b = a + vec(&mut rng, -0.05, 0.05) * f64::from(k % 3);
+            let r = rng.uniform(0.0, 0.05);
+            let full = mesh.proximity(&a, &b, r);
+            let limit = full.distance + rng.uniform(-0.1, 0.1);
+            let before = stats.full_searches;
+            match mesh.proximity_within(&a, &b, r, limit, &mut stats) {
+                Some(p) => assert_eq!(p.distance, full.distance, "case {k}"),
+                None => {
+                    assert!(full.distance > limit, "case {k}");
+                    pruned += 1;
+                }
+            }
+            searched += stats.full_searches - before;
+            if mesh.ray_escapes(&a, &mut SearchStats::default()) {
+                escaped += 1;
+                assert!(mesh.proximity(&a, &a, 0.0).distance >= 0.0, "case {k}");
+            }
+            inside += usize::from(mesh.proximity(&a, &a, 0.0).distance < 0.0);
+        }
+        println!("two boxes: {escaped} escaping rays, {inside} points inside, {pruned} pruned, {searched} full searches");
+        assert!(escaped > 1000 && inside > 200 && pruned > 500);
     }
 }
 

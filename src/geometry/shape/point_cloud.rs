@@ -219,7 +219,7 @@ impl PointCloud {
         let before = *stats;
         stats.queries += 1;
         let found = self.bvh.nearest(
-            |node| bound.lower_bound(node) - node_floor,
+            |node, best| bound.lower_bound_above(node, best + node_floor) - node_floor,
             limit,
             start,
             |leaf, _| Some((cost(leaf as usize), ())),
