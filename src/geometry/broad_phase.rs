@@ -744,6 +744,85 @@ mod tests {
         }
     }
 
+    /// Up to LINEAR_SCAN_MAX obstacles (a closed mesh, a cloud, a
+    /// cylinder, a sphere), the cached closest pair along a motion (pair
+    /// bounds) equals the uncached one and brute force at every step, and
+    /// the bounds skip mesh and cloud searches.
+    #[test]
+    fn pair_bounds_keep_the_small_scene_closest_pair_exact() {
+        use crate::geometry::shape::{take_search_stats, PointCloud};
+        use crate::geometry::{Obstacle, ObstacleShape};
+        use std::sync::Arc;
+        let mesh = Arc::new(super::super::shape::mesh::tests::box_mesh(&Vec3::new(
+            0.1, 0.05, 0.2,
+        )));
+        let mut rng = Lcg::new(5);
+        let points: Vec<Vec3> = (0..3000)
+            .map(|_| {
+                Vec3::new(
+                    rng.uniform(0.5, 0.7),
+                    rng.uniform(-0.1, 0.1),
+                    rng.uniform(0.3, 0.6),
+                )
+            })
+            .collect();
+        let shapes = [
+            ObstacleShape::Mesh {
+                mesh,
+                rotation: crate::math::rot_from_rpy(0.2, 0.0, 0.4),
+                translation: Vec3::new(0.3, -0.3, 0.5),
+            },
+            ObstacleShape::PointCloud {
+                cloud: Arc::new(PointCloud::new(points, 0.01, None).unwrap()),
+            },
+            ObstacleShape::Cylinder {
+                center: Vec3::new(0.1, 0.4, 0.4),
+                axis: Vec3::z(),
+                radius: 0.05,
+                height: 0.8,
+            },
+            ObstacleShape::Sphere {
+                center: Vec3::new(0.6, 0.4, 0.7),
+                radius: 0.08,
+            },
+        ];
+        let obstacles: Vec<Obstacle> = shapes
+            .into_iter()
+            .enumerate()
+            .map(|(i, shape)| Obstacle {
+                name: format!("o{i}"),
+                shape,
+            })
+            .collect();
+        let world = World::new(&obstacles).unwrap();
+        assert!(world.len() <= LINEAR_SCAN_MAX);
+        let radii = vec![0.03; 4];
+        let mut cache = ProximityCache::new();
+        let (mut hint, mut plain_hint) = (None, None);
+        let (mut cached_searches, mut plain_searches) = (0, 0);
+        for k in 0..600 {
+            let segs = arm_like_chain(k as f64 * 0.003);
+            take_search_stats();
+            let got = world
+                .closest_pair_cached(&segs, &radii, hint, &mut cache)
+                .unwrap();
+            cached_searches += take_search_stats().queries;
+            let plain = world.closest_pair(&segs, &radii, plain_hint).unwrap();
+            plain_searches += take_search_stats().queries;
+            assert_eq!(
+                got.proximity.distance,
+                brute_force(&world, &segs, &radii),
+                "step {k}"
+            );
+            assert_eq!(got.proximity.distance, plain.proximity.distance, "step {k}");
+            assert_eq!((got.capsule, got.obstacle), (plain.capsule, plain.obstacle));
+            hint = Some((got.capsule, got.obstacle));
+            plain_hint = Some((plain.capsule, plain.obstacle));
+        }
+        println!("small scene: {cached_searches} mesh/cloud searches with pair bounds, {plain_searches} without");
+        assert!(cached_searches < plain_searches);
+    }
+
     /// The cached pairs-below query along a motion, with a limit that
     /// changes from step to step (as the soft-min's does) and a fixed one
     /// (as the dampers'), equals the brute-force scan at every step; the
