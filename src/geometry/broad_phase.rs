@@ -60,17 +60,84 @@ pub struct BroadPhase {
 
 /// Per-caller scratch of [`super::World::closest_pair_cached`] (temporal
 /// coherence): per link capsule, the obstacles that were within reach when
-/// the capsule was last queried in full.
+/// the capsule was last queried in full (above [`LINEAR_SCAN_MAX`]
+/// obstacles), or per (capsule, obstacle) pair a lower bound of its
+/// distance where the capsule last was (up to [`LINEAR_SCAN_MAX`]).
 #[derive(Clone, Debug, Default)]
 pub struct ProximityCache {
     version: u64,
     capsules: Vec<CapsuleCache>,
+    /// The tree version the pair bounds belong to.
+    pair_version: u64,
+    /// Pair (capsule c, obstacle o) at c * obstacles + o.
+    pairs: Vec<PairBound>,
+}
+
+/// A lower bound `lower` [m] of one (capsule, obstacle) pair's signed
+/// distance when the capsule's axis was a-b (radius `radius`).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct PairBound {
+    a: Vec3,
+    b: Vec3,
+    radius: f64,
+    lower: f64,
+}
+
+impl PairBound {
+    /// No bound.
+    const NONE: PairBound = PairBound {
+        a: Vec3::new(0.0, 0.0, 0.0),
+        b: Vec3::new(0.0, 0.0, 0.0),
+        radius: f64::NAN,
+        lower: f64::NEG_INFINITY,
+    };
+
+    /// A lower bound [m] of the pair's distance now that the capsule is
+    /// at a-b (radius r): the stored one minus how far the capsule moved
+    /// (the signed distance is 1-Lipschitz in the largest endpoint
+    /// displacement) and a rounding margin; -inf for another radius.
+    #[inline]
+    pub(crate) fn now(&self, a: &Vec3, b: &Vec3, r: f64) -> f64 {
+        if self.radius != r {
+            return f64::NEG_INFINITY;
+        }
+        let moved = (a - self.a).norm().max((b - self.b).norm());
+        let scale = a.amax().max(b.amax()).max(self.lower.abs());
+        self.lower - moved - (LB_MARGIN + 1e-15 * scale)
+    }
 }
 
 impl ProximityCache {
     /// An empty cache (filled by the first query).
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// `count` pair bounds, all unknown if the tree changed.
+    pub(crate) fn prepare_pairs(&mut self, count: usize, version: u64) {
+        if self.pairs.len() != count || self.pair_version != version {
+            self.pairs.clear();
+            self.pairs.resize(count, PairBound::NONE);
+            self.pair_version = version;
+        }
+    }
+
+    /// The bound of pair `slot` now that its capsule is at a-b (radius r).
+    #[inline]
+    pub(crate) fn pair_bound(&self, slot: usize, a: &Vec3, b: &Vec3, r: f64) -> f64 {
+        self.pairs[slot].now(a, b, r)
+    }
+
+    /// Pair `slot`'s distance is at least `lower` [m] with its capsule at
+    /// a-b (radius r).
+    #[inline]
+    pub(crate) fn set_pair_bound(&mut self, slot: usize, a: &Vec3, b: &Vec3, r: f64, lower: f64) {
+        self.pairs[slot] = PairBound {
+            a: *a,
+            b: *b,
+            radius: r,
+            lower,
+        };
     }
 
     /// One entry per capsule; every entry invalid if the tree changed.
@@ -304,6 +371,11 @@ impl BroadPhase {
         } else {
             f64::NEG_INFINITY
         }
+    }
+
+    /// The tree version (changes with every build and refit).
+    pub(crate) fn version(&self) -> u64 {
+        self.version
     }
 
     /// Number of obstacles (leaves).
@@ -670,6 +742,85 @@ mod tests {
             );
             hint = Some((got.capsule, got.obstacle));
         }
+    }
+
+    /// Up to LINEAR_SCAN_MAX obstacles (a closed mesh, a cloud, a
+    /// cylinder, a sphere), the cached closest pair along a motion (pair
+    /// bounds) equals the uncached one and brute force at every step, and
+    /// the bounds skip mesh and cloud searches.
+    #[test]
+    fn pair_bounds_keep_the_small_scene_closest_pair_exact() {
+        use crate::geometry::shape::{take_search_stats, PointCloud};
+        use crate::geometry::{Obstacle, ObstacleShape};
+        use std::sync::Arc;
+        let mesh = Arc::new(super::super::shape::mesh::tests::box_mesh(&Vec3::new(
+            0.1, 0.05, 0.2,
+        )));
+        let mut rng = Lcg::new(5);
+        let points: Vec<Vec3> = (0..3000)
+            .map(|_| {
+                Vec3::new(
+                    rng.uniform(0.5, 0.7),
+                    rng.uniform(-0.1, 0.1),
+                    rng.uniform(0.3, 0.6),
+                )
+            })
+            .collect();
+        let shapes = [
+            ObstacleShape::Mesh {
+                mesh,
+                rotation: crate::math::rot_from_rpy(0.2, 0.0, 0.4),
+                translation: Vec3::new(0.3, -0.3, 0.5),
+            },
+            ObstacleShape::PointCloud {
+                cloud: Arc::new(PointCloud::new(points, 0.01, None).unwrap()),
+            },
+            ObstacleShape::Cylinder {
+                center: Vec3::new(0.1, 0.4, 0.4),
+                axis: Vec3::z(),
+                radius: 0.05,
+                height: 0.8,
+            },
+            ObstacleShape::Sphere {
+                center: Vec3::new(0.6, 0.4, 0.7),
+                radius: 0.08,
+            },
+        ];
+        let obstacles: Vec<Obstacle> = shapes
+            .into_iter()
+            .enumerate()
+            .map(|(i, shape)| Obstacle {
+                name: format!("o{i}"),
+                shape,
+            })
+            .collect();
+        let world = World::new(&obstacles).unwrap();
+        assert!(world.len() <= LINEAR_SCAN_MAX);
+        let radii = vec![0.03; 4];
+        let mut cache = ProximityCache::new();
+        let (mut hint, mut plain_hint) = (None, None);
+        let (mut cached_searches, mut plain_searches) = (0, 0);
+        for k in 0..600 {
+            let segs = arm_like_chain(k as f64 * 0.003);
+            take_search_stats();
+            let got = world
+                .closest_pair_cached(&segs, &radii, hint, &mut cache)
+                .unwrap();
+            cached_searches += take_search_stats().queries;
+            let plain = world.closest_pair(&segs, &radii, plain_hint).unwrap();
+            plain_searches += take_search_stats().queries;
+            assert_eq!(
+                got.proximity.distance,
+                brute_force(&world, &segs, &radii),
+                "step {k}"
+            );
+            assert_eq!(got.proximity.distance, plain.proximity.distance, "step {k}");
+            assert_eq!((got.capsule, got.obstacle), (plain.capsule, plain.obstacle));
+            hint = Some((got.capsule, got.obstacle));
+            plain_hint = Some((plain.capsule, plain.obstacle));
+        }
+        println!("small scene: {cached_searches} mesh/cloud searches with pair bounds, {plain_searches} without");
+        assert!(cached_searches < plain_searches);
     }
 
     /// The cached pairs-below query along a motion, with a limit that
