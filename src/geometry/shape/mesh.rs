@@ -568,7 +568,15 @@ impl TriMesh {
         // a normal that is not unit (found by the shapes fuzz target).
         let (signed, normal) = match length_and_unit(&(st.p - st.q)) {
             Some((dist, out)) => {
-                let outside = !self.closed || out.dot(&self.pseudo_normal(k, st.feature)) >= 0.0;
+                // An axis point outside the bounding box is outside, whatever
+                // the pseudo-normal says: a mesh that is closed but
+                // self-intersecting or wound inconsistently can fool that
+                // test, and the broad phase's lower bound (the box) must
+                // hold (found by the shapes fuzz target).
+                let (lo, hi) = &self.bounds;
+                let in_box = (0..3).all(|i| st.p[i] >= lo[i] && st.p[i] <= hi[i]);
+                let outside =
+                    !self.closed || !in_box || out.dot(&self.pseudo_normal(k, st.feature)) >= 0.0;
                 if outside {
                     (dist, out)
                 } else {
