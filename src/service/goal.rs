@@ -16,9 +16,9 @@ use std::sync::atomic::AtomicBool;
 use axum::http::header;
 use axum::response::{IntoResponse, Response};
 
-use super::budget::{BudgetedBody, CappedWriter, Reservation, WriteStop};
-use super::routes::{compute, reserve_bound};
-use super::{ApiError, AppState, ErrorCode};
+use super::budget::{BudgetedBody, CappedWriter, Reservation};
+use super::routes::{compute, finish_capped, reserve_bound};
+use super::{ApiError, AppState};
 use crate::geometry::World;
 use crate::plan::{PlannerOptions, MAX_PLAN_SAMPLES};
 use crate::robot::Robot;
@@ -107,26 +107,16 @@ pub(super) fn write_planned(
     let cap = state.config.max_response_bytes as usize;
     let reserve = (bound.response_bytes as usize).min(1 << 20);
     let mut w = CappedWriter::new(cap, reserve, cancel);
-    let written = write(&mut w);
-    match (written, w.stopped()) {
-        (Ok(()), _) => Ok(w.into_inner()),
-        (Err(_), Some(WriteStop::Cancelled)) => Err(ApiError::unavailable(
-            ErrorCode::Timeout,
-            "the computation exceeded the time limit",
-            5,
-        )),
-        (Err(_), Some(WriteStop::Cap)) => Err(ApiError::invalid(
+    let written = write(&mut w).map_err(std::io::Error::from);
+    finish_capped(w, written, || {
+        ApiError::invalid(
             "planner.sample_dt",
             format!(
                 "the planned answer is over the service's response cap of {} MB: raise planner.sample_dt",
                 cap / 1_000_000
             ),
-        )),
-        (Err(e), None) => {
-            tracing::error!(error = %e, "serialising a planned motion failed");
-            Err(ApiError::internal())
-        }
-    }
+        )
+    })
 }
 
 /// The JSON response holding its reservation, shrunk to its size, until

@@ -596,6 +596,16 @@ pub(super) fn write_output(
         }
         _ => serde_json::to_writer(&mut w, out).map_err(std::io::Error::from),
     };
+    finish_capped(w, written, || over_response_cap(st, bound))
+}
+
+/// The bytes of a capped write, or why it stopped: the time limit (503),
+/// the cap (`over_cap`), or a serialisation failure (500, logged).
+pub(super) fn finish_capped(
+    w: CappedWriter<'_>,
+    written: std::io::Result<()>,
+    over_cap: impl FnOnce() -> ApiError,
+) -> Result<Vec<u8>, ApiError> {
     match (written, w.stopped()) {
         (Ok(()), _) => Ok(w.into_inner()),
         (Err(_), Some(WriteStop::Cancelled)) => Err(ApiError::unavailable(
@@ -603,9 +613,9 @@ pub(super) fn write_output(
             "the computation exceeded the time limit",
             5,
         )),
-        (Err(_), Some(WriteStop::Cap)) => Err(over_response_cap(st, bound)),
+        (Err(_), Some(WriteStop::Cap)) => Err(over_cap()),
         (Err(e), None) => {
-            tracing::error!(error = %e, "serialising a plan failed");
+            tracing::error!(error = %e, "serialising an answer failed");
             Err(ApiError::internal())
         }
     }
