@@ -216,6 +216,9 @@ fn cli_run_json_has_the_contract_fields() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("control.dt"));
 }
 
+#[path = "it/common.rs"]
+mod common;
+
 #[path = "it/router.rs"]
 mod router;
 

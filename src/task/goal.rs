@@ -7,7 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::spec::TaskSpec;
-use super::validate::{check_joint_values, link_radius, pose_rotation, world_from_specs};
+use super::validate::{check_joint_values, pose_rotation, prepare_robot, world_from_specs};
 use super::{Limits, SpecError};
 use crate::geometry::World;
 use crate::math::{Pose, Vec3};
@@ -191,25 +191,7 @@ impl GoalTask {
                 ));
             }
         }
-        let mut robot = (*super::resolve_robot(&spec.robot, robots)?).clone();
-        if !spec.self_collision {
-            robot.self_pairs.clear();
-        }
-        if let Some(r) = spec.link_radius {
-            robot.set_link_radius(link_radius(r, "link_radius")?);
-        }
-        for (link, r) in &spec.link_radii {
-            let field = format!("link_radii.{link}");
-            let r = link_radius(*r, &field)?;
-            let mut found = false;
-            for c in robot.capsules.iter_mut().filter(|c| &c.link == link) {
-                c.radius = r;
-                found = true;
-            }
-            if !found {
-                return Err(SpecError::invalid(field, "no capsule on this link"));
-            }
-        }
+        let robot = prepare_robot(spec, robots)?;
         if spec.start.seed.is_some() || spec.start.ik.is_some() {
             return Err(SpecError::invalid(
                 "start.seed",

@@ -222,6 +222,35 @@ pub fn link_radius(r: f64, field: &str) -> Result<f64, SpecError> {
     in_range(r, 0.0, domain::MAX_LINK_RADIUS_M, field, "m")
 }
 
+/// The spec's robot, resolved through `robots`, with the spec's own
+/// settings applied: self-collision pairs dropped when `self_collision` is
+/// false, `link_radius` and `link_radii` [m]. Shared by path and goal tasks.
+pub(super) fn prepare_robot(
+    spec: &TaskSpec,
+    robots: &dyn robot::RobotResolver,
+) -> Result<Robot, SpecError> {
+    let mut robot = (*super::resolve_robot(&spec.robot, robots)?).clone();
+    if !spec.self_collision {
+        robot.self_pairs.clear();
+    }
+    if let Some(r) = spec.link_radius {
+        robot.set_link_radius(link_radius(r, "link_radius")?);
+    }
+    for (link, r) in &spec.link_radii {
+        let field = format!("link_radii.{link}");
+        let r = link_radius(*r, &field)?;
+        let mut found = false;
+        for c in robot.capsules.iter_mut().filter(|c| &c.link == link) {
+            c.radius = r;
+            found = true;
+        }
+        if !found {
+            return Err(SpecError::invalid(field, "no capsule on this link"));
+        }
+    }
+    Ok(robot)
+}
+
 impl Task {
     /// Validate a spec against `limits` (built-in robots only).
     pub fn from_spec(spec: &TaskSpec, limits: &Limits) -> Result<Self, SpecError> {
@@ -234,25 +263,7 @@ impl Task {
         limits: &Limits,
         robots: &dyn robot::RobotResolver,
     ) -> Result<Self, SpecError> {
-        let mut robot = (*super::resolve_robot(&spec.robot, robots)?).clone();
-        if !spec.self_collision {
-            robot.self_pairs.clear();
-        }
-        if let Some(r) = spec.link_radius {
-            robot.set_link_radius(link_radius(r, "link_radius")?);
-        }
-        for (link, r) in &spec.link_radii {
-            let field = format!("link_radii.{link}");
-            let r = link_radius(*r, &field)?;
-            let mut found = false;
-            for c in robot.capsules.iter_mut().filter(|c| &c.link == link) {
-                c.radius = r;
-                found = true;
-            }
-            if !found {
-                return Err(SpecError::invalid(field, "no capsule on this link"));
-            }
-        }
+        let robot = prepare_robot(spec, robots)?;
 
         let start = match (&spec.start.q, &spec.start.seed) {
             (Some(_), Some(_)) => {

@@ -5,13 +5,12 @@
 //! takes (an integral float for an integer); a planner setting at the edge
 //! of its range is an error naming a field, not a 500.
 
-use axum::body::Body;
-use axum::http::{header, Method, Request, StatusCode};
-use http_body_util::BodyExt;
+use axum::http::{Method, StatusCode};
 use serde_json::{json, Value};
-use tower::ServiceExt;
 
-use nullpath::service::{app, AppState, ServiceConfig};
+use nullpath::service::{AppState, ServiceConfig};
+
+use super::common::{self, json_or_null};
 
 async fn send(
     state: AppState,
@@ -19,34 +18,16 @@ async fn send(
     uri: &str,
     body: Option<&Value>,
 ) -> (StatusCode, Vec<u8>) {
-    let mut req = Request::builder().method(method).uri(uri);
-    if body.is_some() {
-        req = req.header(header::CONTENT_TYPE, "application/json");
-    }
-    let body = body.map(|b| b.to_string()).unwrap_or_default();
-    let resp = app(state)
-        .oneshot(req.body(Body::from(body)).unwrap())
-        .await
-        .unwrap();
-    let status = resp.status();
-    let bytes = resp
-        .into_body()
-        .collect()
-        .await
-        .unwrap()
-        .to_bytes()
-        .to_vec();
+    let content_type = body.map(|_| "application/json");
+    let body = body.map(|b| b.to_string().into_bytes()).unwrap_or_default();
+    let (status, _, bytes) = common::send(state, method, uri, content_type, body).await;
     (status, bytes)
-}
-
-fn json_of(bytes: &[u8]) -> Value {
-    serde_json::from_slice(bytes).unwrap_or(Value::Null)
 }
 
 async fn document(state: AppState) -> Value {
     let (status, bytes) = send(state, Method::GET, "/openapi.json", None).await;
     assert_eq!(status, StatusCode::OK);
-    json_of(&bytes)
+    json_or_null(&bytes)
 }
 
 /// The named example bodies of `method path` in the document.
@@ -118,7 +99,7 @@ async fn arrays_where_the_document_has_objects_are_refused_naming_the_field() {
         let mut body = task.clone();
         body[key] = value;
         let (status, bytes) = send(state.clone(), Method::POST, "/v1/plan", Some(&body)).await;
-        let v = json_of(&bytes);
+        let v = json_or_null(&bytes);
         assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY, "{key}: {v}");
         assert_eq!(v["error"]["field"], field, "{key}: {v}");
     }
@@ -134,7 +115,7 @@ async fn arrays_where_the_document_has_objects_are_refused_naming_the_field() {
         status,
         StatusCode::UNPROCESSABLE_ENTITY,
         "{}",
-        json_of(&bytes)
+        json_or_null(&bytes)
     );
     // A MoveIt message as an array (it is an object or YAML text).
     let mut moveit = example(&doc, "/v1/moveit/plan", "post");
@@ -146,7 +127,7 @@ async fn arrays_where_the_document_has_objects_are_refused_naming_the_field() {
         Some(&moveit),
     )
     .await;
-    let v = json_of(&bytes);
+    let v = json_or_null(&bytes);
     assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
     assert_eq!(v["error"]["field"], "scene", "{v}");
 }
@@ -183,16 +164,16 @@ async fn planner_limits_at_the_edge_are_errors_naming_a_field_and_integers_may_b
     // vector's capacity (a panic, answered 500).
     body["planner"] = json!({"acceleration_limit": 5e-324});
     let (status, bytes) = send(state.clone(), Method::POST, "/v1/moveit/plan", Some(&body)).await;
-    let v = json_of(&bytes);
+    let v = json_or_null(&bytes);
     assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
     assert_eq!(v["error"]["field"], "planner.sample_dt", "{v}");
     // JSON Schema's integer includes 40.0; so does the server.
     body["planner"] = json!({"simplify_attempts": 40.0, "seed": 3.0});
     let (status, bytes) = send(state.clone(), Method::POST, "/v1/moveit/plan", Some(&body)).await;
-    assert_eq!(status, StatusCode::OK, "{}", json_of(&bytes));
+    assert_eq!(status, StatusCode::OK, "{}", json_or_null(&bytes));
     body["planner"] = json!({"simplify_attempts": 40.5});
     let (status, bytes) = send(state, Method::POST, "/v1/moveit/plan", Some(&body)).await;
-    let v = json_of(&bytes);
+    let v = json_or_null(&bytes);
     assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
     assert_eq!(v["error"]["field"], "planner.simplify_attempts", "{v}");
 }
@@ -215,7 +196,7 @@ async fn the_document_states_the_ranges_and_lengths_the_server_enforces() {
     let mut task = example(&doc, "/v1/plan", "post");
     task["control"]["damping"] = json!(1.0 + 1e-9);
     let (status, bytes) = send(state.clone(), Method::POST, "/v1/plan", Some(&task)).await;
-    let v = json_of(&bytes);
+    let v = json_or_null(&bytes);
     assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
     assert_eq!(v["error"]["field"], "control.damping");
     let ranges = &s["ControlSpec"]["properties"]["damping"];

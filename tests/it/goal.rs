@@ -3,13 +3,10 @@
 //! bad goals and planner settings name their field; no solution within the
 //! time limit is a result.
 
-use axum::body::Body;
-use axum::http::{header, Method, Request, StatusCode};
-use http_body_util::BodyExt;
+use axum::http::{Method, StatusCode};
 use serde_json::{json, Value};
-use tower::ServiceExt;
 
-use nullpath::service::{app, AppState, ServiceConfig};
+use super::common::{call, state};
 
 fn fixture() -> std::path::PathBuf {
     std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios/panda_post_goal.json")
@@ -24,22 +21,7 @@ async fn post(body: &Value) -> (StatusCode, Value) {
 }
 
 async fn post_to(uri: &str, body: &Value) -> (StatusCode, Value) {
-    let req = Request::builder()
-        .method(Method::POST)
-        .uri(uri)
-        .header(header::CONTENT_TYPE, "application/json")
-        .body(Body::from(body.to_string()))
-        .unwrap();
-    let resp = app(AppState::new(ServiceConfig::default()))
-        .oneshot(req)
-        .await
-        .unwrap();
-    let status = resp.status();
-    let bytes = resp.into_body().collect().await.unwrap().to_bytes();
-    (
-        status,
-        serde_json::from_slice(&bytes).unwrap_or(Value::Null),
-    )
+    call(state(), Method::POST, uri, Some(body)).await
 }
 
 fn q(v: &Value) -> Vec<f64> {

@@ -13,18 +13,10 @@ use serde_json::{json, Value};
 use tower::ServiceExt;
 
 use nullpath::service::{app, AppState, ServiceConfig};
+
+use super::common::{json_or_null, request, short_study, state, study};
 use nullpath::sim::{OutputFormat, SizeBound};
 use nullpath::task::{Limits, Task, TaskSpec};
-
-fn study() -> Value {
-    serde_json::from_str(nullpath::task::scenario("study").unwrap()).unwrap()
-}
-
-fn short_study(duration: f64) -> Value {
-    let mut v = study();
-    v["timing"]["duration"] = json!(duration);
-    v
-}
 
 async fn post(
     state: AppState,
@@ -36,24 +28,12 @@ async fn post(
     for (k, v) in headers {
         req = req.header(*k, *v);
     }
-    let resp = app(state)
-        .oneshot(req.body(Body::from(body)).unwrap())
-        .await
-        .unwrap();
-    let status = resp.status();
-    let bytes = resp.into_body().collect().await.unwrap().to_bytes();
-    (
-        status,
-        serde_json::from_slice(&bytes).unwrap_or(Value::Null),
-    )
+    let (status, _, bytes) = request(state, req.body(Body::from(body)).unwrap()).await;
+    (status, json_or_null(&bytes))
 }
 
 async fn post_json(state: AppState, uri: &str, v: &Value) -> (StatusCode, Value) {
     post(state, uri, &[], v.to_string().into_bytes()).await
-}
-
-fn state() -> AppState {
-    AppState::new(ServiceConfig::default())
 }
 
 fn assert_invalid(status: StatusCode, body: &Value, field: &str) {

@@ -2,32 +2,17 @@
 //! a MotionBenchMaker scene, self-collision in the clearance), gradcheck
 //! over self pairs.
 
-use axum::body::Body;
-use axum::http::{header, Method, Request, StatusCode};
-use http_body_util::BodyExt;
+use axum::http::{Method, StatusCode};
 use serde_json::{json, Value};
-use tower::ServiceExt;
 
-use nullpath::service::{app, AppState, ServiceConfig};
+use nullpath::service::{AppState, ServiceConfig};
+
+use super::common;
 use nullpath::sim::{self, GradcheckOptions};
 use nullpath::task::{self, Limits, Task, TaskSpec};
 
 async fn call(method: Method, uri: &str, body: Option<&Value>) -> (StatusCode, Value) {
-    let mut req = Request::builder().method(method).uri(uri);
-    if body.is_some() {
-        req = req.header(header::CONTENT_TYPE, "application/json");
-    }
-    let body = body.map_or_else(Body::empty, |b| Body::from(b.to_string()));
-    let resp = app(AppState::new(ServiceConfig::default()))
-        .oneshot(req.body(body).unwrap())
-        .await
-        .unwrap();
-    let status = resp.status();
-    let bytes = resp.into_body().collect().await.unwrap().to_bytes();
-    (
-        status,
-        serde_json::from_slice(&bytes).unwrap_or(Value::Null),
-    )
+    common::call(common::state(), method, uri, body).await
 }
 
 fn panda_scene() -> Value {
@@ -139,21 +124,7 @@ async fn call_with(
     uri: &str,
     body: Option<&Value>,
 ) -> (StatusCode, Value) {
-    let mut req = Request::builder().method(method).uri(uri);
-    if body.is_some() {
-        req = req.header(header::CONTENT_TYPE, "application/json");
-    }
-    let body = body.map_or_else(Body::empty, |b| Body::from(b.to_string()));
-    let resp = app(state.clone())
-        .oneshot(req.body(body).unwrap())
-        .await
-        .unwrap();
-    let status = resp.status();
-    let bytes = resp.into_body().collect().await.unwrap().to_bytes();
-    (
-        status,
-        serde_json::from_slice(&bytes).unwrap_or(Value::Null),
-    )
+    common::call(state.clone(), method, uri, body).await
 }
 
 #[tokio::test]

@@ -12,40 +12,11 @@ use tower::ServiceExt;
 
 use nullpath::service::{app, AppState, ServiceConfig};
 
-fn state() -> AppState {
-    AppState::new(ServiceConfig::default())
-}
-
-async fn send(
-    state: AppState,
-    method: Method,
-    uri: &str,
-    content_type: Option<&str>,
-    body: Vec<u8>,
-) -> (StatusCode, axum::http::HeaderMap, Vec<u8>) {
-    let mut req = Request::builder().method(method).uri(uri);
-    if let Some(ct) = content_type {
-        req = req.header(header::CONTENT_TYPE, ct);
-    }
-    let resp = app(state)
-        .oneshot(req.body(Body::from(body)).unwrap())
-        .await
-        .unwrap();
-    let status = resp.status();
-    let headers = resp.headers().clone();
-    let bytes = resp
-        .into_body()
-        .collect()
-        .await
-        .unwrap()
-        .to_bytes()
-        .to_vec();
-    (status, headers, bytes)
-}
+use super::common::{json_or_null, send, short_study, state, study};
 
 async fn get(uri: &str) -> (StatusCode, Value) {
     let (s, _, b) = send(state(), Method::GET, uri, None, vec![]).await;
-    (s, serde_json::from_slice(&b).unwrap_or(Value::Null))
+    (s, json_or_null(&b))
 }
 
 async fn post_json(
@@ -61,17 +32,7 @@ async fn post_json(
         body.to_string().into_bytes(),
     )
     .await;
-    (s, h, serde_json::from_slice(&b).unwrap_or(Value::Null))
-}
-
-fn study() -> Value {
-    serde_json::from_str(nullpath::task::scenario("study").unwrap()).unwrap()
-}
-
-fn short_study(duration: f64) -> Value {
-    let mut v = study();
-    v["timing"]["duration"] = json!(duration);
-    v
+    (s, h, json_or_null(&b))
 }
 
 fn assert_error(body: &Value, code: &str, field: Option<&str>) {
