@@ -88,6 +88,26 @@ impl ResponseBudget {
     }
 }
 
+impl ResponseBudget {
+    /// Grow `reservation` to hold `bytes` without waiting (no-op when it
+    /// holds that much); false when the budget has not the difference free
+    /// now.
+    pub(crate) fn try_grow(&self, reservation: &mut Reservation, bytes: u64) -> bool {
+        let need = Self::units(bytes);
+        let held = reservation.permit.num_permits() as u32;
+        if need <= held {
+            return true;
+        }
+        match self.units.clone().try_acquire_many_owned(need - held) {
+            Ok(extra) => {
+                reservation.permit.merge(extra);
+                true
+            }
+            Err(_) => false,
+        }
+    }
+}
+
 impl Reservation {
     /// Keep only `bytes` of the reservation (no-op when it holds less).
     pub(crate) fn shrink_to(&mut self, bytes: u64) {
@@ -328,6 +348,25 @@ mod tests {
         // Larger than the whole budget: never.
         assert!(!budget.fits(11 * 1024));
         assert!(budget.reserve(11 * 1024, soon()).await.is_none());
+    }
+
+    #[tokio::test]
+    async fn a_reservation_grows_only_into_free_bytes() {
+        let budget = ResponseBudget::new(10 * 1024);
+        let soon = tokio::time::Instant::now() + Duration::from_millis(50);
+        let mut a = budget.reserve(4 * 1024, soon).await.unwrap();
+        let b = budget.reserve(4 * 1024, soon).await.unwrap();
+        // Less than it holds: nothing changes.
+        assert!(budget.try_grow(&mut a, 1000));
+        assert_eq!(a.bytes(), 4 * 1024);
+        // Into the 2 KiB left: granted.
+        assert!(budget.try_grow(&mut a, 6 * 1024));
+        assert_eq!((a.bytes(), budget.available_bytes()), (6 * 1024, 0));
+        // Past it: refused, and the reservation is as it was.
+        assert!(!budget.try_grow(&mut a, 7 * 1024));
+        assert_eq!(a.bytes(), 6 * 1024);
+        drop((a, b));
+        assert_eq!(budget.available_bytes(), 10 * 1024);
     }
 
     #[test]

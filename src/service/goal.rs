@@ -17,7 +17,7 @@ use axum::http::header;
 use axum::response::{IntoResponse, Response};
 
 use super::budget::{BudgetedBody, CappedWriter, Reservation};
-use super::routes::{compute, finish_capped, reserve_bound};
+use super::routes::{budget_spent, compute, finish_capped, reserve_bound};
 use super::{ApiError, AppState};
 use crate::geometry::World;
 use crate::plan::{PlannerOptions, MAX_PLAN_SAMPLES};
@@ -29,8 +29,9 @@ use crate::task::{GoalTask, TaskSpec};
 /// the memory budget.
 const PLANNED_SHARE: u64 = 4;
 
-/// Waypoints counted in a planned answer's bound (the report lists the
-/// simplified path; a longer one is still written under the response cap).
+/// Waypoints counted in a planned answer's bound before planning (the
+/// report lists the simplified path, a MoveIt answer the search's path
+/// too); an answer with more grows its reservation ([`fit_waypoints`]).
 const WAYPOINTS_IN_BOUND: u64 = 256;
 
 /// Plan a goal task. A start or goal in collision or outside the limits,
@@ -49,12 +50,22 @@ pub(super) async fn plan_goal(
         ));
     }
     let mut task = GoalTask::from_spec_in(&spec, &state.config.limits, &*state.registry)?;
-    let (bound, reservation) =
+    let (mut bound, mut reservation) =
         reserve_planned(state, &task.robot, &task.world, &mut task.planner, geometry).await?;
     let st = state.clone();
-    let body = compute(state, move |cancel| {
+    let (body, reservation) = compute(state, move |cancel| {
         let run = sim::run_goal(&task)?;
-        write_planned(&st, &bound, cancel, |w| {
+        let waypoints = run.report.waypoints.len();
+        fit_waypoints(
+            &st,
+            &mut bound,
+            &mut reservation,
+            &task.robot,
+            &task.world,
+            waypoints,
+            geometry,
+        )?;
+        let body = write_planned(&st, &bound, cancel, |w| {
             if geometry {
                 super::view::write_planned_with_geometry(
                     &task.robot,
@@ -66,7 +77,8 @@ pub(super) async fn plan_goal(
             } else {
                 serde_json::to_writer(w, &run)
             }
-        })
+        })?;
+        Ok((body, reservation))
     })
     .await?;
     Ok(planned_response(body, reservation))
@@ -95,6 +107,30 @@ pub(super) async fn reserve_planned(
     options.max_samples = options.max_samples.min(most as usize);
     let bound = SizeBound::of_planned(robot, world, most, WAYPOINTS_IN_BOUND, geometry);
     reserve_bound(state, bound).await
+}
+
+/// Grow `reservation` and `bound` to an answer whose report lists
+/// `waypoints` joint vectors, when that is more than the bound counted
+/// ([`WAYPOINTS_IN_BOUND`]); 503 busy when the memory budget has not the
+/// difference free now.
+pub(super) fn fit_waypoints(
+    state: &AppState,
+    bound: &mut SizeBound,
+    reservation: &mut Reservation,
+    robot: &Robot,
+    world: &World,
+    waypoints: usize,
+    geometry: bool,
+) -> Result<(), ApiError> {
+    if waypoints as u64 <= WAYPOINTS_IN_BOUND {
+        return Ok(());
+    }
+    let grown = SizeBound::of_planned(robot, world, bound.samples, waypoints as u64, geometry);
+    if !state.budget.try_grow(reservation, grown.peak_bytes()) {
+        return Err(budget_spent(state));
+    }
+    *bound = grown;
+    Ok(())
 }
 
 /// Write a planned answer under the response cap and the cancel flag.
@@ -128,4 +164,80 @@ pub(super) fn planned_response(body: Vec<u8>, mut reservation: Reservation) -> R
         axum::body::Body::new(BudgetedBody::new(body, Some(reservation))),
     )
         .into_response()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::BuiltIns;
+    use crate::service::ServiceConfig;
+
+    fn panda() -> Robot {
+        (*crate::robot::RobotResolver::named(&BuiltIns, "panda").unwrap()).clone()
+    }
+
+    #[tokio::test]
+    async fn an_answer_with_more_waypoints_than_counted_grows_its_reservation() {
+        let state = AppState::new(ServiceConfig::default());
+        let (robot, world) = (panda(), World::new(&[]).unwrap());
+        let mut options = PlannerOptions::default();
+        let (mut bound, mut reservation) =
+            reserve_planned(&state, &robot, &world, &mut options, false)
+                .await
+                .unwrap();
+        let before = reservation.bytes();
+        // Within the count: unchanged.
+        fit_waypoints(
+            &state,
+            &mut bound,
+            &mut reservation,
+            &robot,
+            &world,
+            256,
+            false,
+        )
+        .unwrap();
+        assert_eq!(reservation.bytes(), before);
+        // 5000 waypoints: the reservation holds the larger bound.
+        fit_waypoints(
+            &state,
+            &mut bound,
+            &mut reservation,
+            &robot,
+            &world,
+            5000,
+            false,
+        )
+        .unwrap();
+        let want = SizeBound::of_planned(&robot, &world, bound.samples, 5000, false);
+        assert_eq!(bound.peak_bytes(), want.peak_bytes());
+        assert!(reservation.bytes() >= want.peak_bytes() && reservation.bytes() > before);
+    }
+
+    #[tokio::test]
+    async fn a_budget_without_room_for_the_waypoints_is_503_busy() {
+        let state = AppState::new(ServiceConfig::default());
+        let (robot, world) = (panda(), World::new(&[]).unwrap());
+        let mut options = PlannerOptions::default();
+        let (mut bound, mut reservation) =
+            reserve_planned(&state, &robot, &world, &mut options, false)
+                .await
+                .unwrap();
+        // Everything else of the budget taken by another request.
+        let rest = state.budget.available_bytes();
+        let deadline = tokio::time::Instant::now() + std::time::Duration::from_millis(50);
+        let _other = state.budget.reserve(rest, deadline).await.unwrap();
+        let err = fit_waypoints(
+            &state,
+            &mut bound,
+            &mut reservation,
+            &robot,
+            &world,
+            100_000,
+            false,
+        )
+        .unwrap_err();
+        assert_eq!(err.status.as_u16(), 503);
+        assert_eq!(err.code, crate::service::ErrorCode::Busy);
+    }
 }

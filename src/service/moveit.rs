@@ -13,7 +13,7 @@ use axum::Router;
 use serde::Deserialize;
 
 use super::dto::ErrorBody;
-use super::goal::{planned_response, reserve_planned, write_planned};
+use super::goal::{fit_waypoints, planned_response, reserve_planned, write_planned};
 use super::routes::{compute, JsonBody};
 use super::{ApiError, AppState};
 use crate::plan::{PlanOutcome, PlannerOptions};
@@ -74,13 +74,25 @@ pub(super) async fn plan(
         Ok(MoveitProblem::new(&robot, &scene, &request)?)
     })
     .await?;
-    let (bound, reservation) =
+    let (mut bound, mut reservation) =
         reserve_planned(&state, &problem.robot, &problem.world, &mut options, false).await?;
     // Phase 2 (a worker): plan, and write the answer under the cap.
     let st = state.clone();
-    let body = compute(&state, move |cancel| {
+    let (body, reservation) = compute(&state, move |cancel| {
         let out = problem.solve(&options)?;
-        write_planned(&st, &bound, cancel, |w| serde_json::to_writer(w, &out))
+        let waypoints = out.waypoints.len() + out.raw_waypoints.len();
+        let (robot, world) = (&problem.robot, &problem.world);
+        fit_waypoints(
+            &st,
+            &mut bound,
+            &mut reservation,
+            robot,
+            world,
+            waypoints,
+            false,
+        )?;
+        let body = write_planned(&st, &bound, cancel, |w| serde_json::to_writer(w, &out))?;
+        Ok((body, reservation))
     })
     .await?;
     Ok(planned_response(body, reservation))

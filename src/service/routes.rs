@@ -661,15 +661,19 @@ pub(super) async fn reserve_bound(
         .budget
         .reserve(bound.peak_bytes(), deadline)
         .await
-        .ok_or_else(|| {
-            reject(state, "busy");
-            ApiError::unavailable(
-                ErrorCode::Busy,
-                "the memory budget for requests in flight is spent; retry later",
-                1,
-            )
-        })?;
+        .ok_or_else(|| budget_spent(state))?;
     Ok((bound, reservation))
+}
+
+/// 503 busy: the memory budget for requests in flight is spent (counted
+/// as a busy rejection).
+pub(super) fn budget_spent(state: &AppState) -> ApiError {
+    reject(state, "busy");
+    ApiError::unavailable(
+        ErrorCode::Busy,
+        "the memory budget for requests in flight is spent; retry later",
+        1,
+    )
 }
 
 /// Compute a trajectory and draw one figure of it as SVG.
