@@ -42,6 +42,18 @@ where
     d.deserialize_any(V(PhantomData))
 }
 
+/// Triangles as vertex-index triples, whose indices may come as integral
+/// floats as in [`uint`]; absent is `None`.
+pub(crate) fn opt_index_triples<'de, D>(d: D) -> Result<Option<Vec<[u32; 3]>>, D::Error>
+where
+    D: Deserializer<'de>,
+{
+    #[derive(serde::Deserialize)]
+    struct Index(#[serde(deserialize_with = "uint")] u32);
+    let v: Option<Vec<[Index; 3]>> = serde::Deserialize::deserialize(d)?;
+    Ok(v.map(|v| v.into_iter().map(|[a, b, c]| [a.0, b.0, c.0]).collect()))
+}
+
 #[cfg(test)]
 mod tests {
     #[derive(serde::Deserialize)]
@@ -50,6 +62,27 @@ mod tests {
         n: usize,
         #[serde(deserialize_with = "super::uint")]
         m: u32,
+    }
+
+    #[derive(serde::Deserialize)]
+    struct M {
+        #[serde(default, deserialize_with = "super::opt_index_triples")]
+        triangles: Option<Vec<[u32; 3]>>,
+    }
+
+    #[test]
+    fn triangle_indices_may_be_integral_floats() {
+        let m: M = serde_json::from_str(r#"{"triangles": [[0, 1.0, 2], [2.0, 3, 4e0]]}"#).unwrap();
+        assert_eq!(m.triangles, Some(vec![[0, 1, 2], [2, 3, 4]]));
+        assert_eq!(serde_json::from_str::<M>("{}").unwrap().triangles, None);
+        for bad in [
+            r#"{"triangles": [[0, 1.5, 2]]}"#,
+            r#"{"triangles": [[0, -1, 2]]}"#,
+            r#"{"triangles": [[0, 1]]}"#,
+            r#"{"triangles": [[0, 1, 4294967296]]}"#,
+        ] {
+            assert!(serde_json::from_str::<M>(bad).is_err(), "{bad}");
+        }
     }
 
     #[test]

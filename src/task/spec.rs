@@ -492,7 +492,11 @@ pub enum ObstacleSpec {
         #[serde(default, skip_serializing_if = "Option::is_none")]
         vertices: Option<Vec<[f64; 3]>>,
         /// Triangles (vertex indices).
-        #[serde(default, skip_serializing_if = "Option::is_none")]
+        #[serde(
+            default,
+            skip_serializing_if = "Option::is_none",
+            deserialize_with = "crate::wire::opt_index_triples"
+        )]
         triangles: Option<Vec<[u32; 3]>>,
         /// OBJ or STL file instead of `vertices` and `triangles` (CLI:
         /// relative to the spec file; server: inside `--scene-dir`).
@@ -738,7 +742,7 @@ enum ObstacleSpecDef {
         motion: Option<MotionSpec>,
         #[serde(default)]
         vertices: Option<Vec<[f64; 3]>>,
-        #[serde(default)]
+        #[serde(default, deserialize_with = "crate::wire::opt_index_triples")]
         triangles: Option<Vec<[u32; 3]>>,
         #[serde(default)]
         file: Option<String>,

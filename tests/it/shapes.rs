@@ -179,6 +179,31 @@ fn with_obstacle(o: Value) -> Value {
     v
 }
 
+/// JSON has one number type and the schema's `integer` includes `2.0`:
+/// triangle indices given as integral floats build the same mesh, a
+/// fractional one is refused naming the index.
+#[test]
+fn triangle_indices_may_be_integral_floats() {
+    let mesh = prism("post", [0.3, 0.2, 0.1], 0.05, 0.3, 8);
+    let mut floats = mesh.clone();
+    for t in floats["triangles"].as_array_mut().unwrap() {
+        for i in t.as_array_mut().unwrap() {
+            *i = json!(i.as_f64().unwrap());
+        }
+    }
+    assert!(floats.to_string().contains(".0"), "{floats}");
+    let clearance = |o: &Value| {
+        let mut v = with_obstacle(o.clone());
+        v["timing"]["duration"] = json!(0.2);
+        let task = Task::from_spec(&spec(&v), &Limits::default()).unwrap();
+        sim::run(&task).unwrap().report.clearance.min_m.unwrap()
+    };
+    assert_eq!(clearance(&mesh), clearance(&floats));
+    floats["triangles"][3][1] = json!(1.5);
+    let e = error_of(&with_obstacle(floats));
+    assert!(e.field.starts_with("obstacles[0]"), "{e:?}");
+}
+
 #[test]
 fn bad_meshes_and_clouds_name_the_field() {
     let tri = |t: Value, vtx: Value| {
