@@ -143,7 +143,7 @@ pub(crate) fn retime_run(
         desired.angular_acceleration =
             desired.angular_acceleration * (rate * rate) + desired.angular_velocity * rate_dot;
         desired.angular_velocity *= rate;
-        eval.update(robot, &rs.q);
+        eval.update(robot, rs.q);
         let state = task.control_task.state(robot, &eval.poses_w, &desired);
         task.control_task
             .jacobian_into(robot, &eval.poses_w, &mut lin, &mut jac);
@@ -160,8 +160,8 @@ pub(crate) fn retime_run(
             damping: 0.0,
             qp_relaxed: false,
         };
-        let q_dot = VecN::from_column_slice(&rs.q_dot);
-        let sample = acc.sample(rs.t, &rs.q, &q_dot, &desired, &step, &eval, &task.world);
+        let q_dot = VecN::from_column_slice(rs.q_dot);
+        let sample = acc.sample(rs.t, rs.q, &q_dot, &desired, &step, &eval, &task.world);
         if let Some(c) = sample.clearance {
             min_clearance = Some(min_clearance.map_or(c, |m: f64| m.min(c)));
         }

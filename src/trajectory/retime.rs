@@ -11,9 +11,25 @@
 //! computes the controllable sets [lo_k, hi_k] from x_K = 0 (each one an
 //! exact two-variable LP: the feasible x of a pair of line envelopes); a
 //! greedy forward pass from x_0 = 0 takes the largest admissible u_k.
-//! Constraints hold at the grid points; between them the output is checked
-//! on its own samples (finite differences) and, where it exceeds a limit,
-//! the limits are tightened by the excess and the path retimed again.
+//!
+//! The limits hold inside each interval too, not only at its ends, by
+//! margins in closed form (each interval lies in one spline piece, so q' is
+//! quadratic, q'' linear and x linear in s there):
+//! - acceleration: on interval k, q_ddot_j = q'_j u + q''_j x is a quadratic
+//!   in the interval fraction f with second derivative c = 5 q'''_j D^2 u,
+//!   so it lies within |c| / 8 of the chord between its end values; its rows
+//!   at both ends use the limit a_j - |c| / 8, with |u| bounded by one
+//!   joint's row (|u| <= (a_J + |q''_J| x) / |q'_J|, linear in x, so the
+//!   rows stay lines);
+//! - velocity: x(f) is linear and must stay under X_j(f) = v_j^2 / q'_j(f)^2,
+//!   so each end's bound is X_j less the chord error bound max|X_j''| / 8
+//!   (from bounds of q', q'' and q''' on the interval), or the constant
+//!   v_j^2 / max|q'_j|^2 where that is larger.
+//!
+//! The first solution therefore meets the limits everywhere (to rounding);
+//! the output is still checked on its own samples (finite differences) and,
+//! should it exceed a limit, the limits are tightened by the excess and the
+//! path retimed again.
 
 use crate::math::VecN;
 
@@ -132,6 +148,142 @@ pub struct RetimedSample {
     pub q_ddot: Vec<f64>,
 }
 
+impl RetimedSample {
+    /// The sample as a view (borrows its vectors).
+    pub fn as_ref(&self) -> RetimedSampleRef<'_> {
+        RetimedSampleRef {
+            t: self.t,
+            q: &self.q,
+            q_dot: &self.q_dot,
+            q_ddot: &self.q_ddot,
+        }
+    }
+}
+
+/// One output sample of a retimed path, borrowed from [`RetimedSamples`]
+/// (serialized as a [`RetimedSample`]).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct RetimedSampleRef<'a> {
+    /// Time [s].
+    pub t: f64,
+    /// Joint values [rad].
+    pub q: &'a [f64],
+    /// Joint velocities [rad/s].
+    pub q_dot: &'a [f64],
+    /// Joint accelerations [rad/s^2].
+    pub q_ddot: &'a [f64],
+}
+
+impl RetimedSampleRef<'_> {
+    /// An owned copy.
+    pub fn to_sample(&self) -> RetimedSample {
+        RetimedSample {
+            t: self.t,
+            q: self.q.to_vec(),
+            q_dot: self.q_dot.to_vec(),
+            q_ddot: self.q_ddot.to_vec(),
+        }
+    }
+}
+
+/// The output samples of a retimed path, stored flat (one buffer for all
+/// samples: no allocation per sample); serialized as a sequence of
+/// [`RetimedSample`]s.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RetimedSamples {
+    dim: usize,
+    t: Vec<f64>,
+    /// Per sample: q, q_dot, q_ddot (3 dim values).
+    values: Vec<f64>,
+}
+
+impl RetimedSamples {
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.t.len()
+    }
+
+    /// No samples.
+    pub fn is_empty(&self) -> bool {
+        self.t.is_empty()
+    }
+
+    /// Sample `i`, if any.
+    pub fn get(&self, i: usize) -> Option<RetimedSampleRef<'_>> {
+        let t = *self.t.get(i)?;
+        let n = self.dim;
+        let v = &self.values[3 * n * i..3 * n * (i + 1)];
+        Some(RetimedSampleRef {
+            t,
+            q: &v[..n],
+            q_dot: &v[n..2 * n],
+            q_ddot: &v[2 * n..],
+        })
+    }
+
+    /// The first sample, if any.
+    pub fn first(&self) -> Option<RetimedSampleRef<'_>> {
+        self.get(0)
+    }
+
+    /// The last sample, if any.
+    pub fn last(&self) -> Option<RetimedSampleRef<'_>> {
+        self.get(self.len().checked_sub(1)?)
+    }
+
+    /// The samples in time order.
+    pub fn iter(&self) -> RetimedSamplesIter<'_> {
+        RetimedSamplesIter {
+            samples: self,
+            next: 0,
+        }
+    }
+
+    /// q of sample `i` [rad] (i < len).
+    fn q(&self, i: usize) -> &[f64] {
+        &self.values[3 * self.dim * i..3 * self.dim * i + self.dim]
+    }
+}
+
+/// Iterator over [`RetimedSamples`].
+#[derive(Clone, Debug)]
+pub struct RetimedSamplesIter<'a> {
+    samples: &'a RetimedSamples,
+    next: usize,
+}
+
+impl<'a> Iterator for RetimedSamplesIter<'a> {
+    type Item = RetimedSampleRef<'a>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        let s = self.samples.get(self.next)?;
+        self.next += 1;
+        Some(s)
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        let left = self.samples.len() - self.next.min(self.samples.len());
+        (left, Some(left))
+    }
+}
+
+impl ExactSizeIterator for RetimedSamplesIter<'_> {}
+
+impl<'a> IntoIterator for &'a RetimedSamples {
+    type Item = RetimedSampleRef<'a>;
+    type IntoIter = RetimedSamplesIter<'a>;
+
+    fn into_iter(self) -> Self::IntoIter {
+        self.iter()
+    }
+}
+
+impl serde::Serialize for RetimedSamples {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(self.iter())
+    }
+}
+
 /// A retimed joint path.
 #[derive(Clone, Debug)]
 pub struct Retimed {
@@ -152,7 +304,7 @@ pub struct Retimed {
     /// Tightening rounds used (0: the first solution passed the check).
     pub rounds: usize,
     /// Output samples every `sample_dt`, the last at `duration_s`.
-    pub samples: Vec<RetimedSample>,
+    pub samples: RetimedSamples,
 }
 
 /// Retime the joint path through `path_q` (waypoints [rad]) to the shortest
@@ -200,30 +352,39 @@ pub fn topp_ra(
         SplineError::TooFewKnots { got } => RetimeError::TooFewWaypoints { got },
         _ => RetimeError::BadWaypoint { index: 0 },
     })?;
-    // Grid: the knots, each interval split evenly to reach min_grid.
+    // Grid: the knots, each interval split evenly to reach min_grid; q' and
+    // q'' at each point from its piece (the last point: the last piece's end).
     let per = options
         .min_grid
         .div_ceil(n_way - 1)
         .max(options.subdivisions)
         .max(1);
-    let mut grid = Vec::with_capacity((n_way - 1) * per + 1);
-    for w in s.windows(2) {
+    let len = (n_way - 1) * per + 1;
+    let mut grid = Vec::with_capacity(len);
+    let (mut dq, mut ddq) = (vec![0.0; len * n], vec![0.0; len * n]);
+    let mut y = vec![0.0; n];
+    for (i, w) in s.windows(2).enumerate() {
         for k in 0..per {
-            grid.push(w[0] + (w[1] - w[0]) * k as f64 / per as f64);
+            let sk = w[0] + (w[1] - w[0]) * k as f64 / per as f64;
+            let g = grid.len();
+            spline.eval_piece_into(
+                i,
+                sk,
+                &mut y,
+                &mut dq[g * n..(g + 1) * n],
+                &mut ddq[g * n..(g + 1) * n],
+            );
+            grid.push(sk);
         }
     }
+    spline.eval_piece_into(
+        n_way - 2,
+        acc,
+        &mut y,
+        &mut dq[(len - 1) * n..],
+        &mut ddq[(len - 1) * n..],
+    );
     grid.push(acc);
-    let (mut dq, mut ddq) = (vec![0.0; grid.len() * n], vec![0.0; grid.len() * n]);
-    let mut y = vec![0.0; n];
-    for (k, &sk) in grid.iter().enumerate() {
-        spline.eval_into(
-            sk,
-            &mut y,
-            &mut dq[k * n..(k + 1) * n],
-            &mut ddq[k * n..(k + 1) * n],
-        );
-    }
-    let table = RowTable::new(&grid, &dq, &ddq, n);
     let mut v_lim = vel_max.to_vec();
     let mut a_lim = acc_max.to_vec();
     let mut out = Retimed {
@@ -237,24 +398,22 @@ pub fn topp_ra(
         max_velocity_ratio: 0.0,
         max_acceleration_ratio: 0.0,
         rounds: 0,
-        samples: Vec::new(),
+        samples: RetimedSamples::default(),
     };
-    let (mut times, mut positions) = (Vec::new(), Vec::new());
+    let mut table = LineTable::default();
     loop {
-        let (sdot, sddot, grid_t, binding) =
-            solve_grid(&out.grid_s, &table, &dq, &ddq, n, &v_lim, &a_lim)?;
+        table.build(&out.grid_s, &dq, &ddq, n, &v_lim, &a_lim);
+        let (sdot, sddot, grid_t, binding) = solve_grid(&out.grid_s, &mut table, &dq, &ddq)?;
         out.duration_s = *grid_t.last().unwrap_or(&0.0);
         (out.sdot, out.sddot, out.grid_t, out.binding) = (sdot, sddot, grid_t, binding);
-        // The check on the sample positions alone (no per-sample vectors).
-        out.positions_every(options.sample_dt, &mut times, &mut positions);
-        let (rv, ra) = position_ratios(&times, &positions, vel_max, acc_max);
+        out.samples_into(options.sample_dt);
+        let (rv, ra) = sample_ratios(&out.samples, vel_max, acc_max);
         out.max_velocity_ratio = rv;
         out.max_acceleration_ratio = ra;
         // Rounding of the differences themselves is ~1e-10 relative: below
         // CHECK_SLACK an excess is not one.
         if (rv <= 1.0 + CHECK_SLACK && ra <= 1.0 + CHECK_SLACK) || out.rounds >= options.max_rounds
         {
-            out.samples = out.sample_every(options.sample_dt);
             return Ok(out);
         }
         // Tighten by the excess (and a little more) and retime.
@@ -272,27 +431,16 @@ pub fn topp_ra(
 /// central finite differences of q (one-sided differences are not used:
 /// the end samples are at rest by construction and enter through their
 /// neighbours' differences).
-pub fn sample_ratios(samples: &[RetimedSample], vel_max: &[f64], acc_max: &[f64]) -> (f64, f64) {
+pub fn sample_ratios(samples: &RetimedSamples, vel_max: &[f64], acc_max: &[f64]) -> (f64, f64) {
     let mut check = RatioCheck::new(vel_max, acc_max);
-    for w in samples.windows(3) {
-        let (a, b, c) = (&w[0], &w[1], &w[2]);
-        check.add(b.t - a.t, c.t - b.t, &a.q, &b.q, &c.q);
-    }
-    (check.rv, check.ra)
-}
-
-/// [`sample_ratios`] on sample times `t` [s] and positions `q` (row-major,
-/// samples x joints) [rad].
-fn position_ratios(t: &[f64], q: &[f64], vel_max: &[f64], acc_max: &[f64]) -> (f64, f64) {
-    let n = vel_max.len();
-    let mut check = RatioCheck::new(vel_max, acc_max);
-    for i in 1..t.len().saturating_sub(1) {
+    for i in 1..samples.len().saturating_sub(1) {
+        let (ta, tb, tc) = (samples.t[i - 1], samples.t[i], samples.t[i + 1]);
         check.add(
-            t[i] - t[i - 1],
-            t[i + 1] - t[i],
-            &q[(i - 1) * n..i * n],
-            &q[i * n..(i + 1) * n],
-            &q[(i + 1) * n..(i + 2) * n],
+            tb - ta,
+            tc - tb,
+            samples.q(i - 1),
+            samples.q(i),
+            samples.q(i + 1),
         );
     }
     (check.rv, check.ra)
@@ -337,275 +485,333 @@ impl RatioCheck {
     }
 }
 
-/// One row -a_j <= d1 u + d2 x <= a_j of a grid point without its limit
-/// a_j: `inv` = 1/d1 and `slope` = -d2/d1 (u between -a_j |inv| + slope x
-/// and a_j |inv| + slope x), or, when |d1| <= 1e-12, `inv` = 0 and
-/// `inv_d2` = 1/|d2| (x <= a_j inv_d2; 0: no bound).
-#[derive(Clone, Copy, Debug, Default)]
-struct Row {
-    inv: f64,
-    slope: f64,
-    inv_d2: f64,
-}
+/// A bound u >= a + b x (lower) or u <= a + b x (upper) as (a, b).
+type Line = (f64, f64);
 
-/// The limit-free part of every grid point's rows, computed once for all
-/// tightening rounds (the divisions out of the rounds' inner loops): per
-/// grid point k and joint j the row at k, then TOPP-RA's first-order
-/// interpolation of the row at k + 1 with x_{k+1} = x_k + 2 D_k u_k (so the
-/// acceleration holds at both ends; absent at the last point).
-struct RowTable {
+/// A lower line no x makes active.
+const NO_LOWER: Line = (f64::NEG_INFINITY, 0.0);
+/// An upper line no x makes active.
+const NO_UPPER: Line = (f64::INFINITY, 0.0);
+
+/// Every grid point's constraints as lines in (x, u), built once per round
+/// with that round's limits: per point k, joint j and end of interval k
+/// (k, then TOPP-RA's first-order interpolation of the row at k + 1 with
+/// x_{k+1} = x_k + 2 D_k u_k) one lower and one upper line, then one slot
+/// for the next controllable set's line (written by the backward pass), and
+/// the largest admissible x. The margins of the module docs are in the
+/// lines and bounds.
+#[derive(Default)]
+struct LineTable {
     n: usize,
-    rows: Vec<Row>,
+    /// Lines per point: 2 n + 1.
+    stride: usize,
+    lower: Vec<Line>,
+    upper: Vec<Line>,
+    /// Per point: x <= x_max (velocity, and rows without u).
+    x_max: Vec<f64>,
+    /// Per point and joint: the velocity bound on x [rad^2/s^2].
+    x_vel: Vec<f64>,
+    /// Per point and joint: the acceleration rows' limit less the margin's
+    /// constant part [rad/s^2] (the last point: the last interval's).
+    lim: Vec<f64>,
+    /// Per point and joint: the margin's growth with x (limit lim - nu x).
+    nu: Vec<f64>,
+    /// 1 / q'_j at each point and joint (0 where |q'_j| <= 1e-12).
+    inv_dq: Vec<f64>,
 }
 
-impl RowTable {
-    fn new(grid: &[f64], dq: &[f64], ddq: &[f64], n: usize) -> Self {
-        let row = |d1: f64, d2: f64| {
-            if d1.abs() > 1e-12 {
-                let inv = 1.0 / d1;
-                Row {
-                    inv,
-                    slope: -d2 * inv,
-                    inv_d2: 0.0,
-                }
-            } else if d2.abs() > 0.0 {
-                Row {
-                    inv_d2: 1.0 / d2.abs(),
-                    ..Row::default()
-                }
-            } else {
-                Row::default()
-            }
-        };
-        let mut rows = Vec::with_capacity(grid.len() * 2 * n);
-        for k in 0..grid.len() {
+/// Rows |d1 u + d2 x| <= a with |d1| at most this are bounds on x alone.
+const MIN_D1: f64 = 1e-12;
+
+impl LineTable {
+    /// The lines of `grid` (q' = `dq`, q'' = `ddq`, row-major points x `n`)
+    /// under the limits `v` [rad/s] and `a` [rad/s^2]; buffers reused.
+    fn build(&mut self, grid: &[f64], dq: &[f64], ddq: &[f64], n: usize, v: &[f64], a: &[f64]) {
+        let len = grid.len();
+        let stride = 2 * n + 1;
+        self.n = n;
+        self.stride = stride;
+        for (buf, fill) in [(&mut self.lower, NO_LOWER), (&mut self.upper, NO_UPPER)] {
+            buf.clear();
+            buf.resize(len * stride, fill);
+        }
+        for (buf, fill) in [
+            (&mut self.x_vel, f64::INFINITY),
+            (&mut self.lim, 0.0),
+            (&mut self.nu, 0.0),
+        ] {
+            buf.clear();
+            buf.resize(len * n, fill);
+        }
+        self.x_max.clear();
+        self.x_max.resize(len, 0.0);
+        self.inv_dq.clear();
+        self.inv_dq.extend(
+            dq.iter()
+                .map(|d| if d.abs() > MIN_D1 { 1.0 / d } else { 0.0 }),
+        );
+        let mut inv_next = vec![0.0; n];
+        for k in 0..len - 1 {
+            let d = grid[k + 1] - grid[k];
+            let (i0, i1) = (k * n, (k + 1) * n);
+            // Velocity inside interval k: q'_j(f) = p0 + b1 f + b2 f^2 / 2
+            // for the fraction f in [0, 1] (b1 = D q''_j(s_k), b2 = D^2 q'''_j).
             for j in 0..n {
-                rows.push(row(dq[k * n + j], ddq[k * n + j]));
-                rows.push(if k + 1 < grid.len() {
-                    let d2_next = ddq[(k + 1) * n + j];
-                    let d1_next = dq[(k + 1) * n + j] + 2.0 * (grid[k + 1] - grid[k]) * d2_next;
-                    row(d1_next, d2_next)
-                } else {
-                    Row::default()
-                });
-            }
-        }
-        Self { n, rows }
-    }
-
-    /// Grid point k's rows: (at k, at k + 1) per joint.
-    fn rows_of(&self, k: usize) -> &[Row] {
-        &self.rows[k * 2 * self.n..(k + 1) * 2 * self.n]
-    }
-}
-
-/// Bounds u >= alpha + beta x (lower) and u <= gamma + delta x (upper) at
-/// one grid point, plus x <= x_max.
-struct Lines {
-    lower: Vec<(f64, f64)>,
-    upper: Vec<(f64, f64)>,
-    x_max: f64,
-}
-
-impl Lines {
-    /// Room for the rows of `n` joints and the next set's row.
-    fn with_capacity(n: usize) -> Self {
-        Lines {
-            lower: Vec::with_capacity(2 * n + 1),
-            upper: Vec::with_capacity(2 * n + 1),
-            x_max: f64::INFINITY,
-        }
-    }
-
-    /// The rows of interval k into `self` (its buffers reused: no
-    /// allocation per grid point) from the table's limit-free part and the
-    /// limits `v`, `a`.
-    fn fill(&mut self, table: &RowTable, k: usize, v: &[f64], a: &[f64]) {
-        self.lower.clear();
-        self.upper.clear();
-        self.x_max = f64::INFINITY;
-        let rows = table.rows_of(k);
-        for (j, pair) in rows.chunks_exact(2).enumerate() {
-            for (end, row) in pair.iter().enumerate() {
-                if row.inv != 0.0 {
-                    if end == 0 {
-                        self.x_max = self.x_max.min((v[j] * row.inv).powi(2));
+                let (p0, p1) = (dq[i0 + j], dq[i1 + j]);
+                let b1 = d * ddq[i0 + j];
+                let b2 = d * (ddq[i1 + j] - ddq[i0 + j]);
+                let (mut q_min, mut q_max) = (p0.abs().min(p1.abs()), p0.abs().max(p1.abs()));
+                let mut r_min = self.inv_dq[i0 + j].abs().max(self.inv_dq[i1 + j].abs());
+                if p0 * p1 <= 0.0 || r_min == 0.0 {
+                    q_min = 0.0;
+                }
+                // q' has its extremum inside where q'' changes sign.
+                if b1 * (b1 + b2) < 0.0 {
+                    let qv = p0 - 0.5 * b1 * b1 / b2;
+                    q_max = q_max.max(qv.abs());
+                    if qv * p0 <= 0.0 {
+                        q_min = 0.0;
+                    } else if qv.abs() < q_min {
+                        q_min = qv.abs();
+                        r_min = 1.0 / q_min;
                     }
-                    let c = a[j] * row.inv.abs();
-                    self.lower.push((-c, row.slope));
-                    self.upper.push((c, row.slope));
-                } else if row.inv_d2 > 0.0 {
-                    self.x_max = self.x_max.min(a[j] * row.inv_d2);
+                }
+                if q_max <= MIN_D1 {
+                    continue;
+                }
+                let wb = 1.0 / (q_max * q_max);
+                let (mut w0, mut w1) = (wb, wb);
+                if q_min > 0.0 {
+                    // |X''| / v^2 <= 6 q'_f^2 / q'^4 + 2 |q'_ff| / |q'|^3.
+                    let q2 = b1.abs().max((b1 + b2).abs());
+                    let r2 = r_min * r_min;
+                    let bound = (6.0 * q2 * q2 * r2 + 2.0 * b2.abs() * r_min) * r2 / 8.0;
+                    let (e0, e1) = (self.inv_dq[i0 + j], self.inv_dq[i1 + j]);
+                    let (a0, a1) = (e0 * e0 - bound, e1 * e1 - bound);
+                    if a0 + a1 > 2.0 * wb {
+                        (w0, w1) = (a0, a1);
+                    }
+                }
+                let v2 = v[j] * v[j];
+                self.x_vel[i0 + j] = self.x_vel[i0 + j].min(v2 * w0);
+                self.x_vel[i1 + j] = self.x_vel[i1 + j].min(v2 * w1);
+            }
+            let x_vel = self.x_vel[i0..i1]
+                .iter()
+                .copied()
+                .fold(f64::INFINITY, f64::min);
+            // |u| <= u0 + u1 x from the one row tightest at x_vel / 4.
+            let x_ref = if x_vel.is_finite() { 0.25 * x_vel } else { 0.0 };
+            let (mut u0, mut u1, mut best) = (f64::INFINITY, 0.0, f64::INFINITY);
+            for j in 0..n {
+                let d2_next = ddq[i1 + j];
+                let d1_next = dq[i1 + j] + 2.0 * d * d2_next;
+                inv_next[j] = if d1_next.abs() > MIN_D1 {
+                    1.0 / d1_next
+                } else {
+                    0.0
+                };
+                for (inv, d2) in [(self.inv_dq[i0 + j], ddq[i0 + j]), (inv_next[j], d2_next)] {
+                    let (c0, c1) = (a[j] * inv.abs(), d2.abs() * inv.abs());
+                    if inv != 0.0 && c0 + c1 * x_ref < best {
+                        (u0, u1, best) = (c0, c1, c0 + c1 * x_ref);
+                    }
                 }
             }
-        }
-    }
-
-    /// -a <= d1 u + d2 x <= a as bounds on u (or on x when d1 = 0).
-    #[cfg(test)]
-    fn push_row(&mut self, d1: f64, d2: f64, a: f64) {
-        if d1.abs() > 1e-12 {
-            let (lo, hi) = (-a / d1, a / d1);
-            let (lo, hi) = if d1 > 0.0 { (lo, hi) } else { (hi, lo) };
-            self.lower.push((lo, -d2 / d1));
-            self.upper.push((hi, -d2 / d1));
-        } else if d2.abs() > 0.0 {
-            self.x_max = self.x_max.min(a / d2.abs());
-        }
-    }
-
-    /// The interval of x in [0, x_max] admitting a u between the envelopes
-    /// (None if empty).
-    ///
-    /// F(x) = min_j U_j(x) - max_i L_i(x) is concave and piecewise linear,
-    /// and the line of the pair active at any x lies above F everywhere, so
-    /// Newton steps on that line (the pair's crossing) from x_max reach the
-    /// largest feasible x from the right and, from 0, the smallest from the
-    /// left, without overshooting: a few O(L + U) passes instead of the L U
-    /// pair crossings (the same answer; see the test against the pairwise
-    /// intersection).
-    fn feasible_x(&self) -> Option<(f64, f64)> {
-        if self.lower.is_empty() || self.upper.is_empty() {
-            return (self.x_max >= 0.0).then_some((0.0, self.x_max));
-        }
-        if !self.x_max.is_finite() {
-            return self.feasible_x_pairwise();
-        }
-        let hi = self.newton_edge(self.x_max, true)?;
-        let lo = self.newton_edge(0.0, false)?;
-        (lo <= hi).then_some((lo, hi))
-    }
-
-    /// The interval of [`Lines::feasible_x`] when x = 0 is known to be
-    /// feasible (TOPP-RA's rows here: u = 0 meets every acceleration row at
-    /// x = 0, the limits being symmetric, and the next set contains 0):
-    /// [0, hi], with only the right edge searched.
-    fn feasible_from_rest(&self) -> Option<(f64, f64)> {
-        if self.lower.is_empty() || self.upper.is_empty() || !self.x_max.is_finite() {
-            return self.feasible_x();
-        }
-        Some((0.0, self.newton_edge(self.x_max, true)?))
-    }
-
-    /// The feasible edge reached from `x` moving left (`from_right`) or
-    /// right; None when no feasible x lies on that side.
-    fn newton_edge(&self, mut x: f64, from_right: bool) -> Option<f64> {
-        let mut previous: Option<[f64; 4]> = None;
-        for _ in 0..4 * (self.lower.len() + self.upper.len()) {
-            // The active lines, by selects rather than branches (which
-            // way a comparison goes is not predictable).
-            let (mut al, mut be, mut lmax) = (0.0, 0.0, f64::NEG_INFINITY);
-            for &(a, b) in &self.lower {
-                let v = a + b * x;
-                let more = v > lmax;
-                al = if more { a } else { al };
-                be = if more { b } else { be };
-                lmax = if more { v } else { lmax };
+            let mut x_max = x_vel;
+            let base = k * stride;
+            for j in 0..n {
+                // |c| / 8 <= (5/8) |b2| |u|.
+                let g = 0.625 * (ddq[i1 + j] - ddq[i0 + j]).abs() * d;
+                let (m0, m1) = if g == 0.0 {
+                    (0.0, 0.0)
+                } else {
+                    (g * u0, g * u1)
+                };
+                // A margin over half the limit (a sharp bend at a high speed
+                // bound): the sample check decides.
+                let lim = (a[j] - m0).max(0.5 * a[j]);
+                self.lim[i0 + j] = lim;
+                self.nu[i0 + j] = m1;
+                let ends = [
+                    (self.inv_dq[i0 + j], ddq[i0 + j]),
+                    (inv_next[j], ddq[i1 + j]),
+                ];
+                for (e, (inv, d2)) in ends.into_iter().enumerate() {
+                    if inv != 0.0 {
+                        let (c, dv) = (lim * inv.abs(), m1 * inv.abs());
+                        let slope = -d2 * inv;
+                        self.lower[base + 2 * j + e] = (-c, slope + dv);
+                        self.upper[base + 2 * j + e] = (c, slope - dv);
+                    } else if d2 != 0.0 || m1 != 0.0 {
+                        x_max = x_max.min(lim / (d2.abs() + m1));
+                    }
+                }
             }
-            let (mut ga, mut de, mut umin) = (0.0, 0.0, f64::INFINITY);
-            for &(g, d) in &self.upper {
-                let v = g + d * x;
-                let less = v < umin;
-                ga = if less { g } else { ga };
-                de = if less { d } else { de };
-                umin = if less { v } else { umin };
-            }
-            // The pairwise form's tolerance: (be - de) x <= ga - al + slack.
-            let slack = 1e-12 * (ga.abs() + al.abs()).max(1.0);
+            self.x_max[k] = x_max;
+        }
+        // The last point: at rest; its acceleration is the last interval's.
+        let (l0, l1) = ((len - 2) * n, (len - 1) * n);
+        self.lim.copy_within(l0..l1, l1);
+        self.nu.copy_within(l0..l1, l1);
+    }
+
+    /// Point k's lines: (lower, upper), the slot last.
+    fn lines_mut(&mut self, k: usize) -> (&mut [Line], &mut [Line]) {
+        let r = k * self.stride..(k + 1) * self.stride;
+        (&mut self.lower[r.clone()], &mut self.upper[r])
+    }
+}
+
+/// The interval of x in [0, x_max] admitting a u between the envelopes of
+/// the `lower` and `upper` lines (None if empty).
+///
+/// F(x) = min_j U_j(x) - max_i L_i(x) is concave and piecewise linear,
+/// and the line of the pair active at any x lies above F everywhere, so
+/// Newton steps on that line (the pair's crossing) from x_max reach the
+/// largest feasible x from the right and, from 0, the smallest from the
+/// left, without overshooting: a few O(L + U) passes instead of the L U
+/// pair crossings (the same answer; see the test against the pairwise
+/// intersection).
+fn feasible_x(lower: &[Line], upper: &[Line], x_max: f64) -> Option<(f64, f64)> {
+    if lower.is_empty() || upper.is_empty() {
+        return (x_max >= 0.0).then_some((0.0, x_max));
+    }
+    if !x_max.is_finite() {
+        return feasible_x_pairwise(lower, upper, x_max);
+    }
+    let hi = newton_edge(lower, upper, x_max, x_max, true)?;
+    let lo = newton_edge(lower, upper, x_max, 0.0, false)?;
+    (lo <= hi).then_some((lo, hi))
+}
+
+/// The interval of [`feasible_x`] when x = 0 is known to be feasible
+/// (TOPP-RA's rows here: u = 0 meets every acceleration row at x = 0, the
+/// limits being symmetric, and the next set contains 0): [0, hi], with only
+/// the right edge searched.
+fn feasible_from_rest(lower: &[Line], upper: &[Line], x_max: f64) -> Option<(f64, f64)> {
+    if lower.is_empty() || upper.is_empty() || !x_max.is_finite() {
+        return feasible_x(lower, upper, x_max);
+    }
+    Some((0.0, newton_edge(lower, upper, x_max, x_max, true)?))
+}
+
+/// The feasible edge reached from `x` moving left (`from_right`) or right;
+/// None when no feasible x in [0, x_max] lies on that side.
+fn newton_edge(
+    lower: &[Line],
+    upper: &[Line],
+    x_max: f64,
+    mut x: f64,
+    from_right: bool,
+) -> Option<f64> {
+    let mut previous: Option<[f64; 4]> = None;
+    for _ in 0..4 * (lower.len() + upper.len()) {
+        // The active lines, by selects rather than branches (which way a
+        // comparison goes is not predictable).
+        let (mut al, mut be, mut lmax) = (0.0, 0.0, f64::NEG_INFINITY);
+        for &(a, b) in lower {
+            let v = a + b * x;
+            let more = v > lmax;
+            al = if more { a } else { al };
+            be = if more { b } else { be };
+            lmax = if more { v } else { lmax };
+        }
+        let (mut ga, mut de, mut umin) = (0.0, 0.0, f64::INFINITY);
+        for &(g, d) in upper {
+            let v = g + d * x;
+            let less = v < umin;
+            ga = if less { g } else { ga };
+            de = if less { d } else { de };
+            umin = if less { v } else { umin };
+        }
+        // The pairwise form's tolerance: (be - de) x <= ga - al + slack.
+        let slack = 1e-12 * (ga.abs() + al.abs()).max(1.0);
+        let (c, r) = (be - de, ga - al);
+        // Feasible, or at the crossing of the same pair (to rounding).
+        if c * x <= r + slack || previous == Some([al, be, ga, de]) {
+            return Some(x);
+        }
+        previous = Some([al, be, ga, de]);
+        // The active pair's line lies above F: where it is negative, so is
+        // F. Move to its crossing if that lies on this side.
+        let next = (r + slack) / c;
+        let on_side = if from_right {
+            c > 0.0 && next >= 0.0
+        } else {
+            c < 0.0 && next <= x_max
+        };
+        if !on_side {
+            return None;
+        }
+        x = next;
+    }
+    let (lo, hi) = feasible_x_pairwise(lower, upper, x_max)?;
+    Some(if from_right { hi } else { lo })
+}
+
+/// The same interval by intersecting every pair's constraint (L U work).
+fn feasible_x_pairwise(lower: &[Line], upper: &[Line], x_max: f64) -> Option<(f64, f64)> {
+    let (mut lo, mut hi) = (0.0f64, x_max);
+    for &(al, be) in lower {
+        for &(ga, de) in upper {
+            // al + be x <= ga + de x  <=>  (be - de) x <= ga - al.
             let (c, r) = (be - de, ga - al);
-            // Feasible, or at the crossing of the same pair (to rounding).
-            if c * x <= r + slack || previous == Some([al, be, ga, de]) {
-                return Some(x);
-            }
-            previous = Some([al, be, ga, de]);
-            // The active pair's line lies above F: where it is negative, so
-            // is F. Move to its crossing if that lies on this side.
-            let next = (r + slack) / c;
-            let on_side = if from_right {
-                c > 0.0 && next >= 0.0
-            } else {
-                c < 0.0 && next <= self.x_max
-            };
-            if !on_side {
+            let slack = 1e-12 * (ga.abs() + al.abs()).max(1.0);
+            if c > 0.0 {
+                hi = hi.min((r + slack) / c);
+            } else if c < 0.0 {
+                lo = lo.max((r + slack) / c);
+            } else if r < -slack {
                 return None;
             }
-            x = next;
         }
-        let (lo, hi) = self.feasible_x_pairwise()?;
-        Some(if from_right { hi } else { lo })
     }
-
-    /// The same interval by intersecting every pair's constraint (L U work).
-    fn feasible_x_pairwise(&self) -> Option<(f64, f64)> {
-        let (mut lo, mut hi) = (0.0f64, self.x_max);
-        for &(al, be) in &self.lower {
-            for &(ga, de) in &self.upper {
-                // al + be x <= ga + de x  <=>  (be - de) x <= ga - al.
-                let (c, r) = (be - de, ga - al);
-                let slack = 1e-12 * (ga.abs() + al.abs()).max(1.0);
-                if c > 0.0 {
-                    hi = hi.min((r + slack) / c);
-                } else if c < 0.0 {
-                    lo = lo.max((r + slack) / c);
-                } else if r < -slack {
-                    return None;
-                }
-            }
-        }
-        (lo <= hi).then_some((lo, hi))
-    }
-
-    fn u_max(&self, x: f64) -> f64 {
-        self.upper
-            .iter()
-            .map(|(g, d)| g + d * x)
-            .fold(f64::INFINITY, f64::min)
-    }
+    (lo <= hi).then_some((lo, hi))
 }
 
 type GridSolution = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<Binding>);
 
 /// TOPP-RA on the grid: backward controllable sets, greedy forward pass,
 /// times and binding constraints.
-#[allow(clippy::too_many_arguments)]
 fn solve_grid(
     grid: &[f64],
-    table: &RowTable,
+    table: &mut LineTable,
     dq: &[f64],
     ddq: &[f64],
-    n: usize,
-    v: &[f64],
-    a: &[f64],
 ) -> Result<GridSolution, RetimeError> {
+    let n = table.n;
     let last = grid.len() - 1;
-    // One buffer of rows, refilled per grid point.
-    let mut l = Lines::with_capacity(n);
+    let slot = 2 * n;
     // Backward: K_last = {0}; K_k = {x: exists u, x + 2 D u in K_{k+1}}.
     let mut lo = vec![0.0; grid.len()];
     let mut hi = vec![0.0; grid.len()];
     for k in (0..last).rev() {
         let d2 = 2.0 * (grid[k + 1] - grid[k]);
-        l.fill(table, k, v, a);
-        // The next set's bounds as two more rows.
-        l.lower.push((lo[k + 1] / d2, -1.0 / d2));
-        l.upper.push((hi[k + 1] / d2, -1.0 / d2));
-        let (a_k, b_k) = l
-            .feasible_from_rest()
-            .ok_or(RetimeError::Infeasible { index: k })?;
+        let x_max = table.x_max[k];
+        let (lower, upper) = table.lines_mut(k);
+        // The next set's bounds as the slot's two lines.
+        lower[slot] = (lo[k + 1] / d2, -1.0 / d2);
+        upper[slot] = (hi[k + 1] / d2, -1.0 / d2);
+        let (a_k, b_k) =
+            feasible_from_rest(lower, upper, x_max).ok_or(RetimeError::Infeasible { index: k })?;
         lo[k] = a_k;
         hi[k] = b_k;
     }
     if lo[0] > 0.0 {
         return Err(RetimeError::Infeasible { index: 0 });
     }
-    // Forward: the largest admissible u at each step.
+    // Forward: the largest admissible u at each step (the slot's upper line
+    // keeps x_{k+1} <= hi_{k+1}).
     let mut x = vec![0.0; grid.len()];
     let mut u = vec![0.0; last];
     for k in 0..last {
         let d2 = 2.0 * (grid[k + 1] - grid[k]);
-        let u_next = (hi[k + 1] - x[k]) / d2;
-        l.fill(table, k, v, a);
-        let uk = l.u_max(x[k]).min(u_next);
+        let (_, upper) = table.lines_mut(k);
+        let uk = upper
+            .iter()
+            .map(|(g, d)| g + d * x[k])
+            .fold(f64::INFINITY, f64::min);
         let x_next = (x[k] + d2 * uk).clamp(lo[k + 1], hi[k + 1]).max(0.0);
         x[k + 1] = x_next;
         u[k] = (x_next - x[k]) / d2;
@@ -622,7 +828,9 @@ fn solve_grid(
         t[k + 1] = t[k] + 2.0 * (grid[k + 1] - grid[k]) / den;
     }
     // Binding constraints at each grid point (the interval's u on its left),
-    // with the runs of consecutive active points as path intervals.
+    // with the runs of consecutive active points as path intervals: the
+    // speed within 1e-6 relative of its bound, or the acceleration row
+    // within 1e-6 of its limit (both less their margins).
     let mut counts = vec![[0usize; 2]; n];
     let mut intervals: Vec<[Vec<[f64; 2]>; 2]> = vec![[Vec::new(), Vec::new()]; n];
     let mut interval_counts = vec![[0usize; 2]; n];
@@ -632,10 +840,11 @@ fn solve_grid(
     for k in 0..=last {
         let uk = u[k.min(last - 1)];
         for j in 0..n {
-            let (d1, d2) = (dq[k * n + j], ddq[k * n + j]);
+            let i = k * n + j;
+            let (d1, d2) = (dq[i], ddq[i]);
             let active = [
-                (d1.abs() * sdot[k]) >= v[j] * (1.0 - 1e-6),
-                (d1 * uk + d2 * x[k]).abs() >= a[j] * (1.0 - 1e-6),
+                x[k] >= table.x_vel[i] * (1.0 - 2e-6),
+                (d1 * uk + d2 * x[k]).abs() >= (table.lim[i] - table.nu[i] * x[k]) * (1.0 - 1e-6),
             ];
             for c in 0..2 {
                 if active[c] {
@@ -723,35 +932,10 @@ impl Retimed {
         (s, sd, u)
     }
 
-    /// The sample times of [`Retimed::sample_every`] into `times` and q at
-    /// each into `q` (row-major, samples x joints) [rad]; both buffers are
-    /// reused. The grid interval and the spline piece are followed from
-    /// sample to sample instead of searched.
-    fn positions_every(&self, dt: f64, times: &mut Vec<f64>, q: &mut Vec<f64>) {
-        let n = self.spline.dim();
-        self.sample_times_into(dt, times);
-        q.clear();
-        q.resize(times.len() * n, 0.0);
-        let (mut k, mut piece) = (0, 0);
-        let (s_first, s_last) = (self.grid_s[0], self.grid_s[self.grid_s.len() - 1]);
-        for (i, &t) in times.iter().enumerate() {
-            let t = t.clamp(0.0, self.duration_s);
-            k = self.interval_from(k, t);
-            let (s, _, _) = self.path_state_in(k, t);
-            let s = s.clamp(s_first, s_last);
-            piece = self.spline.piece_from(piece, s);
-            self.spline
-                .value_piece_into(piece, s, &mut q[i * n..(i + 1) * n]);
-        }
-    }
-
-    /// Sample times every `dt` [s] from 0, the last at the duration, into
-    /// `times` (cleared first).
-    fn sample_times_into(&self, dt: f64, times: &mut Vec<f64>) {
-        let regular = ((self.duration_s / dt - 0.5).floor().max(0.0)) as usize;
-        times.clear();
-        times.extend((0..=regular).map(|i| i as f64 * dt));
-        times.push(self.duration_s);
+    /// The number of samples of [`Retimed::sample_every`]: every `dt` [s]
+    /// from 0, then the duration (the last step between dt/2 and 3 dt/2).
+    fn regular_samples(&self, dt: f64) -> usize {
+        ((self.duration_s / dt - 0.5).floor().max(0.0)) as usize + 1
     }
 
     /// (q, q_dot, q_ddot) at time `t` [s] (clamped to [0, duration]).
@@ -759,54 +943,86 @@ impl Retimed {
         let t = t.clamp(0.0, self.duration_s);
         let (s, sd, u) = self.path_state(t);
         let s = s.clamp(self.grid_s[0], self.grid_s[self.grid_s.len() - 1]);
-        self.eval_at(self.spline.piece(s), t, s, sd, u)
-    }
-
-    /// The sample at time `t` [s] from its path state (s in piece `piece`
-    /// of the spline, s_dot, s_ddot).
-    fn eval_at(&self, piece: usize, t: f64, s: f64, sd: f64, u: f64) -> RetimedSample {
         let n = self.spline.dim();
-        let (mut q, mut d1, mut d2) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        self.spline
-            .eval_piece_into(piece, s, &mut q, &mut d1, &mut d2);
-        let q_dot = d1.iter().map(|v| v * sd).collect();
-        let q_ddot = d1
-            .iter()
-            .zip(&d2)
-            .map(|(a, b)| b * sd * sd + a * u)
-            .collect();
+        let mut v = vec![0.0; 3 * n];
+        self.eval_into(self.spline.piece(s), s, sd, u, &mut v);
         RetimedSample {
             t,
-            q,
-            q_dot,
-            q_ddot,
+            q: v[..n].to_vec(),
+            q_dot: v[n..2 * n].to_vec(),
+            q_ddot: v[2 * n..].to_vec(),
+        }
+    }
+
+    /// q, q_dot, q_ddot into `out` (3 dim values) from the path state (s in
+    /// piece `piece` of the spline, s_dot, s_ddot).
+    fn eval_into(&self, piece: usize, s: f64, sd: f64, u: f64, out: &mut [f64]) {
+        let n = self.spline.dim();
+        let (q, rest) = out.split_at_mut(n);
+        let (d1, d2) = rest.split_at_mut(n);
+        self.spline.eval_piece_into(piece, s, q, d1, d2);
+        for (a, b) in d1.iter_mut().zip(d2.iter_mut()) {
+            *b = *b * sd * sd + *a * u;
+            *a *= sd;
         }
     }
 
     /// Samples every `dt` [s] from 0, the last at the duration (the last
     /// step between dt/2 and 3 dt/2, so that differences stay well scaled).
-    pub fn sample_every(&self, dt: f64) -> Vec<RetimedSample> {
-        let mut times = Vec::new();
-        self.sample_times_into(dt, &mut times);
+    pub fn sample_every(&self, dt: f64) -> RetimedSamples {
+        let mut samples = RetimedSamples::default();
+        self.sample_into(dt, &mut samples);
+        samples
+    }
+
+    /// [`Retimed::sample_every`] into `self.samples` (its buffers reused).
+    fn samples_into(&mut self, dt: f64) {
+        let mut samples = std::mem::take(&mut self.samples);
+        self.sample_into(dt, &mut samples);
+        self.samples = samples;
+    }
+
+    /// [`Retimed::sample_every`] into `samples` (cleared first). The grid
+    /// interval and the spline piece are followed from sample to sample
+    /// instead of searched.
+    fn sample_into(&self, dt: f64, samples: &mut RetimedSamples) {
+        let n = self.spline.dim();
+        let regular = self.regular_samples(dt);
+        samples.dim = n;
+        samples.t.clear();
+        samples.t.extend((0..regular).map(|i| i as f64 * dt));
+        samples.t.push(self.duration_s);
+        samples.values.clear();
+        samples.values.resize(samples.t.len() * 3 * n, 0.0);
         let (mut k, mut piece) = (0, 0);
         let (s_first, s_last) = (self.grid_s[0], self.grid_s[self.grid_s.len() - 1]);
-        times
-            .into_iter()
-            .map(|t| {
-                let t = t.clamp(0.0, self.duration_s);
-                k = self.interval_from(k, t);
-                let (s, sd, u) = self.path_state_in(k, t);
-                let s = s.clamp(s_first, s_last);
-                piece = self.spline.piece_from(piece, s);
-                self.eval_at(piece, t, s, sd, u)
-            })
-            .collect()
+        for (&t, v) in samples.t.iter().zip(samples.values.chunks_exact_mut(3 * n)) {
+            let t = t.clamp(0.0, self.duration_s);
+            k = self.interval_from(k, t);
+            let (s, sd, u) = self.path_state_in(k, t);
+            let s = s.clamp(s_first, s_last);
+            piece = self.spline.piece_from(piece, s);
+            self.eval_into(piece, s, sd, u, v);
+        }
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The toppra_check script's synthetic path: q_j(i) = sin(0.1 i (1 + 0.3 j)).
+    fn synthetic(waypoints: usize) -> Vec<VecN> {
+        (0..waypoints)
+            .map(|i| {
+                let x = i as f64 * 0.1;
+                VecN::from_iterator(7, (0..7).map(|j| (x * (1.0 + 0.3 * j as f64)).sin()))
+            })
+            .collect()
+    }
+
+    const VEL: [f64; 7] = [2.0, 2.0, 2.0, 2.0, 3.0, 3.0, 3.0];
+    const ACC: [f64; 7] = [5.0, 4.0, 6.0, 5.0, 8.0, 8.0, 10.0];
 
     /// A straight joint path with limits on one joint: the classical
     /// trapezoid (or triangle) in closed form.
@@ -849,31 +1065,22 @@ mod tests {
     /// A curved 7-joint path: every output sample within the limits.
     #[test]
     fn curved_path_stays_within_the_limits() {
-        let path: Vec<VecN> = (0..40)
-            .map(|i| {
-                let x = i as f64 * 0.1;
-                VecN::from_iterator(7, (0..7).map(|j| (x * (1.0 + 0.3 * j as f64)).sin()))
-            })
-            .collect();
-        let v = [2.0, 2.0, 2.0, 2.0, 3.0, 3.0, 3.0];
-        let a = [5.0, 4.0, 6.0, 5.0, 8.0, 8.0, 10.0];
+        let path = synthetic(40);
+        let (v, a) = (VEL, ACC);
         let r = topp_ra(&path, &v, &a, &RetimeOptions::default()).unwrap();
         let (rv, ra) = sample_ratios(&r.samples, &v, &a);
         assert!(rv <= 1.0 + 1e-6 && ra <= 1.0 + 1e-6, "{rv} {ra}");
-        // The retimer's own check (positions only) sees the same figures.
-        let (mut times, mut qs) = (Vec::new(), Vec::new());
-        r.positions_every(RetimeOptions::default().sample_dt, &mut times, &mut qs);
-        assert_eq!(position_ratios(&times, &qs, &v, &a), (rv, ra));
+        assert_eq!((r.max_velocity_ratio, r.max_acceleration_ratio), (rv, ra));
         // Followed intervals and pieces give the bisection's samples.
         for (i, sample) in r.samples.iter().enumerate().step_by(97) {
-            assert_eq!(&r.eval(sample.t), sample, "sample {i}");
+            assert_eq!(r.eval(sample.t).as_ref(), sample, "sample {i}");
         }
         assert!(
             rv > 0.9 || ra > 0.9,
             "time-optimal: some limit binds ({rv}, {ra})"
         );
         // Rest at both ends, and the path is followed.
-        let first = &r.samples[0];
+        let first = r.samples.first().unwrap();
         let end = r.samples.last().unwrap();
         assert!(first.q_dot.iter().all(|v| v.abs() < 1e-12));
         assert!(end.q_dot.iter().all(|v| v.abs() < 1e-9));
@@ -891,28 +1098,113 @@ mod tests {
         }
     }
 
+    /// The interval margins: the analytic q_dot and q_ddot at 33 points of
+    /// every grid interval stay within the limits, so the first solution
+    /// passes the sample check (no tightening round), on the bench's
+    /// 1000-waypoint path (constraints at the grid points alone exceed the
+    /// acceleration limit by up to 7 % there) and on a 200-waypoint one
+    /// (4 times coarser in s per grid interval).
+    #[test]
+    fn limits_hold_inside_every_grid_interval() {
+        for (waypoints, options) in [
+            (1000, RetimeOptions::default()),
+            (
+                200,
+                RetimeOptions {
+                    min_grid: 800,
+                    ..RetimeOptions::default()
+                },
+            ),
+        ] {
+            let r = topp_ra(&synthetic(waypoints), &VEL, &ACC, &options).unwrap();
+            assert_eq!(r.rounds, 0, "{waypoints} waypoints");
+            let (mut worst_v, mut worst_a) = (0.0f64, 0.0f64);
+            for k in 0..r.grid_t.len() - 1 {
+                let (t0, t1) = (r.grid_t[k], r.grid_t[k + 1]);
+                for i in 0..=32 {
+                    let s = r.eval(t0 + (t1 - t0) * i as f64 / 32.0);
+                    for j in 0..7 {
+                        worst_v = worst_v.max(s.q_dot[j].abs() / VEL[j]);
+                        worst_a = worst_a.max(s.q_ddot[j].abs() / ACC[j]);
+                    }
+                }
+            }
+            assert!(
+                worst_v <= 1.0 + 1e-9 && worst_a <= 1.0 + 1e-9,
+                "{waypoints} waypoints: {worst_v} {worst_a}"
+            );
+            // Time-optimal still: both kinds of limit bind somewhere.
+            assert!(worst_v > 0.999 && worst_a > 0.999, "{worst_v} {worst_a}");
+        }
+    }
+
+    /// The flat samples serialize as the per-sample objects did.
+    #[test]
+    fn samples_serialize_as_sample_objects() {
+        let r = topp_ra(&synthetic(12), &VEL, &ACC, &RetimeOptions::default()).unwrap();
+        let json = serde_json::to_value(&r.samples).unwrap();
+        assert_eq!(json.as_array().unwrap().len(), r.samples.len());
+        assert_eq!(r.samples.iter().len(), r.samples.len());
+        for i in [0, r.samples.len() / 2, r.samples.len() - 1] {
+            let owned = r.samples.get(i).unwrap().to_sample();
+            assert_eq!(json[i], serde_json::to_value(&owned).unwrap());
+            assert_eq!(owned.q.len(), 7);
+        }
+        assert!(r.samples.get(r.samples.len()).is_none());
+        assert_eq!(r.sample_every(1e-3), r.samples);
+    }
+
+    /// Lines of random rows for the feasibility tests.
+    #[derive(Default)]
+    struct Lines {
+        lower: Vec<Line>,
+        upper: Vec<Line>,
+        x_max: f64,
+    }
+
+    impl Lines {
+        /// -a <= d1 u + d2 x <= a as bounds on u (or on x when d1 = 0).
+        fn push_row(&mut self, d1: f64, d2: f64, a: f64) {
+            if d1.abs() > 1e-12 {
+                let (lo, hi) = (-a / d1, a / d1);
+                let (lo, hi) = if d1 > 0.0 { (lo, hi) } else { (hi, lo) };
+                self.lower.push((lo, -d2 / d1));
+                self.upper.push((hi, -d2 / d1));
+            } else if d2.abs() > 0.0 {
+                self.x_max = self.x_max.min(a / d2.abs());
+            }
+        }
+    }
+
     /// The Newton edges of the controllable interval against the pairwise
-    /// intersection, on random line sets (feasible and not).
+    /// intersection, on random line sets (feasible and not), with and
+    /// without inactive lines.
     #[test]
     fn newton_feasible_interval_matches_the_pairwise_one() {
         let mut rng = crate::math::Lcg::new(11);
         let (mut feasible, mut worst) = (0, 0.0f64);
-        for _ in 0..20_000 {
+        for trial in 0..20_000 {
             let mut lines = Lines {
-                lower: Vec::new(),
-                upper: Vec::new(),
                 x_max: rng.uniform(0.1, 10.0),
+                ..Lines::default()
             };
             for _ in 0..1 + (rng.next_u64() % 8) as usize {
                 let d1 = rng.uniform(-2.0, 2.0);
                 let d2 = rng.uniform(-3.0, 3.0);
                 lines.push_row(d1, d2, rng.uniform(0.1, 5.0));
             }
+            if trial % 2 == 1 {
+                lines.lower.push(NO_LOWER);
+                lines.upper.push(NO_UPPER);
+            }
             // An asymmetric row as the backward pass adds.
             let d = rng.uniform(0.01, 0.1);
             lines.lower.push((rng.uniform(0.0, 3.0) / d, -1.0 / d));
             lines.upper.push((rng.uniform(3.0, 6.0) / d, -1.0 / d));
-            let (a, b) = (lines.feasible_x(), lines.feasible_x_pairwise());
+            let (a, b) = (
+                feasible_x(&lines.lower, &lines.upper, lines.x_max),
+                feasible_x_pairwise(&lines.lower, &lines.upper, lines.x_max),
+            );
             assert_eq!(a.is_some(), b.is_some(), "{a:?} {b:?}");
             if let (Some(a), Some(b)) = (a, b) {
                 feasible += 1;
