@@ -7,8 +7,10 @@
 //!
 //! `cargo bench --bench step` runs them all (`-- step/` filters by name).
 //! With `NULLPATH_PROFILE_STEPS=N` (and optionally
-//! `NULLPATH_PROFILE_OBSTACLES=n`) the binary instead runs N analytic control
-//! steps and exits: a clean target for `valgrind --tool=callgrind`.
+//! `NULLPATH_PROFILE_OBSTACLES=n`, or `NULLPATH_PROFILE_SCENARIO=pose_study`
+//! for another built-in scenario than the study) the binary instead runs N
+//! analytic control steps and exits: a clean target for
+//! `valgrind --tool=callgrind` or `perf record`.
 
 use std::hint::black_box;
 use std::time::Duration;
@@ -659,9 +661,17 @@ fn profile(steps: u64) {
         s.parse::<usize>()
             .expect("NULLPATH_PROFILE_OBSTACLES: a count")
     });
-    let task = match n {
-        Some(n) => scale_task(n),
-        None => study(),
+    let scenario = std::env::var("NULLPATH_PROFILE_SCENARIO").ok();
+    let task = match (n, scenario) {
+        (Some(n), _) => scale_task(n),
+        (None, Some(name)) => {
+            let spec = TaskSpec::from_json(
+                task::scenario(&name).expect("NULLPATH_PROFILE_SCENARIO: a built-in scenario"),
+            )
+            .unwrap();
+            Task::from_spec(&spec, &Limits::default()).unwrap()
+        }
+        (None, None) => study(),
     };
     let mut lp = Loop::new(&task, task.control.mode, GradientMode::Analytic);
     let (mut min, mut penetrating) = (f64::INFINITY, 0);

@@ -23,7 +23,7 @@ use nalgebra::{DefaultAllocator, Dim, Dyn, OMatrix, OVector, U1};
 use serde::{Deserialize, Serialize};
 
 use crate::math::{Jac3, Pose, Rot3, Vec3};
-use crate::robot::Robot;
+use crate::robot::{JointKind, Robot};
 use crate::trajectory::DesiredState;
 
 /// Which quantity of the tool frame the task controls.
@@ -163,7 +163,11 @@ impl ControlTask {
 
     /// The tool pose and the errors against `target`.
     pub fn state(&self, robot: &Robot, poses_w: &[Pose], target: &DesiredState) -> TaskState {
-        let pose = self.tool_pose(robot, poses_w);
+        self.state_at(&self.tool_pose(robot, poses_w), target)
+    }
+
+    /// The errors against `target` at the tool pose `pose` (world frame).
+    pub fn state_at(&self, pose: &Pose, target: &DesiredState) -> TaskState {
         let position = pose.translation.vector;
         let rotation = pose.rotation;
         let position_error = if self.kind.has_position() {
@@ -280,6 +284,75 @@ impl ControlTask {
     }
 }
 
+impl ControlTask {
+    /// [`ControlTask::state`] and [`ControlTask::jacobian_into`] in one pass
+    /// at the tool pose `pose_w_tcp` (the caller's `poses_w[n] * pose_n_tcp`,
+    /// with the tool frame on the last link composed once): each joint's
+    /// world axis is taken once for its position and angular rows, written
+    /// straight into `jac` (no 3 x n scratch). `D` as in
+    /// [`ControlTask::velocity_into`].
+    pub fn state_and_jacobian_at<D: Dim>(
+        &self,
+        robot: &Robot,
+        poses_w: &[Pose],
+        pose_w_tcp: &Pose,
+        target: &DesiredState,
+        jac: &mut OMatrix<f64, D, Dyn>,
+    ) -> TaskState
+    where
+        DefaultAllocator: Allocator<D, Dyn>,
+    {
+        let state = self.state_at(pose_w_tcp, target);
+        let n = robot.dof();
+        let m = self.dim();
+        if jac.nrows() != m || jac.ncols() != n {
+            *jac = OMatrix::zeros_generic(D::from_usize(m), Dyn(n));
+        }
+        self.columns_into(robot, poses_w, pose_w_tcp, jac.as_mut_slice());
+        state
+    }
+
+    /// The task Jacobian's columns (m rows each, column-major) at the tool
+    /// pose `pose_w_tcp` into `data` (m n values); not generic, so that the
+    /// fixed-size 3-vector algebra needs no allocator bounds.
+    fn columns_into(&self, robot: &Robot, poses_w: &[Pose], pose_w_tcp: &Pose, data: &mut [f64]) {
+        let m = self.dim();
+        let p = pose_w_tcp.translation.vector;
+        let l = self.rotation_weight_m;
+        let (b1, b2) = if self.kind == TaskKind::PositionAxis {
+            perpendicular_basis(&pose_w_tcp.rotation.matrix().column(2).into_owned())
+        } else {
+            (Vec3::zeros(), Vec3::zeros())
+        };
+        let frames = robot.joints.iter().zip(&poses_w[1..]);
+        for (col, (joint, pose)) in data.chunks_exact_mut(m).zip(frames) {
+            // The joint's axis in the world (the frame after the joint).
+            let axis_w = if joint.axis_is_z {
+                pose.rotation.matrix().column(2).into_owned()
+            } else {
+                pose.rotation * joint.axis.into_inner()
+            };
+            let (lin, omega) = match joint.kind {
+                JointKind::Revolute => (axis_w.cross(&(p - pose.translation.vector)), axis_w),
+                JointKind::Prismatic => (axis_w, Vec3::zeros()),
+            };
+            match self.kind {
+                TaskKind::Position => col.copy_from_slice(lin.as_slice()),
+                TaskKind::Pose => {
+                    col[..3].copy_from_slice(lin.as_slice());
+                    col[3..].copy_from_slice((omega * l).as_slice());
+                }
+                TaskKind::Orientation => col.copy_from_slice((omega * l).as_slice()),
+                TaskKind::PositionAxis => {
+                    col[..3].copy_from_slice(lin.as_slice());
+                    col[3] = l * b1.dot(&omega);
+                    col[4] = l * b2.dot(&omega);
+                }
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -386,6 +459,54 @@ mod tests {
             let omega_perp = b1 * jac[(3, j)] + b2 * jac[(4, j)];
             assert!((omega_perp.cross(&z) - dz).norm() < 1e-7, "joint {j}");
             assert!(at(0.0).dot(&z).abs() < 1e-12);
+        }
+    }
+
+    /// The one-pass state and Jacobian (the controller's) equal
+    /// [`ControlTask::state`] and [`ControlTask::jacobian_into`], which the
+    /// tests above check against central differences, for every kind, on
+    /// the xArm 7 and the Panda, fixed-size and dynamic.
+    #[test]
+    fn one_pass_state_and_jacobian_match_the_separate_ones() {
+        for name in ["xarm7", "panda"] {
+            let robot = embedded(name).unwrap();
+            let mut rng = crate::math::Lcg::new(5);
+            let pose_n_tcp = robot.pose_n_tip * tool().pose_tip_tcp;
+            for kind in [
+                TaskKind::Position,
+                TaskKind::Pose,
+                TaskKind::PositionAxis,
+                TaskKind::Orientation,
+            ] {
+                let task = ControlTask { kind, ..tool() };
+                let q: Vec<f64> = (0..robot.dof()).map(|_| rng.uniform(-1.0, 1.0)).collect();
+                let poses = robot.forward_kinematics(&q).unwrap();
+                let target = DesiredState {
+                    rotation: rot_from_rpy(3.0, 0.2, -0.4),
+                    ..DesiredState::translation(
+                        Vec3::new(0.4, 0.1, 0.3),
+                        Vec3::zeros(),
+                        Vec3::zeros(),
+                    )
+                };
+                let mut lin = Jac3::zeros(0);
+                let mut jac = nalgebra::DMatrix::zeros(0, 0);
+                task.jacobian_into(&robot, &poses, &mut lin, &mut jac);
+                let state = task.state(&robot, &poses, &target);
+                let pose = poses[robot.dof()] * pose_n_tcp;
+                let mut one = nalgebra::DMatrix::zeros(0, 0);
+                let s1 = task.state_and_jacobian_at(&robot, &poses, &pose, &target, &mut one);
+                assert_eq!(one.shape(), (kind.dim(), robot.dof()));
+                assert!((&one - &jac).amax() < 1e-14, "{name} {kind:?}");
+                let mut fixed = OMatrix::<f64, nalgebra::U6, Dyn>::zeros(robot.dof());
+                if kind == TaskKind::Pose {
+                    task.state_and_jacobian_at(&robot, &poses, &pose, &target, &mut fixed);
+                    assert_eq!(fixed.as_slice(), one.as_slice());
+                }
+                assert!((s1.position - state.position).norm() < 1e-14);
+                assert!((s1.orientation_error - state.orientation_error).norm() < 1e-13);
+                assert!((s1.rotation.matrix() - state.rotation.matrix()).amax() < 1e-14);
+            }
         }
     }
 

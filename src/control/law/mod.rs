@@ -213,6 +213,8 @@ pub struct Controller {
     task: ControlTask,
     /// True for the position task at the tip origin (the 3-row fast path).
     position_fast_path: bool,
+    /// The tool frame on the last link: `pose_n_tip * pose_tip_tcp`.
+    pose_n_tcp: Pose,
     /// The third-level posture objective, if any.
     posture: Option<Posture>,
     /// m x n task Jacobians of the general path, fixed row counts
@@ -268,6 +270,7 @@ impl Controller {
             task,
             position_fast_path: task.kind == TaskKind::Position
                 && task.pose_tip_tcp == Pose::identity(),
+            pose_n_tcp: robot.pose_n_tip * task.pose_tip_tcp,
             posture,
             jac_task3: OMatrix::zeros_generic(U3, Dyn(n)),
             jac_task5: OMatrix::zeros_generic(U5, Dyn(n)),
@@ -389,12 +392,14 @@ impl Controller {
         D: DimName + DimMin<D, Output = D>,
         DefaultAllocator: Allocator<D, Dyn> + Allocator<D, D> + Allocator<D>,
     {
-        let state = self.task.state(robot, &self.eval.poses_w, desired);
+        let poses_w = &self.eval.poses_w;
+        let pose_w_tcp = poses_w[robot.dof()] * self.pose_n_tcp;
+        let state = self
+            .task
+            .state_and_jacobian_at(robot, poses_w, &pose_w_tcp, desired, jac);
         let mut v = OVector::<f64, D>::zeros();
         self.task
             .velocity_into(&state, desired, &self.options.k, &mut v);
-        self.task
-            .jacobian_into(robot, &self.eval.poses_w, &mut self.jac_ee, jac);
         let (manipulability, lambda2, qp_relaxed) =
             self.solve_task(robot, world, q, jac, &v, q_dot)?;
         Ok(StepOutput {
@@ -436,12 +441,14 @@ impl Controller {
         let rows = jac.shape_generic().0;
         let m = rows.value();
         // J J^T as a sum of column outer products (no allocation when
-        // fixed): the lower triangle, mirrored (c_i c_j = c_j c_i exactly).
+        // fixed): the lower triangle, mirrored (c_i c_j = c_j c_i exactly),
+        // on the column-major slices (no per-entry index checks).
         let mut jjt = OMatrix::<f64, D, D>::zeros_generic(rows, rows);
-        for c in jac.column_iter() {
-            for j in 0..m {
-                for i in j..m {
-                    jjt[(i, j)] += c[i] * c[j];
+        let lower = jjt.as_mut_slice();
+        for c in jac.as_slice().chunks_exact(m) {
+            for (j, &cj) in c.iter().enumerate() {
+                for (e, ci) in lower[j * m + j..(j + 1) * m].iter_mut().zip(&c[j..]) {
+                    *e += ci * cj;
                 }
             }
         }
