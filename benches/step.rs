@@ -653,6 +653,38 @@ fn profile_shape(kind: &str) {
     }
 }
 
+/// `NULLPATH_PROFILE_BUILD=mesh|cloud`: builds of the `shapes` group's
+/// 50,000-triangle mesh or 100,000-point cloud, no criterion (for perf):
+/// the fastest and the median build time [ms] of `NULLPATH_PROFILE_PASSES`
+/// (default 20).
+fn profile_build(kind: &str) {
+    use std::time::Instant;
+    let passes: usize = std::env::var("NULLPATH_PROFILE_PASSES")
+        .ok()
+        .and_then(|p| p.parse().ok())
+        .unwrap_or(20);
+    let mesh = uv_sphere(Vec3::new(0.3, -0.2, 0.4), 0.05, 50_000);
+    let (v, t) = (mesh.vertices().to_vec(), mesh.triangles().to_vec());
+    let points = cylinder_cloud(100_000);
+    let mut ms: Vec<f64> = (0..passes)
+        .map(|_| {
+            let started = Instant::now();
+            if kind == "mesh" {
+                black_box(TriMesh::new(v.clone(), t.clone()).unwrap());
+            } else {
+                black_box(PointCloud::new(points.clone(), 0.002, None).unwrap());
+            }
+            started.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    ms.sort_by(f64::total_cmp);
+    println!(
+        "{kind}: build fastest {:.2} ms, median {:.2} ms over {passes}",
+        ms[0],
+        ms[passes / 2]
+    );
+}
+
 /// `NULLPATH_PROFILE_STEPS=N`: N analytic steps, no criterion (for callgrind).
 fn profile(steps: u64) {
     let n = std::env::var("NULLPATH_PROFILE_OBSTACLES").ok().map(|s| {
@@ -683,6 +715,10 @@ fn profile(steps: u64) {
 fn main() {
     if let Ok(kind) = std::env::var("NULLPATH_PROFILE_SHAPE") {
         profile_shape(&kind);
+        return;
+    }
+    if let Ok(kind) = std::env::var("NULLPATH_PROFILE_BUILD") {
+        profile_build(&kind);
         return;
     }
     if let Ok(steps) = std::env::var("NULLPATH_PROFILE_STEPS") {

@@ -141,6 +141,49 @@ pub(crate) struct Bvh {
     order: Vec<u32>,
 }
 
+/// The primitives of a hierarchy, with what their slabs need.
+pub(crate) enum Prims<'a> {
+    /// Points [m]; slab normals: the least principal axis of a node's
+    /// points.
+    Points(&'a [Vec3]),
+    /// Triangles (indices into `vertices` [m]); slab normals: the sum of
+    /// `area_normals` (one per triangle) over a node.
+    Triangles {
+        vertices: &'a [Vec3],
+        triangles: &'a [[u32; 3]],
+        area_normals: &'a [[f64; 3]],
+    },
+}
+
+impl Prims<'_> {
+    fn len(&self) -> usize {
+        match self {
+            Prims::Points(p) => p.len(),
+            Prims::Triangles { triangles, .. } => triangles.len(),
+        }
+    }
+
+    /// The box (lower, upper corner [m]) of primitive `i`.
+    #[inline]
+    fn bbox(&self, i: usize) -> ([f64; 3], [f64; 3]) {
+        match self {
+            Prims::Points(p) => {
+                let p = [p[i].x, p[i].y, p[i].z];
+                (p, p)
+            }
+            Prims::Triangles {
+                vertices,
+                triangles,
+                ..
+            } => {
+                let [a, b, c] = triangles[i].map(|k| vertices[k as usize]);
+                let (lo, hi) = (a.inf(&b).inf(&c), a.sup(&b).sup(&c));
+                ([lo.x, lo.y, lo.z], [hi.x, hi.y, hi.z])
+            }
+        }
+    }
+}
+
 /// A primitive during the build: its box and index.
 #[derive(Clone, Copy)]
 struct Record {
@@ -157,6 +200,7 @@ impl Record {
 }
 
 /// The union of boxes, and of their centroids.
+#[derive(Clone, Copy)]
 struct Span {
     lo: [f64; 3],
     hi: [f64; 3],
@@ -183,32 +227,43 @@ impl Span {
     }
 }
 
+/// The box of `range`'s boxes and the box of their centroids.
+fn spans(range: &[Record]) -> (Span, Span) {
+    let (mut span, mut cspan) = (Span::EMPTY, Span::EMPTY);
+    for r in range {
+        span.grow(&r.lo, &r.hi);
+        let c = r.centroid();
+        cspan.grow(&c, &c);
+    }
+    (span, cspan)
+}
+
 impl Bvh {
-    /// The hierarchy of the primitives with boxes `boxes` (lower, upper
-    /// corners [m], finite), at most `leaf_max` (>= 1) per leaf. Slab
-    /// normals: the sum of `normals` (one per primitive, e.g. area-weighted
-    /// face normals) over a node, or without them the least principal axis
-    /// of the node's centroids; `extent(p, n)` is the interval of n.x over
-    /// primitive p.
-    pub(crate) fn build(
-        boxes: &[([f64; 3], [f64; 3])],
-        normals: Option<&[[f64; 3]]>,
-        extent: impl Fn(u32, &[f64; 3]) -> (f64, f64),
-        leaf_max: usize,
-    ) -> Self {
+    /// The hierarchy of `prims` (finite coordinates), at most `leaf_max`
+    /// (>= 1) per leaf.
+    ///
+    /// Top down, one pass over a node's primitives for the SAH bins (which
+    /// also give both children's boxes and centroid boxes) and one to
+    /// partition them in place; then the slabs bottom up over the
+    /// primitives in leaf order, where each node's are contiguous (normal
+    /// sums and point moments merged from the children).
+    pub(crate) fn build(prims: Prims<'_>, leaf_max: usize) -> Self {
         let leaf_max = leaf_max.max(1);
-        let n = boxes.len();
+        let n = prims.len();
         // Partitioned in place, so every pass reads its range in order.
-        let mut records: Vec<Record> = boxes
-            .iter()
-            .enumerate()
-            .map(|(i, (lo, hi))| Record {
-                lo: *lo,
-                hi: *hi,
-                index: i as u32,
+        let mut records: Vec<Record> = (0..n)
+            .map(|i| {
+                let (lo, hi) = prims.bbox(i);
+                Record {
+                    lo,
+                    hi,
+                    index: i as u32,
+                }
             })
             .collect();
         let mut nodes = Vec::with_capacity(2 * n.div_ceil(leaf_max) + 1);
+        // The primitives of each node: records[first..end].
+        let mut ranges: Vec<(u32, u32)> = Vec::with_capacity(nodes.capacity());
         let empty = Node {
             lo: [0.0; 3],
             hi: [0.0; 3],
@@ -219,26 +274,16 @@ impl Bvh {
             count: 0,
         };
         nodes.push(empty);
-        // (node, first, end, depth) still to fill.
-        let mut work = vec![(0usize, 0usize, n, 0u32)];
-        while let Some((node, first, end, level)) = work.pop() {
+        ranges.push((0, n as u32));
+        let (span, cspan) = spans(&records);
+        // (node, first, end, depth, its box, its centroids' box) to fill.
+        let mut work = vec![(0usize, 0usize, n, 0u32, span, cspan)];
+        while let Some((node, first, end, level, span, cspan)) = work.pop() {
             let range = &mut records[first..end];
             let count = range.len();
-            let mut span = Span::EMPTY;
-            let mut cspan = Span::EMPTY;
-            for r in range.iter() {
-                span.grow(&r.lo, &r.hi);
-                let c = r.centroid();
-                cspan.grow(&c, &c);
-            }
             nodes[node].lo = span.lo;
             nodes[node].hi = span.hi;
-            if count <= SLAB_MAX {
-                let (n, s_lo, s_hi) = slab(range, normals, &extent, &span);
-                nodes[node].n = n;
-                nodes[node].s_lo = s_lo;
-                nodes[node].s_hi = s_hi;
-            }
+            ranges[node] = (first as u32, end as u32);
             if count <= leaf_max {
                 nodes[node].first = first as u32;
                 nodes[node].count = count as u32;
@@ -246,29 +291,36 @@ impl Bvh {
             }
             let width = [0, 1, 2].map(|i| cspan.hi[i] - cspan.lo[i]);
             let axis = (0..3).fold(0, |m, i| if width[i] > width[m] { i } else { m });
-            let mid = if width[axis] > 0.0 && level < SAH_DEPTH {
+            let split = if width[axis] > 0.0 && level < SAH_DEPTH {
                 sah_split(range, axis, cspan.lo[axis], width[axis])
             } else {
                 None
             };
-            let mid = first
-                + mid.unwrap_or_else(|| {
+            let (mid, left_spans, right_spans) = match split {
+                Some(split) => split,
+                None => {
                     // Median split (by index where the centroids coincide).
                     let half = count / 2;
                     range.select_nth_unstable_by(half, |a, b| {
                         a.centroid()[axis].total_cmp(&b.centroid()[axis])
                     });
-                    half
-                });
+                    (half, spans(&range[..half]), spans(&range[half..]))
+                }
+            };
+            let mid = first + mid;
             let left = nodes.len();
             nodes[node].first = left as u32;
             nodes.push(empty);
             nodes.push(empty);
-            work.push((left + 1, mid, end, level + 1));
-            work.push((left, first, mid, level + 1));
+            ranges.push((0, 0));
+            ranges.push((0, 0));
+            work.push((left + 1, mid, end, level + 1, right_spans.0, right_spans.1));
+            work.push((left, first, mid, level + 1, left_spans.0, left_spans.1));
         }
+        let order: Vec<u32> = records.iter().map(|r| r.index).collect();
+        drop(records);
+        slabs(&mut nodes, &ranges, &order, &prims);
         nodes.shrink_to_fit();
-        let order = records.iter().map(|r| r.index).collect();
         Self { nodes, order }
     }
 
@@ -433,16 +485,12 @@ fn unit(v: [f64; 3]) -> [f64; 3] {
     }
 }
 
-/// The unit eigenvector of the least eigenvalue of the covariance of
-/// `count` points with coordinate sums `sum` and second moments `moments`
+/// The unit eigenvector of the least eigenvalue of the covariance `cov`
 /// (xx, yy, zz, xy, xz, yz), in closed form (Smith 1961 for the
 /// eigenvalues, the largest cross product of two rows of A - lambda I for
 /// the vector); zero when it is not defined (isotropic or degenerate).
-fn least_axis(sum: &[f64; 3], moments: &[f64; 6], count: f64) -> [f64; 3] {
-    let m = sum.map(|x| x / count);
-    let cov = |k: usize, i: usize, j: usize| moments[k] / count - m[i] * m[j];
-    let (a00, a11, a22) = (cov(0, 0, 0), cov(1, 1, 1), cov(2, 2, 2));
-    let (a01, a02, a12) = (cov(3, 0, 1), cov(4, 0, 2), cov(5, 1, 2));
+fn least_axis(cov: &[f64; 6]) -> [f64; 3] {
+    let [a00, a11, a22, a01, a02, a12] = *cov;
     let q = (a00 + a11 + a22) / 3.0;
     let p1 = a01 * a01 + a02 * a02 + a12 * a12;
     let p2 = (a00 - q).powi(2) + (a11 - q).powi(2) + (a22 - q).powi(2) + 2.0 * p1;
@@ -486,18 +534,28 @@ fn least_axis(sum: &[f64; 3], moments: &[f64; 6], count: f64) -> [f64; 3] {
 
 /// The SAH split of `range` (centroids along `axis` from `lo`, width
 /// `width` > 0) over 16 bins: partitions `range` and returns the size of
-/// the left part, or None when every centroid falls in one bin.
-fn sah_split(range: &mut [Record], axis: usize, lo: f64, width: f64) -> Option<usize> {
+/// the left part and both parts' box and centroid box, or None when every
+/// centroid falls in one bin.
+#[allow(clippy::type_complexity)]
+fn sah_split(
+    range: &mut [Record],
+    axis: usize,
+    lo: f64,
+    width: f64,
+) -> Option<(usize, (Span, Span), (Span, Span))> {
     let scale = BINS as f64 / width;
     let bin = |r: &Record| {
         let c = 0.5 * (r.lo[axis] + r.hi[axis]);
         (((c - lo) * scale) as usize).min(BINS - 1)
     };
-    let mut spans: [Span; BINS] = std::array::from_fn(|_| Span::EMPTY);
+    let mut spans = [Span::EMPTY; BINS];
+    let mut cspans = [Span::EMPTY; BINS];
     let mut counts = [0usize; BINS];
     for r in range.iter() {
         let b = bin(r);
         spans[b].grow(&r.lo, &r.hi);
+        let c = r.centroid();
+        cspans[b].grow(&c, &c);
         counts[b] += 1;
     }
     // Area times count of the bins right of each split.
@@ -524,6 +582,14 @@ fn sah_split(range: &mut [Record], axis: usize, lo: f64, width: f64) -> Option<u
         }
     }
     let (_, split) = best?;
+    let union = |bins: &[Span]| {
+        bins.iter().fold(Span::EMPTY, |mut u, b| {
+            u.grow(&b.lo, &b.hi);
+            u
+        })
+    };
+    let left_spans = (union(&spans[..split]), union(&cspans[..split]));
+    let right_spans = (union(&spans[split..]), union(&cspans[split..]));
     let mut left = 0;
     for i in 0..range.len() {
         if bin(&range[i]) < split {
@@ -531,61 +597,127 @@ fn sah_split(range: &mut [Record], axis: usize, lo: f64, width: f64) -> Option<u
             left += 1;
         }
     }
-    Some(left)
+    Some((left, left_spans, right_spans))
 }
 
-/// The slab of a node's primitives `range` (box `span`): its normal (the
-/// summed `normals`, or the least principal axis of the centroids), and
-/// the interval of n.(x - c) over the primitives (`extent`), c the box
-/// centre; all zero without a normal.
-fn slab(
-    range: &[Record],
-    normals: Option<&[[f64; 3]]>,
-    extent: &impl Fn(u32, &[f64; 3]) -> (f64, f64),
-    span: &Span,
-) -> ([f64; 3], f64, f64) {
-    let n = match normals {
-        Some(normals) => {
-            let mut sum = [0.0; 3];
-            for r in range {
-                let v = &normals[r.index as usize];
-                (0..3).for_each(|i| sum[i] += v[i]);
+/// The slabs of every node of at most [`SLAB_MAX`] primitives (`ranges`:
+/// each node's span of `order`, the primitives in leaf order), bottom up
+/// (children come after their parent in `nodes`): the normal (the summed
+/// area normals, or the least principal axis of the points, merged from
+/// the children) and the interval of n.(x - c) over the primitives, c the
+/// box centre; all zero without a normal.
+fn slabs(nodes: &mut [Node], ranges: &[(u32, u32)], order: &[u32], prims: &Prims<'_>) {
+    let small = |i: usize| ranges[i].1 - ranges[i].0 <= SLAB_MAX as u32;
+    match prims {
+        Prims::Triangles {
+            vertices,
+            triangles,
+            area_normals,
+        } => {
+            // Vertex coordinates in leaf order, read in sequence below.
+            let corners: Vec<[[f64; 3]; 3]> = order
+                .iter()
+                .map(|&k| triangles[k as usize].map(|v| vertices[v as usize].into()))
+                .collect();
+            let mut sums = vec![[0.0; 3]; nodes.len()];
+            for i in (0..nodes.len()).rev() {
+                if !small(i) {
+                    continue;
+                }
+                let (first, end) = (ranges[i].0 as usize, ranges[i].1 as usize);
+                let sum = if nodes[i].count > 0 {
+                    let mut sum = [0.0; 3];
+                    for &k in &order[first..end] {
+                        let v = &area_normals[k as usize];
+                        (0..3).for_each(|j| sum[j] += v[j]);
+                    }
+                    sum
+                } else {
+                    let (l, r) = (
+                        &sums[nodes[i].first as usize],
+                        &sums[nodes[i].first as usize + 1],
+                    );
+                    [l[0] + r[0], l[1] + r[1], l[2] + r[2]]
+                };
+                sums[i] = sum;
+                let n = unit(sum);
+                set_slab(&mut nodes[i], n, corners[first..end].iter().flatten());
             }
-            unit(sum)
         }
-        None => {
-            // Moments about the box centre (better conditioned).
-            let o = [0, 1, 2].map(|i| 0.5 * (span.lo[i] + span.hi[i]));
-            let (mut sum, mut moments) = ([0.0; 3], [0.0; 6]);
-            for r in range {
-                let c = r.centroid();
-                let c = [c[0] - o[0], c[1] - o[1], c[2] - o[2]];
-                (0..3).for_each(|i| sum[i] += c[i]);
-                let m = [
-                    c[0] * c[0],
-                    c[1] * c[1],
-                    c[2] * c[2],
-                    c[0] * c[1],
-                    c[0] * c[2],
-                    c[1] * c[2],
-                ];
-                (0..6).for_each(|i| moments[i] += m[i]);
+        Prims::Points(points) => {
+            let coords: Vec<[f64; 3]> = order.iter().map(|&k| points[k as usize].into()).collect();
+            // Count, mean and scatter matrix (xx, yy, zz, xy, xz, yz) per
+            // node, merged pairwise (Chan, Golub and LeVeque 1979).
+            let mut moments = vec![(0.0, [0.0; 3], [0.0; 6]); nodes.len()];
+            for i in (0..nodes.len()).rev() {
+                if !small(i) {
+                    continue;
+                }
+                let (first, end) = (ranges[i].0 as usize, ranges[i].1 as usize);
+                let m = if nodes[i].count > 0 {
+                    let part = &coords[first..end];
+                    let count = part.len() as f64;
+                    let mut mean = [0.0; 3];
+                    for c in part {
+                        (0..3).for_each(|j| mean[j] += c[j]);
+                    }
+                    let mean = mean.map(|x| x / count);
+                    let mut scatter = [0.0; 6];
+                    for c in part {
+                        let d = [c[0] - mean[0], c[1] - mean[1], c[2] - mean[2]];
+                        let m = [
+                            d[0] * d[0],
+                            d[1] * d[1],
+                            d[2] * d[2],
+                            d[0] * d[1],
+                            d[0] * d[2],
+                            d[1] * d[2],
+                        ];
+                        (0..6).for_each(|j| scatter[j] += m[j]);
+                    }
+                    (count, mean, scatter)
+                } else {
+                    let left = nodes[i].first as usize;
+                    let ((na, ma, sa), (nb, mb, sb)) = (moments[left], moments[left + 1]);
+                    let count = na + nb;
+                    let d = [mb[0] - ma[0], mb[1] - ma[1], mb[2] - ma[2]];
+                    let mean = [0, 1, 2].map(|j| ma[j] + d[j] * nb / count);
+                    let w = na * nb / count;
+                    let dd = [
+                        d[0] * d[0],
+                        d[1] * d[1],
+                        d[2] * d[2],
+                        d[0] * d[1],
+                        d[0] * d[2],
+                        d[1] * d[2],
+                    ];
+                    let scatter = [0, 1, 2, 3, 4, 5].map(|j| sa[j] + sb[j] + dd[j] * w);
+                    (count, mean, scatter)
+                };
+                moments[i] = m;
+                let n = least_axis(&m.2.map(|x| x / m.0));
+                set_slab(&mut nodes[i], n, coords[first..end].iter());
             }
-            least_axis(&sum, &moments, range.len() as f64)
         }
-    };
-    if n == [0.0; 3] {
-        return (n, 0.0, 0.0);
     }
-    let center = [0, 1, 2].map(|i| 0.5 * (span.lo[i] + span.hi[i]));
+}
+
+/// Sets `node`'s slab normal `n` and the interval of n.(x - c) over the
+/// points `xs` [m], c the box centre (all zero without a normal).
+fn set_slab<'a>(node: &mut Node, n: [f64; 3], xs: impl Iterator<Item = &'a [f64; 3]>) {
+    if n == [0.0; 3] {
+        (node.n, node.s_lo, node.s_hi) = ([0.0; 3], 0.0, 0.0);
+        return;
+    }
+    let center = [0, 1, 2].map(|i| 0.5 * (node.lo[i] + node.hi[i]));
     let nc = n[0] * center[0] + n[1] * center[1] + n[2] * center[2];
     let (mut s_lo, mut s_hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for r in range {
-        let (l, h) = extent(r.index, &n);
-        s_lo = s_lo.min(l);
-        s_hi = s_hi.max(h);
+    for x in xs {
+        let d = n[0] * x[0] + n[1] * x[1] + n[2] * x[2];
+        s_lo = s_lo.min(d);
+        s_hi = s_hi.max(d);
     }
-    (n, s_lo - nc, s_hi - nc)
+    (node.n, node.s_lo, node.s_hi) = (n, s_lo - nc, s_hi - nc);
 }
 
 /// A segment a-b prepared for lower bounds of its distance to node boxes.
@@ -703,11 +835,7 @@ mod tests {
 
     /// The BVH of points (slabs by principal axes).
     fn point_bvh(points: &[Vec3], leaf_max: usize) -> Bvh {
-        let extent = |p: u32, n: &[f64; 3]| {
-            let x = Vec3::from(*n).dot(&points[p as usize]);
-            (x, x)
-        };
-        Bvh::build(&point_boxes(points), None, extent, leaf_max)
+        Bvh::build(Prims::Points(points), leaf_max)
     }
 
     /// Every point lies in its leaf's slab.

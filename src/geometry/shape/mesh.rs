@@ -37,7 +37,7 @@ use std::sync::Arc;
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::shape::SharedShape;
 
-use super::bvh::{Bvh, SearchStats, SegmentBound};
+use super::bvh::{Bvh, Prims, SearchStats, SegmentBound};
 use super::{finite, in_domain, Collider, GeometryError, ObstacleShape, Outline, Placed};
 use crate::geometry::convert::to_glam;
 use crate::geometry::exact::{closest_points_segment_segment, Core, Proximity};
@@ -344,8 +344,9 @@ impl TriMesh {
                 return bad("triangles", k, "degenerate triangle (no area)");
             }
         }
-        let closed = is_closed(&triangles);
-        if closed && signed_volume(&vertices, &triangles) < 0.0 {
+        let (edges, closed) = edge_runs(&triangles);
+        let flipped = closed && signed_volume(&vertices, &triangles) < 0.0;
+        if flipped {
             for t in &mut triangles {
                 t.swap(1, 2);
             }
@@ -357,15 +358,8 @@ impl TriMesh {
                 (b - a).cross(&(c - a)).normalize()
             })
             .collect();
-        let (edge_normals, vertex_normals) = pseudo_normals(&vertices, &triangles, &face_normals);
-        let boxes: Vec<([f64; 3], [f64; 3])> = triangles
-            .iter()
-            .map(|t| {
-                let [a, b, c] = t.map(|i| vertices[i as usize]);
-                let (lo, hi) = (a.inf(&b).inf(&c), a.sup(&b).sup(&c));
-                ([lo.x, lo.y, lo.z], [hi.x, hi.y, hi.z])
-            })
-            .collect();
+        let (edge_normals, vertex_normals) =
+            pseudo_normals(&vertices, &triangles, &face_normals, &edges, flipped);
         // Slab normals: area-weighted face normals summed over a node.
         let area_normals: Vec<[f64; 3]> = triangles
             .iter()
@@ -375,12 +369,14 @@ impl TriMesh {
                 [n.x, n.y, n.z]
             })
             .collect();
-        let extent = |k: u32, n: &[f64; 3]| {
-            let n = Vec3::from(*n);
-            let [a, b, c] = triangles[k as usize].map(|i| n.dot(&vertices[i as usize]));
-            (a.min(b).min(c), a.max(b).max(c))
-        };
-        let bvh = Bvh::build(&boxes, Some(&area_normals), extent, LEAF_TRIANGLES);
+        let bvh = Bvh::build(
+            Prims::Triangles {
+                vertices: &vertices,
+                triangles: &triangles,
+                area_normals: &area_normals,
+            },
+            LEAF_TRIANGLES,
+        );
         let lo = vertices
             .iter()
             .fold(Vec3::repeat(f64::INFINITY), |m, v| m.inf(v));
@@ -634,21 +630,34 @@ fn segment_meets_box(s0: &Vec3, s1: &Vec3, (lo, hi): &(Vec3, Vec3)) -> bool {
     true
 }
 
-/// True when every undirected edge is used by exactly two triangles that
-/// run it in opposite directions (sorted directed edges, no hashing).
-fn is_closed(triangles: &[[u32; 3]]) -> bool {
-    let key = |i: u32, j: u32| (u64::from(i) << 32) | u64::from(j);
-    let mut directed: Vec<u64> = triangles
-        .iter()
-        .flat_map(|t| (0..3).map(move |k| key(t[k], t[(k + 1) % 3])))
-        .collect();
-    directed.sort_unstable();
-    directed.windows(2).all(|w| w[0] != w[1])
-        && directed.iter().all(|&d| {
-            directed
-                .binary_search(&key((d & 0xffff_ffff) as u32, (d >> 32) as u32))
-                .is_ok()
-        })
+/// The triangles' edges as sorted (undirected key, triangle * 3 + edge
+/// slot) pairs, each run of equal keys one edge, and whether the mesh is
+/// closed: every edge used by exactly two triangles that run it in
+/// opposite directions (one sort, no hashing).
+fn edge_runs(triangles: &[[u32; 3]]) -> (Vec<(u64, u32)>, bool) {
+    let mut slots: Vec<(u64, u32)> = Vec::with_capacity(triangles.len() * 3);
+    for (f, t) in triangles.iter().enumerate() {
+        for k in 0..3 {
+            let (i, j) = (t[k], t[(k + 1) % 3]);
+            slots.push((
+                (u64::from(i.min(j)) << 32) | u64::from(i.max(j)),
+                (f * 3 + k) as u32,
+            ));
+        }
+    }
+    slots.sort_unstable();
+    // Whether slot s runs its edge from the smaller index to the larger.
+    let upward = |s: u32| {
+        let t = &triangles[(s / 3) as usize];
+        let k = (s % 3) as usize;
+        t[k] < t[(k + 1) % 3]
+    };
+    let closed = slots.len() % 2 == 0
+        && slots
+            .chunks_exact(2)
+            .all(|w| w[0].0 == w[1].0 && upward(w[0].1) != upward(w[1].1))
+        && slots.windows(3).step_by(2).all(|w| w[1].0 != w[2].0);
+    (slots, closed)
 }
 
 /// Signed volume [m^3] (positive when counter-clockwise seen from outside).
@@ -666,45 +675,43 @@ fn signed_volume(vertices: &[Vec3], triangles: &[[u32; 3]]) -> f64 {
 
 /// Edge pseudo-normals (per triangle edge: the sum of the adjacent faces'
 /// normals; an edge of an open boundary keeps its face's) and angle-weighted
-/// vertex pseudo-normals (Baerentzen and Aanaes 2005).
+/// vertex pseudo-normals (Baerentzen and Aanaes 2005). `edges` are the
+/// sorted edge slots of [`edge_runs`], taken before the triangles were
+/// turned around when `flipped` (edge k of [a, b, c] is edge 2 - k of
+/// [a, c, b]).
 fn pseudo_normals(
     vertices: &[Vec3],
     triangles: &[[u32; 3]],
     face_normals: &[Vec3],
+    edges: &[(u64, u32)],
+    flipped: bool,
 ) -> (Vec<[Vec3; 3]>, Vec<Vec3>) {
-    // Undirected edge keys with their (triangle, edge) slot, sorted: each
-    // run of equal keys is one edge.
-    let mut slots: Vec<(u64, u32)> = Vec::with_capacity(triangles.len() * 3);
     let mut vertex = vec![Vec3::zeros(); vertices.len()];
-    for (f, (t, n)) in triangles.iter().zip(face_normals).enumerate() {
+    for (t, n) in triangles.iter().zip(face_normals) {
         for k in 0..3 {
-            let (i, j) = (t[k], t[(k + 1) % 3]);
-            slots.push((
-                (u64::from(i.min(j)) << 32) | u64::from(i.max(j)),
-                (f * 3 + k) as u32,
-            ));
+            let i = t[k];
             let p = vertices[i as usize];
             let (u, w) = (
-                vertices[j as usize] - p,
+                vertices[t[(k + 1) % 3] as usize] - p,
                 vertices[t[(k + 2) % 3] as usize] - p,
             );
             vertex[i as usize] += n * u.angle(&w);
         }
     }
-    slots.sort_unstable();
     let unit = |v: Vec3| v.try_normalize(0.0).unwrap_or(v);
-    let mut edges = vec![[Vec3::zeros(); 3]; triangles.len()];
-    for run in slots.chunk_by(|a, b| a.0 == b.0) {
+    let mut normals = vec![[Vec3::zeros(); 3]; triangles.len()];
+    for run in edges.chunk_by(|a, b| a.0 == b.0) {
         let sum: Vec3 = run
             .iter()
             .map(|(_, s)| face_normals[(*s / 3) as usize])
             .sum();
         let n = unit(sum);
         for (_, s) in run {
-            edges[(*s / 3) as usize][(*s % 3) as usize] = n;
+            let k = (*s % 3) as usize;
+            normals[(*s / 3) as usize][if flipped { 2 - k } else { k }] = n;
         }
     }
-    (edges, vertex.into_iter().map(unit).collect())
+    (normals, vertex.into_iter().map(unit).collect())
 }
 
 /// Checked mesh obstacle (its pose: rotation mesh -> world, translation [m]).
@@ -1249,6 +1256,69 @@ pub(crate) mod tests {
         assert_relative_eq!(p.distance, -0.1, epsilon = 1e-15);
         let q = mesh.proximity(&Vec3::new(0.3, 0.0, 0.0), &Vec3::new(0.3, 0.0, 0.0), 0.0);
         assert_relative_eq!(q.distance, 0.2, epsilon = 1e-15);
+    }
+
+    /// Closedness from the sorted undirected edge runs equals the
+    /// directed-edge definition (no directed edge twice, each one's
+    /// reverse present) on closed, open, doubled and non-manifold meshes;
+    /// an inside-out closed mesh, turned around, has bit for bit the
+    /// triangles and pseudo-normals of the right one.
+    #[test]
+    fn closedness_and_pseudo_normals_survive_the_turnaround() {
+        fn directed(triangles: &[[u32; 3]]) -> bool {
+            let key = |i: u32, j: u32| (u64::from(i) << 32) | u64::from(j);
+            let mut d: Vec<u64> = triangles
+                .iter()
+                .flat_map(|t| (0..3).map(move |k| key(t[k], t[(k + 1) % 3])))
+                .collect();
+            d.sort_unstable();
+            d.windows(2).all(|w| w[0] != w[1])
+                && d.iter().all(|&e| {
+                    d.binary_search(&key((e & 0xffff_ffff) as u32, (e >> 32) as u32))
+                        .is_ok()
+                })
+        }
+        let good = box_mesh(&Vec3::new(0.1, 0.2, 0.3));
+        let t = good.triangles.clone();
+        let far: Vec<[u32; 3]> = t.iter().map(|x| x.map(|i| i + 8)).collect();
+        let mut v2 = good.vertices.clone();
+        v2.extend(good.vertices.iter().map(|p| p + Vec3::new(1.0, 0.0, 0.0)));
+        let cases: Vec<(Vec<Vec3>, Vec<[u32; 3]>)> = vec![
+            (good.vertices.clone(), t.clone()),
+            (good.vertices.clone(), t[1..].to_vec()),
+            (good.vertices.clone(), [t.clone(), t.clone()].concat()),
+            (
+                good.vertices.clone(),
+                [t.clone(), t.iter().map(|x| [x[0], x[2], x[1]]).collect()].concat(),
+            ),
+            (v2.clone(), [t.clone(), far].concat()),
+            (v2, t.clone()),
+        ];
+        for (k, (v, t)) in cases.into_iter().enumerate() {
+            let mesh = TriMesh::new(v, t.clone()).unwrap();
+            assert_eq!(mesh.is_closed(), directed(&t), "case {k}");
+        }
+        let (v, t) = (good.vertices.clone(), good.triangles.clone());
+        let right = TriMesh::new(v.clone(), t.clone()).unwrap();
+        let turned = TriMesh::new(v, t.iter().map(|x| [x[0], x[2], x[1]]).collect()).unwrap();
+        assert!(right.is_closed() && turned.is_closed());
+        assert_eq!(right.triangles, turned.triangles);
+        assert_eq!(right.face_normals, turned.face_normals);
+        assert_eq!(right.edge_normals, turned.edge_normals);
+        assert_eq!(right.vertex_normals, turned.vertex_normals);
+        // Each edge normal is the unit sum of its two faces' normals.
+        for (f, tri) in right.triangles.iter().enumerate() {
+            for k in 0..3 {
+                let (i, j) = (tri[k], tri[(k + 1) % 3]);
+                let other = right
+                    .triangles
+                    .iter()
+                    .position(|o| (0..3).any(|m| o[m] == j && o[(m + 1) % 3] == i))
+                    .unwrap();
+                let want = (right.face_normals[f] + right.face_normals[other]).normalize();
+                assert_relative_eq!(right.edge_normals[f][k], want, epsilon = 1e-15);
+            }
+        }
     }
 
     #[test]

@@ -26,7 +26,7 @@ use std::sync::Arc;
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::shape::SharedShape;
 
-use super::bvh::{Bvh, SearchStats, SegmentBound};
+use super::bvh::{Bvh, Prims, SearchStats, SegmentBound};
 use super::{in_domain, positive, Collider, GeometryError, ObstacleShape, Outline, Placed};
 use crate::geometry::convert::to_glam;
 use crate::geometry::exact::{closest_points_segment_segment, Proximity};
@@ -119,17 +119,8 @@ impl PointCloud {
             Some(v) if positive(v) => voxel_downsample(&points, radius, v),
             Some(_) => return bad("voxel_m", 0, "must be in [1e-9, 1e6] [m]"),
         };
-        let boxes: Vec<([f64; 3], [f64; 3])> = points
-            .iter()
-            .map(|p| ([p.x, p.y, p.z], [p.x, p.y, p.z]))
-            .collect();
         // Slab normals: the least principal axis of a node's points.
-        let extent = |i: u32, n: &[f64; 3]| {
-            let x = Vec3::from(*n).dot(&points[i as usize]);
-            (x, x)
-        };
-        let bvh = Bvh::build(&boxes, None, extent, LEAF_POINTS);
-        drop(boxes);
+        let bvh = Bvh::build(Prims::Points(&points), LEAF_POINTS);
         let big = radii.iter().copied().fold(radius, f64::max);
         let lo = points
             .iter()
