@@ -2,6 +2,10 @@
 //! edge certified by the [`MotionValidator`]: an extension advances from
 //! the nearest node towards the sample by conservative advancement and
 //! keeps the certified prefix, so no edge is ever checked at a resolution.
+//! Before the trees grow, a few random two-segment "bridge" paths through
+//! a configuration near the start-goal midpoint are tried (most problems
+//! of the MotionBenchMaker development set have one; a blocked bridge is
+//! refused by near-contact probes for a few cheap evaluations).
 
 use std::time::Instant;
 
@@ -24,6 +28,9 @@ pub struct RrtOptions {
     /// Try the direct start-goal motion before growing the trees (off when
     /// the caller already tried it).
     pub try_direct: bool,
+    /// Two-segment paths start -> m -> goal tried before the trees grow
+    /// (0 = none; see [`rrt_connect`]).
+    pub bridges: usize,
 }
 
 impl Default for RrtOptions {
@@ -35,6 +42,7 @@ impl Default for RrtOptions {
             time_limit_s: 1.0,
             max_nodes: 100_000,
             try_direct: true,
+            bridges: 100,
         }
     }
 }
@@ -179,6 +187,47 @@ fn extend(
     Extend::Advanced(tree.push(&q, near))
 }
 
+/// Bridges before the trees: up to [`RrtOptions::bridges`] two-segment
+/// paths start -> m -> goal, m drawn around the start-goal midpoint in a box
+/// that widens linearly to the whole joint range over the attempts (its own
+/// sampler, so the search after failed bridges is the one without them).
+/// Each is probed first (m, then both segments' midpoints: a blocked one
+/// costs a few near-contact evaluations), then both segments certified.
+/// None once the search's time limit has passed.
+fn bridge(
+    start: &[f64],
+    goal: &[f64],
+    bounds: &[(f64, f64)],
+    validator: &mut MotionValidator<'_>,
+    options: &RrtOptions,
+    began: Instant,
+) -> Option<Vec<Vec<f64>>> {
+    let mut rng = Lcg::new(options.seed ^ BRIDGE_SEED);
+    let mut mid = vec![0.0; start.len()];
+    for k in 0..options.bridges {
+        if began.elapsed().as_secs_f64() > options.time_limit_s {
+            return None;
+        }
+        let spread = (k + 1) as f64 / options.bridges as f64;
+        for (m, ((s, g), (lo, hi))) in mid.iter_mut().zip(start.iter().zip(goal).zip(bounds)) {
+            let half_width = spread * 0.5 * (hi - lo);
+            *m = (0.5 * (s + g) + rng.uniform(-half_width, half_width)).clamp(*lo, *hi);
+        }
+        if validator.probe_state(&mid)
+            && validator.probe_motion(start, &mid)
+            && validator.probe_motion(&mid, goal)
+            && validator.check_motion(start, &mid)
+            && validator.check_motion(&mid, goal)
+        {
+            return Some(vec![start.to_vec(), mid, goal.to_vec()]);
+        }
+    }
+    None
+}
+
+/// Seed offset of the bridge sampler.
+const BRIDGE_SEED: u64 = 0x9e37_79b9_7f4a_7c15;
+
 /// RRT-Connect from `start` to `goal` (both valid states: the caller
 /// checks them). Every edge of the returned path is certified.
 pub fn rrt_connect(
@@ -208,6 +257,13 @@ pub fn rrt_connect(
         })
         .collect();
     let mut rng = Lcg::new(options.seed);
+    if let Some(path) = bridge(start, goal, &bounds, validator, options, began) {
+        return SearchResult {
+            path: Ok(path),
+            nodes: 3,
+            iterations: 0,
+        };
+    }
     let mut trees = [Tree::new(start), Tree::new(goal)];
     let mut sample = vec![0.0; start.len()];
     let mut scratch = Vec::with_capacity(start.len());
@@ -274,5 +330,72 @@ pub fn rrt_connect(
                 iterations,
             };
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{Obstacle, ObstacleShape, World};
+    use crate::math::Vec3;
+    use crate::plan::ValidatorOptions;
+    use crate::robot::builtin;
+
+    /// Joint 1 swings the Panda from one side of a post to the other (the
+    /// scenario panda_post_goal): the direct motion is blocked, a bridge (or,
+    /// without bridges, the trees) goes around it, and every returned
+    /// segment is certified and free when densely sampled. Bridges also
+    /// keep the time limit.
+    #[test]
+    fn paths_around_a_post_are_certified_with_and_without_bridges() {
+        let robot = builtin("panda").unwrap();
+        let world = World::new(&[Obstacle {
+            name: "post".into(),
+            shape: ObstacleShape::Box {
+                center: Vec3::new(0.35, 0.0, 0.4),
+                half_extents: Vec3::new(0.05, 0.05, 0.4),
+                rotation: crate::math::Rot3::identity(),
+            },
+        }])
+        .unwrap();
+        let mut v = MotionValidator::new(&robot, &world, ValidatorOptions::default());
+        let mut start = robot.named_state("ready").unwrap().to_vec();
+        start[0] = -2.0;
+        let mut goal = start.clone();
+        goal[0] = 2.0;
+        assert!(v.is_state_valid(&start) && v.is_state_valid(&goal));
+        assert!(!v.check_motion(&start, &goal));
+        for bridges in [100, 0] {
+            let options = RrtOptions {
+                bridges,
+                ..RrtOptions::default()
+            };
+            let found = rrt_connect(&start, &goal, &mut v, &options);
+            let path = found.path.expect("a path around the post");
+            if bridges > 0 {
+                assert_eq!(found.nodes, 3, "a bridge goes over or around the post");
+                assert_eq!(path.len(), 3);
+            }
+            assert_eq!(path.first().unwrap(), &start);
+            assert_eq!(path.last().unwrap(), &goal);
+            for w in path.windows(2) {
+                assert!(v.check_motion(&w[0], &w[1]));
+                for k in 0..=200 {
+                    let s = k as f64 / 200.0;
+                    let q: Vec<f64> = w[0]
+                        .iter()
+                        .zip(&w[1])
+                        .map(|(a, b)| a + s * (b - a))
+                        .collect();
+                    assert!(v.clearance(&q) > 0.0);
+                }
+            }
+        }
+        let options = RrtOptions {
+            time_limit_s: 1e-9,
+            ..RrtOptions::default()
+        };
+        let found = rrt_connect(&start, &goal, &mut v, &options);
+        assert_eq!(found.path, Err(SearchFailure::TimeLimit));
     }
 }

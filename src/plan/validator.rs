@@ -81,6 +81,16 @@ impl Default for ValidatorOptions {
 /// shorter radius is always sound; the steps still grow geometrically).
 const ADVANCE_GROWTH: f64 = 2.0;
 
+/// Cap of [`MotionValidator::advance`]'s first covering radius [s units]:
+/// a shorter cap leaves fewer pairs to evaluate at the start, and the steps
+/// still grow by [`ADVANCE_GROWTH`] (a shorter radius is always sound).
+const ADVANCE_FIRST_CAP: f64 = 0.3;
+
+/// Covering cap [s units] of [`MotionValidator::probe_state`]: only pairs
+/// within this fraction of the motion's displacement bound of the floor
+/// are evaluated.
+const PROBE_CAP: f64 = 1e-3;
+
 /// [`MotionValidator::advance`] evaluates its target's covering interval
 /// once it has come this far [s units].
 const TARGET_COVER_FROM: f64 = 0.5;
@@ -136,9 +146,16 @@ pub struct MotionValidator<'a> {
     /// Boxes of the scene in their own frames, for the separating-axis
     /// lower bound (None for other shapes).
     boxes: Vec<Option<BoxFrame>>,
-    /// Scratch: per capsule then per self pair, the local displacement
-    /// bound over the cap of the current cover [m].
-    reach_at_cap: Vec<f64>,
+    /// Scratch: per capsule, true once `rho` and `local` hold its values
+    /// at the last checked state (they are computed on first use).
+    local_ready: Vec<bool>,
+    /// Scratch: per self pair, true once `pair_local` holds its value at
+    /// the last checked state.
+    pair_local_ready: Vec<bool>,
+    /// Half the axis length plus the radius of each capsule [m] (a
+    /// constant of the model: the capsule's bounding sphere about its
+    /// axis midpoint).
+    sphere_radius: Vec<f64>,
     /// Scratch: interpolated configuration.
     q: Vec<f64>,
     /// Scratch: |q1 - q0| per joint.
@@ -347,13 +364,19 @@ impl<'a> MotionValidator<'a> {
             axes_w: vec![(Vec3::zeros(), Vec3::zeros()); n],
             candidates: Vec::new(),
             boxes: world.obstacles().iter().map(BoxFrame::of).collect(),
-            reach_at_cap: vec![0.0; robot.capsules.len() + robot.self_pairs.len()],
             obstacle_spheres: world.obstacles().iter().map(bounding_sphere).collect(),
             self_pairs: robot.self_pairs.clone(),
             radii: robot.capsules.iter().map(|c| c.radius).collect(),
             poses_w: vec![Pose::identity(); n + 1],
             segments_w: vec![(Vec3::zeros(), Vec3::zeros()); robot.capsules.len()],
             bound: vec![0.0; robot.capsules.len()],
+            local_ready: vec![false; robot.capsules.len()],
+            pair_local_ready: vec![false; robot.self_pairs.len()],
+            sphere_radius: robot
+                .capsules
+                .iter()
+                .map(|c| 0.5 * (c.b_frame - c.a_frame).norm() + c.radius)
+                .collect(),
             q: vec![0.0; n],
             dq_abs: vec![0.0; n],
             evaluations: 0,
@@ -515,7 +538,20 @@ impl<'a> MotionValidator<'a> {
     /// the world axes of the joints (module docs), per capsule and per self
     /// pair.
     fn set_local(&mut self) {
-        let n = self.robot.dof();
+        self.set_axes();
+        for c in 0..self.local.len() {
+            self.capsule_local(c);
+        }
+        for k in 0..self.pair_local.len() {
+            self.pair_local_of(k);
+        }
+    }
+
+    /// Each joint's world axis at the state of the last `update`; the local
+    /// bounds of that state are then computed on first use
+    /// ([`Self::capsule_local`], [`Self::pair_local_of`]), so a capsule far
+    /// from everything costs none.
+    fn set_axes(&mut self) {
         for (j, joint) in self.robot.joints.iter().enumerate() {
             let pose = &self.poses_w[j + 1];
             self.axes_w[j] = (
@@ -523,29 +559,50 @@ impl<'a> MotionValidator<'a> {
                 pose.rotation * joint.axis.into_inner(),
             );
         }
-        for (c, cap) in self.robot.capsules.iter().enumerate() {
-            let (a, b) = &self.segments_w[c];
-            let mut sum = 0.0;
-            for j in 0..cap.frame.min(n) {
-                let r = self.reach[c * n + j];
-                let rho = if self.robot.joints[j].kind == JointKind::Revolute
-                    && r > 0.0
-                    && self.dq_abs[j] > 0.0
-                {
-                    let (o, axis) = &self.axes_w[j];
-                    let dist = |p: &Vec3| (p - o).cross(axis).norm_squared();
-                    (dist(a).max(dist(b)).sqrt() + cap.radius).min(r)
-                } else {
-                    r
-                };
-                self.rho[c * n + j] = rho;
-                sum += rho * self.dq_abs[j];
-            }
-            self.local[c] = sum;
+        self.local_ready.fill(false);
+        self.pair_local_ready.fill(false);
+    }
+
+    /// rho_cj and A of capsule c at the state of the last [`Self::set_axes`]
+    /// (module docs), unless already computed.
+    fn capsule_local(&mut self, c: usize) {
+        if self.local_ready[c] {
+            return;
         }
-        for (pl, &(lo, hi, c)) in self.pair_local.iter_mut().zip(&self.pair_joints) {
-            *pl = (lo..hi).map(|j| self.rho[c * n + j] * self.dq_abs[j]).sum();
+        let n = self.robot.dof();
+        let cap = &self.robot.capsules[c];
+        let (a, b) = &self.segments_w[c];
+        let mut sum = 0.0;
+        for j in 0..cap.frame.min(n) {
+            let r = self.reach[c * n + j];
+            let rho = if self.robot.joints[j].kind == JointKind::Revolute
+                && r > 0.0
+                && self.dq_abs[j] > 0.0
+            {
+                let (o, axis) = &self.axes_w[j];
+                let dist = |p: &Vec3| (p - o).cross(axis).norm_squared();
+                (dist(a).max(dist(b)).sqrt() + cap.radius).min(r)
+            } else {
+                r
+            };
+            self.rho[c * n + j] = rho;
+            sum += rho * self.dq_abs[j];
         }
+        self.local[c] = sum;
+        self.local_ready[c] = true;
+    }
+
+    /// A of self pair k at the state of the last [`Self::set_axes`], unless
+    /// already computed.
+    fn pair_local_of(&mut self, k: usize) {
+        if self.pair_local_ready[k] {
+            return;
+        }
+        let n = self.robot.dof();
+        let (lo, hi, c) = self.pair_joints[k];
+        self.capsule_local(c);
+        self.pair_local[k] = (lo..hi).map(|j| self.rho[c * n + j] * self.dq_abs[j]).sum();
+        self.pair_local_ready[k] = true;
     }
 
     /// Covering radius [s units] of candidate pair `index` (obstacle pairs
@@ -633,30 +690,39 @@ impl<'a> MotionValidator<'a> {
     /// None when q is not valid (a pair at or below the floor).
     fn cover(&mut self, q: &[f64], cap: f64) -> Option<f64> {
         self.update(q);
-        self.set_local();
+        self.set_axes();
         self.evaluations += 1;
         let floor = self.options.clearance_m;
         let mut candidates = std::mem::take(&mut self.candidates);
         candidates.clear();
         let n_obs = self.world.len();
         let n_caps = self.segments_w.len();
-        for k in 0..self.reach_at_cap.len() {
-            self.reach_at_cap[k] = self.reach_over(k, cap);
-        }
         let mut smallest = (f64::INFINITY, usize::MAX);
         for c in 0..n_caps {
-            let (a, b) = &self.segments_w[c];
+            let (a, b) = self.segments_w[c];
             let r = self.radii[c];
             let center = (a + b) * 0.5;
             let half = 0.5 * (b - a).norm() + r;
             // Only pairs closer than floor + reach can limit h below cap.
-            let limit = floor + self.reach_at_cap[c];
-            for (o, (oc, or)) in self.obstacle_spheres.iter().enumerate() {
+            // The global bound B cap is at least the local one, so a pair
+            // it rules out is ruled out without computing the local bound.
+            let limit_global = floor + self.bound[c] * cap;
+            let mut limit = f64::NAN;
+            for o in 0..n_obs {
+                let (oc, or) = self.obstacle_spheres[o];
                 // sphere_lb >= limit without the square root where it holds
                 // (most pairs): |center - oc| >= limit + half + or, squared,
                 // with a rounding margin so that no closer pair is skipped.
-                let reach = limit + half + or + SQUARED_MARGIN;
                 let d2 = (center - oc).norm_squared();
+                let reach = limit_global + half + or + SQUARED_MARGIN;
+                if reach <= 0.0 || d2 >= reach * reach {
+                    continue;
+                }
+                if limit.is_nan() {
+                    self.capsule_local(c);
+                    limit = floor + self.reach_over(c, cap);
+                }
+                let reach = limit + half + or + SQUARED_MARGIN;
                 if reach <= 0.0 || d2 >= reach * reach {
                     continue;
                 }
@@ -666,7 +732,7 @@ impl<'a> MotionValidator<'a> {
                 }
                 let (lb, ub) = match &self.boxes[o] {
                     Some(bx) => {
-                        let (lo, hi) = bx.bounds_segment(a, b);
+                        let (lo, hi) = bx.bounds_segment(&a, &b);
                         (sphere_lb.max(lo - r - SAT_MARGIN), hi - r)
                     }
                     None => (sphere_lb, f64::INFINITY),
@@ -683,10 +749,24 @@ impl<'a> MotionValidator<'a> {
             }
         }
         let offset = n_caps * n_obs;
-        for (k, &(i, j)) in self.self_pairs.iter().enumerate() {
+        for k in 0..self.self_pairs.len() {
+            let (i, j) = self.self_pairs[k];
             let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
+            // The bounding-sphere bound squared, against the global bound
+            // and the model's sphere radii (with a rounding margin): most
+            // pairs are ruled out without a square root.
+            let d2 = ((si.0 + si.1) * 0.5 - (sj.0 + sj.1) * 0.5).norm_squared();
+            let reach = floor
+                + self.pair_bound[k] * cap
+                + self.sphere_radius[i]
+                + self.sphere_radius[j]
+                + SQUARED_MARGIN;
+            if d2 >= reach * reach {
+                continue;
+            }
             let lb = lower_bound_capsules(si, self.radii[i], sj, self.radii[j]);
-            if lb >= floor + self.reach_at_cap[n_caps + k] {
+            self.pair_local_of(k);
+            if lb >= floor + self.reach_over(n_caps + k, cap) {
                 continue;
             }
             let index = offset + k;
@@ -776,6 +856,12 @@ impl<'a> MotionValidator<'a> {
             return false;
         }
         self.set_motion(q0, q1);
+        // A blocked motion (most of the simplification's candidates) is
+        // usually blocked at its midpoint: a probe there refuses it before
+        // the start's full cover is paid for.
+        if !self.midpoint_not_refused(q0, q1) {
+            return false;
+        }
         let Some(h0) = self.cover(q0, 1.0) else {
             return false;
         };
@@ -830,6 +916,38 @@ impl<'a> MotionValidator<'a> {
         true
     }
 
+    /// False when q is certainly not valid: the pairs near contact
+    /// evaluated (a covering cap of [`PROBE_CAP`] with no motion), a pair
+    /// at or below the floor found. A quick refusal: true proves nothing,
+    /// [`Self::check_motion`] certifies.
+    pub fn probe_state(&mut self, q: &[f64]) -> bool {
+        if !self.robot.within_limits(q) {
+            return false;
+        }
+        self.set_motion(q, q);
+        self.cover(q, PROBE_CAP).is_some()
+    }
+
+    /// False when the midpoint of q0 -> q1 is certainly not valid (as
+    /// [`Self::probe_state`]): the motion is then not free. A quick
+    /// refusal: true proves nothing.
+    pub fn probe_motion(&mut self, q0: &[f64], q1: &[f64]) -> bool {
+        self.set_motion(q0, q1);
+        self.midpoint_not_refused(q0, q1)
+    }
+
+    /// [`Self::probe_motion`] for the motion already set (keeps the warm
+    /// start of the certification).
+    fn midpoint_not_refused(&mut self, q0: &[f64], q1: &[f64]) -> bool {
+        let warm = self.last_limiting;
+        self.lerp(q0, q1, 0.5);
+        let q = std::mem::take(&mut self.q);
+        let ok = self.cover(&q, PROBE_CAP).is_some();
+        self.q = q;
+        self.last_limiting = warm;
+        ok
+    }
+
     /// Conservative advancement from q0 towards q1: the largest s in [0, 1]
     /// reached by steps of certified covering radii, stopping where the
     /// clearance margin above the floor falls below
@@ -839,7 +957,7 @@ impl<'a> MotionValidator<'a> {
         self.set_motion(q0, q1);
         let stop = self.options.advance_stop_m;
         let total: f64 = self.bound.iter().cloned().fold(0.0, f64::max);
-        let cover0 = self.cover(q0, 1.0)?;
+        let cover0 = self.cover(q0, ADVANCE_FIRST_CAP)?;
         if cover0 >= 1.0 {
             return Some(1.0);
         }
@@ -856,7 +974,8 @@ impl<'a> MotionValidator<'a> {
             if end.is_none() && s + h >= TARGET_COVER_FROM {
                 checks += 1;
                 end = Some(if self.robot.within_limits(q1) {
-                    self.cover(q1, 1.0).map_or(1.0, |h| 1.0 - h)
+                    // Capped at 1 - s: a longer radius meets s no better.
+                    self.cover(q1, 1.0 - s).map_or(1.0, |h| 1.0 - h)
                 } else {
                     1.0
                 });
@@ -1179,6 +1298,41 @@ mod tests {
         }
         println!("accepted {accepted}, refused {refused}");
         assert!(accepted > 5 && refused > 5, "{accepted} {refused}");
+    }
+
+    /// The probes refuse only what the certification refuses (a probe
+    /// finds a pair at or below the floor, so the motion is not free), and
+    /// they do refuse some blocked motions and states.
+    #[test]
+    fn probes_refuse_only_motions_the_certification_refuses() {
+        let robot = builtin("panda").unwrap();
+        let world = panda_world();
+        let mut v = MotionValidator::new(&robot, &world, ValidatorOptions::default());
+        let mut rng = Lcg::new(5);
+        let (mut motions_refused, mut states_refused) = (0, 0);
+        for _ in 0..200 {
+            let q0 = random_q(&robot, &mut rng);
+            let q1 = random_q(&robot, &mut rng);
+            if !v.probe_state(&q0) {
+                states_refused += 1;
+                assert!(
+                    v.clearance(&q0) <= 0.0,
+                    "a free state probed as in collision"
+                );
+                continue;
+            }
+            if !v.is_state_valid(&q0) || !v.is_state_valid(&q1) {
+                continue;
+            }
+            if !v.probe_motion(&q0, &q1) {
+                motions_refused += 1;
+                assert!(!v.check_motion(&q0, &q1), "a certified motion was refused");
+                let mid: Vec<f64> = q0.iter().zip(&q1).map(|(a, b)| 0.5 * (a + b)).collect();
+                assert!(v.clearance(&mid) <= 0.0);
+            }
+        }
+        println!("states refused {states_refused}, motions refused {motions_refused}");
+        assert!(states_refused > 5 && motions_refused > 5);
     }
 
     #[test]
