@@ -336,8 +336,6 @@ pub fn rrt_connect(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::{Obstacle, ObstacleShape, World};
-    use crate::math::Vec3;
     use crate::plan::ValidatorOptions;
     use crate::robot::builtin;
 
@@ -349,15 +347,7 @@ mod tests {
     #[test]
     fn paths_around_a_post_are_certified_with_and_without_bridges() {
         let robot = builtin("panda").unwrap();
-        let world = World::new(&[Obstacle {
-            name: "post".into(),
-            shape: ObstacleShape::Box {
-                center: Vec3::new(0.35, 0.0, 0.4),
-                half_extents: Vec3::new(0.05, 0.05, 0.4),
-                rotation: crate::math::Rot3::identity(),
-            },
-        }])
-        .unwrap();
+        let world = crate::plan::validator::post_world();
         let mut v = MotionValidator::new(&robot, &world, ValidatorOptions::default());
         let mut start = robot.named_state("ready").unwrap().to_vec();
         start[0] = -2.0;

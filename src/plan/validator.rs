@@ -1005,6 +1005,21 @@ impl<'a> MotionValidator<'a> {
     }
 }
 
+/// A test scene: a 10 x 10 x 80 cm post in front of the Panda, which joint 1
+/// swings the arm through (the scenario panda_post_goal's).
+#[cfg(test)]
+pub(crate) fn post_world() -> World {
+    World::new(&[Obstacle {
+        name: "post".into(),
+        shape: ObstacleShape::Box {
+            center: Vec3::new(0.35, 0.0, 0.4),
+            half_extents: Vec3::new(0.05, 0.05, 0.4),
+            rotation: crate::math::Rot3::identity(),
+        },
+    }])
+    .unwrap()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1338,15 +1353,7 @@ mod tests {
     #[test]
     fn a_motion_through_an_obstacle_is_refused() {
         let robot = builtin("panda").unwrap();
-        let world = World::new(&[Obstacle {
-            name: "post".into(),
-            shape: ObstacleShape::Box {
-                center: Vec3::new(0.35, 0.0, 0.4),
-                half_extents: Vec3::new(0.05, 0.05, 0.4),
-                rotation: crate::math::Rot3::identity(),
-            },
-        }])
-        .unwrap();
+        let world = post_world();
         let mut v = MotionValidator::new(&robot, &world, ValidatorOptions::default());
         // Joint 1 swings the arm through the post in front of it.
         let mut q0 = robot.named_state("ready").unwrap().to_vec();

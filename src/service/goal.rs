@@ -172,19 +172,22 @@ mod tests {
     use crate::robot::BuiltIns;
     use crate::service::ServiceConfig;
 
-    fn panda() -> Robot {
-        (*crate::robot::RobotResolver::named(&BuiltIns, "panda").unwrap()).clone()
+    /// The Panda in an empty world, and a goal answer's bound reserved for
+    /// it: (state, robot, world, bound, reservation).
+    async fn reserved() -> (AppState, Robot, World, SizeBound, Reservation) {
+        let state = AppState::new(ServiceConfig::default());
+        let robot = (*crate::robot::RobotResolver::named(&BuiltIns, "panda").unwrap()).clone();
+        let world = World::new(&[]).unwrap();
+        let mut options = PlannerOptions::default();
+        let (bound, reservation) = reserve_planned(&state, &robot, &world, &mut options, false)
+            .await
+            .unwrap();
+        (state, robot, world, bound, reservation)
     }
 
     #[tokio::test]
     async fn an_answer_with_more_waypoints_than_counted_grows_its_reservation() {
-        let state = AppState::new(ServiceConfig::default());
-        let (robot, world) = (panda(), World::new(&[]).unwrap());
-        let mut options = PlannerOptions::default();
-        let (mut bound, mut reservation) =
-            reserve_planned(&state, &robot, &world, &mut options, false)
-                .await
-                .unwrap();
+        let (state, robot, world, mut bound, mut reservation) = reserved().await;
         let before = reservation.bytes();
         // Within the count: unchanged.
         fit_waypoints(
@@ -216,13 +219,7 @@ mod tests {
 
     #[tokio::test]
     async fn a_budget_without_room_for_the_waypoints_is_503_busy() {
-        let state = AppState::new(ServiceConfig::default());
-        let (robot, world) = (panda(), World::new(&[]).unwrap());
-        let mut options = PlannerOptions::default();
-        let (mut bound, mut reservation) =
-            reserve_planned(&state, &robot, &world, &mut options, false)
-                .await
-                .unwrap();
+        let (state, robot, world, mut bound, mut reservation) = reserved().await;
         // Everything else of the budget taken by another request.
         let rest = state.budget.available_bytes();
         let deadline = tokio::time::Instant::now() + std::time::Duration::from_millis(50);
