@@ -422,9 +422,10 @@ impl Controller {
     /// The task-priority step for an m-row task Jacobian `jac` (weighted
     /// rows) and task velocity `v`: q_dot = J+ v + (I - J+ J) k0 grad V (or
     /// the smooth mode's implicit step, or the QP around it). Returns the
-    /// manipulability, lambda^2 and whether the QP was relaxed. `D` is `U3`
-    /// for the study's position task (fixed size, no allocation) and `Dyn`
-    /// for the others.
+    /// manipulability, lambda^2 and whether the QP was relaxed. `D` is the
+    /// task's fixed row count (`U3` for position and orientation tasks, `U5`
+    /// for position_axis, `U6` for pose), so J J^T and its Cholesky factor
+    /// live on the stack and the step allocates nothing.
     fn solve_task<D>(
         &mut self,
         robot: &Robot,
