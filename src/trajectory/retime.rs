@@ -385,6 +385,7 @@ pub fn topp_ra(
         &mut ddq[(len - 1) * n..],
     );
     grid.push(acc);
+    let inv_dq: Vec<f64> = dq.iter().map(|d| inv_or_zero(*d)).collect();
     let mut v_lim = vel_max.to_vec();
     let mut a_lim = acc_max.to_vec();
     let mut out = Retimed {
@@ -400,10 +401,17 @@ pub fn topp_ra(
         rounds: 0,
         samples: RetimedSamples::default(),
     };
-    let mut table = LineTable::default();
     loop {
-        table.build(&out.grid_s, &dq, &ddq, n, &v_lim, &a_lim);
-        let (sdot, sddot, grid_t, binding) = solve_grid(&out.grid_s, &mut table, &dq, &ddq)?;
+        let rows = Rows {
+            grid: &out.grid_s,
+            dq: &dq,
+            ddq: &ddq,
+            inv_dq: &inv_dq,
+            n,
+            v: &v_lim,
+            a: &a_lim,
+        };
+        let (sdot, sddot, grid_t, binding) = solve_grid(&rows)?;
         out.duration_s = *grid_t.last().unwrap_or(&0.0);
         (out.sdot, out.sddot, out.grid_t, out.binding) = (sdot, sddot, grid_t, binding);
         out.samples_into(options.sample_dt);
@@ -493,22 +501,30 @@ const NO_LOWER: Line = (f64::NEG_INFINITY, 0.0);
 /// An upper line no x makes active.
 const NO_UPPER: Line = (f64::INFINITY, 0.0);
 
-/// Every grid point's constraints as lines in (x, u), built once per round
-/// with that round's limits: per point k, joint j and end of interval k
-/// (k, then TOPP-RA's first-order interpolation of the row at k + 1 with
-/// x_{k+1} = x_k + 2 D_k u_k) one lower and one upper line, then one slot
-/// for the next controllable set's line (written by the backward pass), and
-/// the largest admissible x. The margins of the module docs are in the
-/// lines and bounds.
-#[derive(Default)]
-struct LineTable {
+/// The inputs of a round's constraints: the grid, q' and q'' at its points
+/// (row-major points x `n`) with the [`inv_or_zero`] reciprocals of q',
+/// and the round's limits `v` [rad/s] and `a` [rad/s^2].
+struct Rows<'a> {
+    grid: &'a [f64],
+    dq: &'a [f64],
+    ddq: &'a [f64],
+    inv_dq: &'a [f64],
     n: usize,
-    /// Lines per point: 2 n + 1.
-    stride: usize,
-    lower: Vec<Line>,
-    upper: Vec<Line>,
-    /// Per point: x <= x_max (velocity, and rows without u).
-    x_max: Vec<f64>,
+    v: &'a [f64],
+    a: &'a [f64],
+}
+
+/// Every grid point's constraint data for one round's limits, per point and
+/// joint: the velocity bound on x and the acceleration rows' limit and
+/// margin. The rows as lines in (x, u) (per point k, joint j and end of
+/// interval k (k, then TOPP-RA's first-order interpolation of the row at
+/// k + 1 with x_{k+1} = x_k + 2 D_k u_k) one lower and one upper line, then
+/// one slot for the next controllable set's line) are rebuilt from these
+/// into a [`PointLines`] when a pass reaches the point: a few hundred bytes
+/// of scratch instead of a table of lines (whose fresh pages cost more than
+/// the lines). The margins of the module docs are in the lines and bounds.
+#[derive(Default)]
+struct RowTable {
     /// Per point and joint: the velocity bound on x [rad^2/s^2].
     x_vel: Vec<f64>,
     /// Per point and joint: the acceleration rows' limit less the margin's
@@ -516,25 +532,58 @@ struct LineTable {
     lim: Vec<f64>,
     /// Per point and joint: the margin's growth with x (limit lim - nu x).
     nu: Vec<f64>,
-    /// 1 / q'_j at each point and joint (0 where |q'_j| <= 1e-12).
-    inv_dq: Vec<f64>,
+}
+
+/// One grid point's lines: 2 n + 1 lower and upper lines (joint j's row at
+/// end e in 2 j + e, the slot last), and [`Rows::inv_next`] per joint.
+struct PointLines {
+    lower: Vec<Line>,
+    upper: Vec<Line>,
+    inv_next: Vec<f64>,
+}
+
+impl PointLines {
+    fn new(n: usize) -> Self {
+        Self {
+            lower: vec![NO_LOWER; 2 * n + 1],
+            upper: vec![NO_UPPER; 2 * n + 1],
+            inv_next: vec![0.0; n],
+        }
+    }
 }
 
 /// Rows |d1 u + d2 x| <= a with |d1| at most this are bounds on x alone.
 const MIN_D1: f64 = 1e-12;
 
-impl LineTable {
-    /// The lines of `grid` (q' = `dq`, q'' = `ddq`, row-major points x `n`)
-    /// under the limits `v` [rad/s] and `a` [rad/s^2]; buffers reused.
-    fn build(&mut self, grid: &[f64], dq: &[f64], ddq: &[f64], n: usize, v: &[f64], a: &[f64]) {
-        let len = grid.len();
-        let stride = 2 * n + 1;
-        self.n = n;
-        self.stride = stride;
-        for (buf, fill) in [(&mut self.lower, NO_LOWER), (&mut self.upper, NO_UPPER)] {
-            buf.clear();
-            buf.resize(len * stride, fill);
-        }
+/// 1 / d, or 0 where |d| <= [`MIN_D1`].
+fn inv_or_zero(d: f64) -> f64 {
+    if d.abs() > MIN_D1 {
+        1.0 / d
+    } else {
+        0.0
+    }
+}
+
+impl Rows<'_> {
+    /// 1 / q'_j at the far end of interval k ([`inv_or_zero`]) as TOPP-RA's
+    /// row there interpolates it: q'_{k+1} + 2 D_k q''_{k+1}.
+    fn inv_next(&self, k: usize, j: usize) -> f64 {
+        let i = (k + 1) * self.n + j;
+        inv_or_zero(self.dq[i] + 2.0 * (self.grid[k + 1] - self.grid[k]) * self.ddq[i])
+    }
+}
+
+/// The lower and upper line of the row |q' u + q'' x| <= lim - m1 x with
+/// `inv` = 1 / q' (not 0) and `d2` = q''.
+fn row_lines(lim: f64, m1: f64, inv: f64, d2: f64) -> (Line, Line) {
+    let (c, dv) = (lim * inv.abs(), m1 * inv.abs());
+    let slope = -d2 * inv;
+    ((-c, slope + dv), (c, slope - dv))
+}
+
+impl RowTable {
+    /// Cleared for `len` points of `n` joints (no velocity bound yet).
+    fn reset(&mut self, len: usize, n: usize) {
         for (buf, fill) in [
             (&mut self.x_vel, f64::INFINITY),
             (&mut self.lim, 0.0),
@@ -543,123 +592,135 @@ impl LineTable {
             buf.clear();
             buf.resize(len * n, fill);
         }
-        self.x_max.clear();
-        self.x_max.resize(len, 0.0);
-        self.inv_dq.clear();
-        self.inv_dq.extend(
-            dq.iter()
-                .map(|d| if d.abs() > MIN_D1 { 1.0 / d } else { 0.0 }),
-        );
-        let mut inv_next = vec![0.0; n];
-        for k in 0..len - 1 {
-            let d = grid[k + 1] - grid[k];
-            let (i0, i1) = (k * n, (k + 1) * n);
-            // Velocity inside interval k: q'_j(f) = p0 + b1 f + b2 f^2 / 2
-            // for the fraction f in [0, 1] (b1 = D q''_j(s_k), b2 = D^2 q'''_j).
-            for j in 0..n {
-                let (p0, p1) = (dq[i0 + j], dq[i1 + j]);
-                let b1 = d * ddq[i0 + j];
-                let b2 = d * (ddq[i1 + j] - ddq[i0 + j]);
-                let (mut q_min, mut q_max) = (p0.abs().min(p1.abs()), p0.abs().max(p1.abs()));
-                let mut r_min = self.inv_dq[i0 + j].abs().max(self.inv_dq[i1 + j].abs());
-                if p0 * p1 <= 0.0 || r_min == 0.0 {
-                    q_min = 0.0;
-                }
-                // q' has its extremum inside where q'' changes sign.
-                if b1 * (b1 + b2) < 0.0 {
-                    let qv = p0 - 0.5 * b1 * b1 / b2;
-                    q_max = q_max.max(qv.abs());
-                    if qv * p0 <= 0.0 {
-                        q_min = 0.0;
-                    } else if qv.abs() < q_min {
-                        q_min = qv.abs();
-                        r_min = 1.0 / q_min;
-                    }
-                }
-                if q_max <= MIN_D1 {
-                    continue;
-                }
-                let wb = 1.0 / (q_max * q_max);
-                let (mut w0, mut w1) = (wb, wb);
-                if q_min > 0.0 {
-                    // |X''| / v^2 <= 6 q'_f^2 / q'^4 + 2 |q'_ff| / |q'|^3.
-                    let q2 = b1.abs().max((b1 + b2).abs());
-                    let r2 = r_min * r_min;
-                    let bound = (6.0 * q2 * q2 * r2 + 2.0 * b2.abs() * r_min) * r2 / 8.0;
-                    let (e0, e1) = (self.inv_dq[i0 + j], self.inv_dq[i1 + j]);
-                    let (a0, a1) = (e0 * e0 - bound, e1 * e1 - bound);
-                    if a0 + a1 > 2.0 * wb {
-                        (w0, w1) = (a0, a1);
-                    }
-                }
-                let v2 = v[j] * v[j];
-                self.x_vel[i0 + j] = self.x_vel[i0 + j].min(v2 * w0);
-                self.x_vel[i1 + j] = self.x_vel[i1 + j].min(v2 * w1);
-            }
-            let x_vel = self.x_vel[i0..i1]
-                .iter()
-                .copied()
-                .fold(f64::INFINITY, f64::min);
-            // |u| <= u0 + u1 x from the one row tightest at x_vel / 4.
-            let x_ref = if x_vel.is_finite() { 0.25 * x_vel } else { 0.0 };
-            let (mut u0, mut u1, mut best) = (f64::INFINITY, 0.0, f64::INFINITY);
-            for j in 0..n {
-                let d2_next = ddq[i1 + j];
-                let d1_next = dq[i1 + j] + 2.0 * d * d2_next;
-                inv_next[j] = if d1_next.abs() > MIN_D1 {
-                    1.0 / d1_next
-                } else {
-                    0.0
-                };
-                for (inv, d2) in [(self.inv_dq[i0 + j], ddq[i0 + j]), (inv_next[j], d2_next)] {
-                    let (c0, c1) = (a[j] * inv.abs(), d2.abs() * inv.abs());
-                    if inv != 0.0 && c0 + c1 * x_ref < best {
-                        (u0, u1, best) = (c0, c1, c0 + c1 * x_ref);
-                    }
-                }
-            }
-            let mut x_max = x_vel;
-            let base = k * stride;
-            for j in 0..n {
-                // |c| / 8 <= (5/8) |b2| |u|.
-                let g = 0.625 * (ddq[i1 + j] - ddq[i0 + j]).abs() * d;
-                let (m0, m1) = if g == 0.0 {
-                    (0.0, 0.0)
-                } else {
-                    (g * u0, g * u1)
-                };
-                // A margin over half the limit (a sharp bend at a high speed
-                // bound): the sample check decides.
-                let lim = (a[j] - m0).max(0.5 * a[j]);
-                self.lim[i0 + j] = lim;
-                self.nu[i0 + j] = m1;
-                let ends = [
-                    (self.inv_dq[i0 + j], ddq[i0 + j]),
-                    (inv_next[j], ddq[i1 + j]),
-                ];
-                for (e, (inv, d2)) in ends.into_iter().enumerate() {
-                    if inv != 0.0 {
-                        let (c, dv) = (lim * inv.abs(), m1 * inv.abs());
-                        let slope = -d2 * inv;
-                        self.lower[base + 2 * j + e] = (-c, slope + dv);
-                        self.upper[base + 2 * j + e] = (c, slope - dv);
-                    } else if d2 != 0.0 || m1 != 0.0 {
-                        x_max = x_max.min(lim / (d2.abs() + m1));
-                    }
-                }
-            }
-            self.x_max[k] = x_max;
-        }
-        // The last point: at rest; its acceleration is the last interval's.
-        let (l0, l1) = ((len - 2) * n, (len - 1) * n);
-        self.lim.copy_within(l0..l1, l1);
-        self.nu.copy_within(l0..l1, l1);
     }
 
-    /// Point k's lines: (lower, upper), the slot last.
-    fn lines_mut(&mut self, k: usize) -> (&mut [Line], &mut [Line]) {
-        let r = k * self.stride..(k + 1) * self.stride;
-        (&mut self.lower[r.clone()], &mut self.upper[r])
+    /// Interval k's velocity bounds into `x_vel` at points k and k + 1.
+    fn add_interval_velocity(&mut self, r: &Rows<'_>, k: usize) {
+        let (n, dq, ddq) = (r.n, r.dq, r.ddq);
+        let d = r.grid[k + 1] - r.grid[k];
+        let (i0, i1) = (k * n, (k + 1) * n);
+        // Velocity inside interval k: q'_j(f) = p0 + b1 f + b2 f^2 / 2
+        // for the fraction f in [0, 1] (b1 = D q''_j(s_k), b2 = D^2 q'''_j).
+        for j in 0..n {
+            let (p0, p1) = (dq[i0 + j], dq[i1 + j]);
+            let (e0, e1) = (r.inv_dq[i0 + j], r.inv_dq[i1 + j]);
+            let b1 = d * ddq[i0 + j];
+            let b2 = d * (ddq[i1 + j] - ddq[i0 + j]);
+            let (mut q_min, mut q_max) = (p0.abs().min(p1.abs()), p0.abs().max(p1.abs()));
+            let mut r_min = e0.abs().max(e1.abs());
+            if p0 * p1 <= 0.0 || r_min == 0.0 {
+                q_min = 0.0;
+            }
+            // q' has its extremum inside where q'' changes sign.
+            if b1 * (b1 + b2) < 0.0 {
+                let qv = p0 - 0.5 * b1 * b1 / b2;
+                q_max = q_max.max(qv.abs());
+                if qv * p0 <= 0.0 {
+                    q_min = 0.0;
+                } else if qv.abs() < q_min {
+                    q_min = qv.abs();
+                    r_min = 1.0 / q_min;
+                }
+            }
+            if q_max <= MIN_D1 {
+                continue;
+            }
+            let wb = 1.0 / (q_max * q_max);
+            let (mut w0, mut w1) = (wb, wb);
+            if q_min > 0.0 {
+                // |X''| / v^2 <= 6 q'_f^2 / q'^4 + 2 |q'_ff| / |q'|^3.
+                let q2 = b1.abs().max((b1 + b2).abs());
+                let r2 = r_min * r_min;
+                let bound = (6.0 * q2 * q2 * r2 + 2.0 * b2.abs() * r_min) * r2 / 8.0;
+                let (a0, a1) = (e0 * e0 - bound, e1 * e1 - bound);
+                if a0 + a1 > 2.0 * wb {
+                    (w0, w1) = (a0, a1);
+                }
+            }
+            let v2 = r.v[j] * r.v[j];
+            self.x_vel[i0 + j] = self.x_vel[i0 + j].min(v2 * w0);
+            self.x_vel[i1 + j] = self.x_vel[i1 + j].min(v2 * w1);
+        }
+    }
+
+    /// Point k's (k < last) acceleration rows as lines into `lines` (all
+    /// but the slot), their limits and margins into `lim` and `nu`; returns
+    /// the largest admissible x. Needs point k's final `x_vel` (intervals
+    /// k - 1 and k added).
+    fn point_lines(&mut self, r: &Rows<'_>, k: usize, lines: &mut PointLines) -> f64 {
+        let (n, ddq, a) = (r.n, r.ddq, r.a);
+        let d = r.grid[k + 1] - r.grid[k];
+        let (i0, i1) = (k * n, (k + 1) * n);
+        let x_vel = self.x_vel[i0..i1]
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
+        // |u| <= u0 + u1 x from the one row tightest at x_vel / 4.
+        let x_ref = if x_vel.is_finite() { 0.25 * x_vel } else { 0.0 };
+        let (mut u0, mut u1, mut best) = (f64::INFINITY, 0.0, f64::INFINITY);
+        for j in 0..n {
+            lines.inv_next[j] = r.inv_next(k, j);
+            for (inv, d2) in [
+                (r.inv_dq[i0 + j], ddq[i0 + j]),
+                (lines.inv_next[j], ddq[i1 + j]),
+            ] {
+                let (c0, c1) = (a[j] * inv.abs(), d2.abs() * inv.abs());
+                if inv != 0.0 && c0 + c1 * x_ref < best {
+                    (u0, u1, best) = (c0, c1, c0 + c1 * x_ref);
+                }
+            }
+        }
+        let mut x_max = x_vel;
+        for j in 0..n {
+            // |c| / 8 <= (5/8) |b2| |u|.
+            let g = 0.625 * (ddq[i1 + j] - ddq[i0 + j]).abs() * d;
+            let (m0, m1) = if g == 0.0 {
+                (0.0, 0.0)
+            } else {
+                (g * u0, g * u1)
+            };
+            // A margin over half the limit (a sharp bend at a high speed
+            // bound): the sample check decides.
+            let lim = (a[j] - m0).max(0.5 * a[j]);
+            self.lim[i0 + j] = lim;
+            self.nu[i0 + j] = m1;
+            let ends = [
+                (r.inv_dq[i0 + j], ddq[i0 + j]),
+                (lines.inv_next[j], ddq[i1 + j]),
+            ];
+            for (e, (inv, d2)) in ends.into_iter().enumerate() {
+                (lines.lower[2 * j + e], lines.upper[2 * j + e]) = if inv != 0.0 {
+                    row_lines(lim, m1, inv, d2)
+                } else {
+                    if d2 != 0.0 || m1 != 0.0 {
+                        x_max = x_max.min(lim / (d2.abs() + m1));
+                    }
+                    (NO_LOWER, NO_UPPER)
+                };
+            }
+        }
+        x_max
+    }
+
+    /// Point k's (k < last) upper lines again (all but the slot) from the
+    /// stored limits and margins: the lines [`RowTable::point_lines`] built.
+    fn upper_lines(&self, r: &Rows<'_>, k: usize, upper: &mut [Line]) {
+        let (n, ddq) = (r.n, r.ddq);
+        let (i0, i1) = (k * n, (k + 1) * n);
+        for j in 0..n {
+            let (lim, m1) = (self.lim[i0 + j], self.nu[i0 + j]);
+            let ends = [
+                (r.inv_dq[i0 + j], ddq[i0 + j]),
+                (r.inv_next(k, j), ddq[i1 + j]),
+            ];
+            for (e, (inv, d2)) in ends.into_iter().enumerate() {
+                upper[2 * j + e] = if inv != 0.0 {
+                    row_lines(lim, m1, inv, d2).1
+                } else {
+                    NO_UPPER
+                };
+            }
+        }
     }
 }
 
@@ -774,30 +835,37 @@ type GridSolution = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<Binding>);
 
 /// TOPP-RA on the grid: backward controllable sets, greedy forward pass,
 /// times and binding constraints.
-fn solve_grid(
-    grid: &[f64],
-    table: &mut LineTable,
-    dq: &[f64],
-    ddq: &[f64],
-) -> Result<GridSolution, RetimeError> {
-    let n = table.n;
+fn solve_grid(r: &Rows<'_>) -> Result<GridSolution, RetimeError> {
+    let (grid, dq, ddq, n) = (r.grid, r.dq, r.ddq, r.n);
     let last = grid.len() - 1;
     let slot = 2 * n;
-    // Backward: K_last = {0}; K_k = {x: exists u, x + 2 D u in K_{k+1}}.
+    let mut lines = PointLines::new(n);
+    // Freed before the samples are made (which then take its memory).
+    let mut table = RowTable::default();
+    table.reset(grid.len(), n);
+    // Backward: K_last = {0}; K_k = {x: exists u, x + 2 D u in K_{k+1}};
+    // point k's rows once intervals k and k - 1 gave its velocity bounds.
     let mut lo = vec![0.0; grid.len()];
     let mut hi = vec![0.0; grid.len()];
+    table.add_interval_velocity(r, last - 1);
     for k in (0..last).rev() {
+        if k > 0 {
+            table.add_interval_velocity(r, k - 1);
+        }
+        let x_max = table.point_lines(r, k, &mut lines);
         let d2 = 2.0 * (grid[k + 1] - grid[k]);
-        let x_max = table.x_max[k];
-        let (lower, upper) = table.lines_mut(k);
         // The next set's bounds as the slot's two lines.
-        lower[slot] = (lo[k + 1] / d2, -1.0 / d2);
-        upper[slot] = (hi[k + 1] / d2, -1.0 / d2);
-        let (a_k, b_k) =
-            feasible_from_rest(lower, upper, x_max).ok_or(RetimeError::Infeasible { index: k })?;
+        lines.lower[slot] = (lo[k + 1] / d2, -1.0 / d2);
+        lines.upper[slot] = (hi[k + 1] / d2, -1.0 / d2);
+        let (a_k, b_k) = feasible_from_rest(&lines.lower, &lines.upper, x_max)
+            .ok_or(RetimeError::Infeasible { index: k })?;
         lo[k] = a_k;
         hi[k] = b_k;
     }
+    // The last point: at rest; its acceleration is the last interval's.
+    let (l0, l1) = ((last - 1) * n, last * n);
+    table.lim.copy_within(l0..l1, l1);
+    table.nu.copy_within(l0..l1, l1);
     if lo[0] > 0.0 {
         return Err(RetimeError::Infeasible { index: 0 });
     }
@@ -807,7 +875,9 @@ fn solve_grid(
     let mut u = vec![0.0; last];
     for k in 0..last {
         let d2 = 2.0 * (grid[k + 1] - grid[k]);
-        let (_, upper) = table.lines_mut(k);
+        let upper = &mut lines.upper;
+        table.upper_lines(r, k, &mut upper[..slot]);
+        upper[slot] = (hi[k + 1] / d2, -1.0 / d2);
         let uk = upper
             .iter()
             .map(|(g, d)| g + d * x[k])
