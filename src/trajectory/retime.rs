@@ -33,7 +33,7 @@
 
 use crate::math::VecN;
 
-use super::spline::{CubicSpline, SplineError};
+use super::spline::{eval_power_into, CubicSpline, SplineError};
 
 /// Relative excess over a limit that the sample check tolerates (rounding
 /// of the finite differences; the acceptance slack is 1e-6).
@@ -288,6 +288,8 @@ impl serde::Serialize for RetimedSamples {
 #[derive(Clone, Debug)]
 pub struct Retimed {
     spline: CubicSpline,
+    /// The spline's power basis ([`CubicSpline::power_basis`]).
+    power: Vec<[f64; 4]>,
     grid_s: Vec<f64>,
     grid_t: Vec<f64>,
     sdot: Vec<f64>,
@@ -352,8 +354,7 @@ pub fn topp_ra(
         SplineError::TooFewKnots { got } => RetimeError::TooFewWaypoints { got },
         _ => RetimeError::BadWaypoint { index: 0 },
     })?;
-    // Grid: the knots, each interval split evenly to reach min_grid; q' and
-    // q'' at each point from its piece (the last point: the last piece's end).
+    // Grid: the knots, each interval split evenly to reach min_grid.
     let per = options
         .min_grid
         .div_ceil(n_way - 1)
@@ -361,34 +362,14 @@ pub fn topp_ra(
         .max(1);
     let len = (n_way - 1) * per + 1;
     let mut grid = Vec::with_capacity(len);
-    let (mut dq, mut ddq) = (vec![0.0; len * n], vec![0.0; len * n]);
-    let mut y = vec![0.0; n];
-    for (i, w) in s.windows(2).enumerate() {
-        for k in 0..per {
-            let sk = w[0] + (w[1] - w[0]) * k as f64 / per as f64;
-            let g = grid.len();
-            spline.eval_piece_into(
-                i,
-                sk,
-                &mut y,
-                &mut dq[g * n..(g + 1) * n],
-                &mut ddq[g * n..(g + 1) * n],
-            );
-            grid.push(sk);
-        }
+    for w in s.windows(2) {
+        grid.extend((0..per).map(|k| w[0] + (w[1] - w[0]) * k as f64 / per as f64));
     }
-    spline.eval_piece_into(
-        n_way - 2,
-        acc,
-        &mut y,
-        &mut dq[(len - 1) * n..],
-        &mut ddq[(len - 1) * n..],
-    );
     grid.push(acc);
-    let inv_dq: Vec<f64> = dq.iter().map(|d| inv_or_zero(*d)).collect();
     let mut v_lim = vel_max.to_vec();
     let mut a_lim = acc_max.to_vec();
     let mut out = Retimed {
+        power: spline.power_basis(),
         spline,
         grid_s: grid,
         grid_t: Vec::new(),
@@ -402,6 +383,10 @@ pub fn topp_ra(
         samples: RetimedSamples::default(),
     };
     loop {
+        // The grid's derivatives per round, freed before the samples are
+        // made (which then reuse their memory).
+        let (dq, ddq) = grid_derivatives(&out.spline, &out.grid_s, per);
+        let inv_dq: Vec<f64> = dq.iter().map(|d| inv_or_zero(*d)).collect();
         let rows = Rows {
             grid: &out.grid_s,
             dq: &dq,
@@ -412,10 +397,12 @@ pub fn topp_ra(
             a: &a_lim,
         };
         let (sdot, sddot, grid_t, binding) = solve_grid(&rows)?;
+        drop((dq, ddq, inv_dq));
         out.duration_s = *grid_t.last().unwrap_or(&0.0);
         (out.sdot, out.sddot, out.grid_t, out.binding) = (sdot, sddot, grid_t, binding);
-        out.samples_into(options.sample_dt);
-        let (rv, ra) = sample_ratios(&out.samples, vel_max, acc_max);
+        let mut check = RatioCheck::new(vel_max, acc_max);
+        out.samples_into(options.sample_dt, &mut check);
+        let (rv, ra) = (check.rv, check.ra);
         out.max_velocity_ratio = rv;
         out.max_acceleration_ratio = ra;
         // Rounding of the differences themselves is ~1e-10 relative: below
@@ -433,6 +420,21 @@ pub fn topp_ra(
         }
         out.rounds += 1;
     }
+}
+
+/// q' and q'' at the grid points (row-major points x joints), each from its
+/// spline piece (`per` points a piece; the last point: the last piece's end).
+fn grid_derivatives(spline: &CubicSpline, grid: &[f64], per: usize) -> (Vec<f64>, Vec<f64>) {
+    let n = spline.dim();
+    let last_piece = spline.knots().len() - 2;
+    let (mut dq, mut ddq) = (vec![0.0; grid.len() * n], vec![0.0; grid.len() * n]);
+    let mut y = vec![0.0; n];
+    for (g, &sg) in grid.iter().enumerate() {
+        let r = g * n..(g + 1) * n;
+        let piece = (g / per).min(last_piece);
+        spline.eval_piece_into(piece, sg, &mut y, &mut dq[r.clone()], &mut ddq[r]);
+    }
+    (dq, ddq)
 }
 
 /// Largest |q_dot_j| / v_j and |q_ddot_j| / a_j over the samples, by
@@ -515,8 +517,8 @@ struct Rows<'a> {
 }
 
 /// Every grid point's constraint data for one round's limits, per point and
-/// joint: the velocity bound on x and the acceleration rows' limit and
-/// margin. The rows as lines in (x, u) (per point k, joint j and end of
+/// joint the velocity bound on x, per point the bound on |u| that the
+/// acceleration rows' margins scale ([`Rows::accel_limit`]). The rows as lines in (x, u) (per point k, joint j and end of
 /// interval k (k, then TOPP-RA's first-order interpolation of the row at
 /// k + 1 with x_{k+1} = x_k + 2 D_k u_k) one lower and one upper line, then
 /// one slot for the next controllable set's line) are rebuilt from these
@@ -527,11 +529,8 @@ struct Rows<'a> {
 struct RowTable {
     /// Per point and joint: the velocity bound on x [rad^2/s^2].
     x_vel: Vec<f64>,
-    /// Per point and joint: the acceleration rows' limit less the margin's
-    /// constant part [rad/s^2] (the last point: the last interval's).
-    lim: Vec<f64>,
-    /// Per point and joint: the margin's growth with x (limit lim - nu x).
-    nu: Vec<f64>,
+    /// Per point k < last: |u| <= u0 + u1 x on interval k (the margins').
+    u_bound: Vec<(f64, f64)>,
 }
 
 /// One grid point's lines: 2 n + 1 lower and upper lines (joint j's row at
@@ -571,6 +570,24 @@ impl Rows<'_> {
         let i = (k + 1) * self.n + j;
         inv_or_zero(self.dq[i] + 2.0 * (self.grid[k + 1] - self.grid[k]) * self.ddq[i])
     }
+
+    /// Joint j's acceleration rows on interval k (k < last) with |u| <= u0
+    /// + u1 x there: (lim, nu), the row's limit lim - nu x [rad/s^2] (the
+    /// limit less the margin of the module docs; lim: less its constant
+    /// part, nu: its growth with x).
+    fn accel_limit(&self, k: usize, j: usize, (u0, u1): (f64, f64)) -> (f64, f64) {
+        let (i0, i1) = (k * self.n + j, (k + 1) * self.n + j);
+        // |c| / 8 <= (5/8) |b2| |u|.
+        let g = 0.625 * (self.ddq[i1] - self.ddq[i0]).abs() * (self.grid[k + 1] - self.grid[k]);
+        let (m0, m1) = if g == 0.0 {
+            (0.0, 0.0)
+        } else {
+            (g * u0, g * u1)
+        };
+        // A margin over half the limit (a sharp bend at a high speed
+        // bound): the sample check decides.
+        ((self.a[j] - m0).max(0.5 * self.a[j]), m1)
+    }
 }
 
 /// The lower and upper line of the row |q' u + q'' x| <= lim - m1 x with
@@ -584,14 +601,10 @@ fn row_lines(lim: f64, m1: f64, inv: f64, d2: f64) -> (Line, Line) {
 impl RowTable {
     /// Cleared for `len` points of `n` joints (no velocity bound yet).
     fn reset(&mut self, len: usize, n: usize) {
-        for (buf, fill) in [
-            (&mut self.x_vel, f64::INFINITY),
-            (&mut self.lim, 0.0),
-            (&mut self.nu, 0.0),
-        ] {
-            buf.clear();
-            buf.resize(len * n, fill);
-        }
+        self.x_vel.clear();
+        self.x_vel.resize(len * n, f64::INFINITY);
+        self.u_bound.clear();
+        self.u_bound.resize(len - 1, (0.0, 0.0));
     }
 
     /// Interval k's velocity bounds into `x_vel` at points k and k + 1.
@@ -644,12 +657,11 @@ impl RowTable {
     }
 
     /// Point k's (k < last) acceleration rows as lines into `lines` (all
-    /// but the slot), their limits and margins into `lim` and `nu`; returns
-    /// the largest admissible x. Needs point k's final `x_vel` (intervals
-    /// k - 1 and k added).
+    /// but the slot), the bound on |u| of their margins into `u_bound`;
+    /// returns the largest admissible x. Needs point k's final `x_vel`
+    /// (intervals k - 1 and k added).
     fn point_lines(&mut self, r: &Rows<'_>, k: usize, lines: &mut PointLines) -> f64 {
         let (n, ddq, a) = (r.n, r.ddq, r.a);
-        let d = r.grid[k + 1] - r.grid[k];
         let (i0, i1) = (k * n, (k + 1) * n);
         let x_vel = self.x_vel[i0..i1]
             .iter()
@@ -671,19 +683,9 @@ impl RowTable {
             }
         }
         let mut x_max = x_vel;
+        self.u_bound[k] = (u0, u1);
         for j in 0..n {
-            // |c| / 8 <= (5/8) |b2| |u|.
-            let g = 0.625 * (ddq[i1 + j] - ddq[i0 + j]).abs() * d;
-            let (m0, m1) = if g == 0.0 {
-                (0.0, 0.0)
-            } else {
-                (g * u0, g * u1)
-            };
-            // A margin over half the limit (a sharp bend at a high speed
-            // bound): the sample check decides.
-            let lim = (a[j] - m0).max(0.5 * a[j]);
-            self.lim[i0 + j] = lim;
-            self.nu[i0 + j] = m1;
+            let (lim, m1) = r.accel_limit(k, j, (u0, u1));
             let ends = [
                 (r.inv_dq[i0 + j], ddq[i0 + j]),
                 (lines.inv_next[j], ddq[i1 + j]),
@@ -703,12 +705,12 @@ impl RowTable {
     }
 
     /// Point k's (k < last) upper lines again (all but the slot) from the
-    /// stored limits and margins: the lines [`RowTable::point_lines`] built.
+    /// stored bound on |u|: the lines [`RowTable::point_lines`] built.
     fn upper_lines(&self, r: &Rows<'_>, k: usize, upper: &mut [Line]) {
         let (n, ddq) = (r.n, r.ddq);
         let (i0, i1) = (k * n, (k + 1) * n);
         for j in 0..n {
-            let (lim, m1) = (self.lim[i0 + j], self.nu[i0 + j]);
+            let (lim, m1) = r.accel_limit(k, j, self.u_bound[k]);
             let ends = [
                 (r.inv_dq[i0 + j], ddq[i0 + j]),
                 (r.inv_next(k, j), ddq[i1 + j]),
@@ -757,6 +759,38 @@ fn feasible_from_rest(lower: &[Line], upper: &[Line], x_max: f64) -> Option<(f64
     Some((0.0, newton_edge(lower, upper, x_max, x_max, true)?))
 }
 
+/// The first of `lines` with the largest value at `x` (`sign` 1: the
+/// lower envelope's line) or the smallest (`sign` -1: the upper one's);
+/// (0, 0) if every value is infinite that way (no line active).
+///
+/// The extreme value is found first in four independent lanes (no chain of
+/// selects from line to line), then its first line.
+#[inline]
+fn active_line(lines: &[Line], x: f64, sign: f64) -> Line {
+    let value = |&(a, b): &Line| sign * (a + b * x);
+    let mut lanes = [f64::NEG_INFINITY; 4];
+    let mut chunks = lines.chunks_exact(4);
+    for chunk in &mut chunks {
+        for (m, l) in lanes.iter_mut().zip(chunk) {
+            let v = value(l);
+            *m = if v > *m { v } else { *m };
+        }
+    }
+    for (m, l) in lanes.iter_mut().zip(chunks.remainder()) {
+        let v = value(l);
+        *m = if v > *m { v } else { *m };
+    }
+    let best = lanes[0].max(lanes[1]).max(lanes[2].max(lanes[3]));
+    if best == f64::NEG_INFINITY {
+        return (0.0, 0.0);
+    }
+    lines
+        .iter()
+        .find(|l| value(l) == best)
+        .copied()
+        .unwrap_or((0.0, 0.0))
+}
+
 /// The feasible edge reached from `x` moving left (`from_right`) or right;
 /// None when no feasible x in [0, x_max] lies on that side.
 fn newton_edge(
@@ -768,24 +802,8 @@ fn newton_edge(
 ) -> Option<f64> {
     let mut previous: Option<[f64; 4]> = None;
     for _ in 0..4 * (lower.len() + upper.len()) {
-        // The active lines, by selects rather than branches (which way a
-        // comparison goes is not predictable).
-        let (mut al, mut be, mut lmax) = (0.0, 0.0, f64::NEG_INFINITY);
-        for &(a, b) in lower {
-            let v = a + b * x;
-            let more = v > lmax;
-            al = if more { a } else { al };
-            be = if more { b } else { be };
-            lmax = if more { v } else { lmax };
-        }
-        let (mut ga, mut de, mut umin) = (0.0, 0.0, f64::INFINITY);
-        for &(g, d) in upper {
-            let v = g + d * x;
-            let less = v < umin;
-            ga = if less { g } else { ga };
-            de = if less { d } else { de };
-            umin = if less { v } else { umin };
-        }
+        let (al, be) = active_line(lower, x, 1.0);
+        let (ga, de) = active_line(upper, x, -1.0);
         // The pairwise form's tolerance: (be - de) x <= ga - al + slack.
         let slack = 1e-12 * (ga.abs() + al.abs()).max(1.0);
         let (c, r) = (be - de, ga - al);
@@ -862,10 +880,6 @@ fn solve_grid(r: &Rows<'_>) -> Result<GridSolution, RetimeError> {
         lo[k] = a_k;
         hi[k] = b_k;
     }
-    // The last point: at rest; its acceleration is the last interval's.
-    let (l0, l1) = ((last - 1) * n, last * n);
-    table.lim.copy_within(l0..l1, l1);
-    table.nu.copy_within(l0..l1, l1);
     if lo[0] > 0.0 {
         return Err(RetimeError::Infeasible { index: 0 });
     }
@@ -908,13 +922,16 @@ fn solve_grid(r: &Rows<'_>) -> Result<GridSolution, RetimeError> {
     let s_end = grid[last] - grid[0];
     let frac = |k: usize| (grid[k] - grid[0]) / s_end;
     for k in 0..=last {
-        let uk = u[k.min(last - 1)];
+        // (The last point, at rest, has the last interval's acceleration.)
+        let ki = k.min(last - 1);
+        let uk = u[ki];
         for j in 0..n {
             let i = k * n + j;
             let (d1, d2) = (dq[i], ddq[i]);
+            let (lim, nu) = r.accel_limit(ki, j, table.u_bound[ki]);
             let active = [
                 x[k] >= table.x_vel[i] * (1.0 - 2e-6),
-                (d1 * uk + d2 * x[k]).abs() >= (table.lim[i] - table.nu[i] * x[k]) * (1.0 - 1e-6),
+                (d1 * uk + d2 * x[k]).abs() >= (lim - nu * x[k]) * (1.0 - 1e-6),
             ];
             for c in 0..2 {
                 if active[c] {
@@ -1030,7 +1047,8 @@ impl Retimed {
         let n = self.spline.dim();
         let (q, rest) = out.split_at_mut(n);
         let (d1, d2) = rest.split_at_mut(n);
-        self.spline.eval_piece_into(piece, s, q, d1, d2);
+        let t = s - self.spline.knots()[piece];
+        eval_power_into(&self.power[piece * n..(piece + 1) * n], t, q, d1, d2);
         for (a, b) in d1.iter_mut().zip(d2.iter_mut()) {
             *b = *b * sd * sd + *a * u;
             *a *= sd;
@@ -1041,38 +1059,54 @@ impl Retimed {
     /// step between dt/2 and 3 dt/2, so that differences stay well scaled).
     pub fn sample_every(&self, dt: f64) -> RetimedSamples {
         let mut samples = RetimedSamples::default();
-        self.sample_into(dt, &mut samples);
+        self.sample_into(dt, &mut samples, None);
         samples
     }
 
-    /// [`Retimed::sample_every`] into `self.samples` (its buffers reused).
-    fn samples_into(&mut self, dt: f64) {
+    /// [`Retimed::sample_every`] into `self.samples` (its buffers reused),
+    /// each sample's central differences into `check` as it is made.
+    fn samples_into(&mut self, dt: f64, check: &mut RatioCheck) {
         let mut samples = std::mem::take(&mut self.samples);
-        self.sample_into(dt, &mut samples);
+        self.sample_into(dt, &mut samples, Some(check));
         self.samples = samples;
     }
 
-    /// [`Retimed::sample_every`] into `samples` (cleared first). The grid
-    /// interval and the spline piece are followed from sample to sample
-    /// instead of searched.
-    fn sample_into(&self, dt: f64, samples: &mut RetimedSamples) {
+    /// [`Retimed::sample_every`] into `samples` (cleared first), and with
+    /// `check` [`sample_ratios`]'s differences as the samples are made. The
+    /// grid interval and the spline piece are followed from sample to
+    /// sample instead of searched.
+    fn sample_into(
+        &self,
+        dt: f64,
+        samples: &mut RetimedSamples,
+        mut check: Option<&mut RatioCheck>,
+    ) {
         let n = self.spline.dim();
         let regular = self.regular_samples(dt);
-        samples.dim = n;
-        samples.t.clear();
-        samples.t.extend((0..regular).map(|i| i as f64 * dt));
-        samples.t.push(self.duration_s);
-        samples.values.clear();
-        samples.values.resize(samples.t.len() * 3 * n, 0.0);
+        let RetimedSamples { dim, t, values } = samples;
+        *dim = n;
+        t.clear();
+        t.extend((0..regular).map(|i| i as f64 * dt));
+        t.push(self.duration_s);
+        values.clear();
+        values.reserve(t.len() * 3 * n);
         let (mut k, mut piece) = (0, 0);
         let (s_first, s_last) = (self.grid_s[0], self.grid_s[self.grid_s.len() - 1]);
-        for (&t, v) in samples.t.iter().zip(samples.values.chunks_exact_mut(3 * n)) {
-            let t = t.clamp(0.0, self.duration_s);
-            k = self.interval_from(k, t);
-            let (s, sd, u) = self.path_state_in(k, t);
+        let w = 3 * n;
+        for (i, &ti) in t.iter().enumerate() {
+            let tc = ti.clamp(0.0, self.duration_s);
+            k = self.interval_from(k, tc);
+            let (s, sd, u) = self.path_state_in(k, tc);
             let s = s.clamp(s_first, s_last);
             piece = self.spline.piece_from(piece, s);
-            self.eval_into(piece, s, sd, u, v);
+            values.resize(values.len() + w, 0.0);
+            self.eval_into(piece, s, sd, u, &mut values[i * w..]);
+            if let Some(c) = check.as_deref_mut() {
+                if i >= 2 {
+                    let q = |m: usize| &values[m * w..m * w + n];
+                    c.add(t[i - 1] - t[i - 2], ti - t[i - 1], q(i - 2), q(i - 1), q(i));
+                }
+            }
         }
     }
 }

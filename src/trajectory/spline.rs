@@ -170,6 +170,29 @@ impl CubicSpline {
         }
     }
 
+    /// The power-basis coefficients of every piece, piece-major then by
+    /// dimension: y = c0 + c1 t + c2 t^2 + c3 t^3 in t = s - s_i, the cubic
+    /// of [`CubicSpline::eval_piece_into`] (to rounding), for
+    /// [`eval_power_into`] (no division per evaluation).
+    pub fn power_basis(&self) -> Vec<[f64; 4]> {
+        let dim = self.dim;
+        let mut c = Vec::with_capacity((self.s.len() - 1) * dim);
+        for i in 0..self.s.len() - 1 {
+            let h = self.s[i + 1] - self.s[i];
+            for d in 0..dim {
+                let (y0, y1) = (self.y[i * dim + d], self.y[(i + 1) * dim + d]);
+                let (m0, m1) = (self.m[i * dim + d], self.m[(i + 1) * dim + d]);
+                c.push([
+                    y0,
+                    (y1 - y0) / h - h * (2.0 * m0 + m1) / 6.0,
+                    0.5 * m0,
+                    (m1 - m0) / (6.0 * h),
+                ]);
+            }
+        }
+        c
+    }
+
     /// y(s), y'(s), y''(s) of the cubic of piece `i` (knots i and i + 1,
     /// `i` < knots - 1), at any `s`: checks continuity at a knot from both
     /// sides.
@@ -192,6 +215,16 @@ impl CubicSpline {
                 + (3.0 * b * b - 1.0) / 6.0 * h * m1;
             ddy[d] = a * m0 + b * m1;
         }
+    }
+}
+
+/// y, y', y'' at t = s - s_i [same unit as s] of one piece's power-basis
+/// coefficients `c` (one per dimension, from [`CubicSpline::power_basis`]).
+pub fn eval_power_into(c: &[[f64; 4]], t: f64, y: &mut [f64], dy: &mut [f64], ddy: &mut [f64]) {
+    for (d, k) in c.iter().enumerate() {
+        y[d] = k[0] + t * (k[1] + t * (k[2] + t * k[3]));
+        dy[d] = k[1] + t * (2.0 * k[2] + 3.0 * k[3] * t);
+        ddy[d] = 2.0 * k[2] + 6.0 * k[3] * t;
     }
 }
 
@@ -287,6 +320,32 @@ mod tests {
             sp.eval_piece_into(piece, xc, &mut y, &mut dy, &mut ddy);
             sp.value_piece_into(piece, xc, &mut v);
             assert_eq!(y, v);
+        }
+    }
+
+    /// The power basis against the piecewise form, over every piece and
+    /// past its ends (relative 1e-13).
+    #[test]
+    fn power_basis_matches_the_piecewise_form() {
+        let sp = sample();
+        let c = sp.power_basis();
+        let (mut y, mut dy, mut ddy) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+        let (mut yp, mut dyp, mut ddyp) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+        let knots = sp.knots().to_vec();
+        for (i, w) in knots.windows(2).enumerate() {
+            for k in 0..=20 {
+                let s = w[0] + (w[1] - w[0]) * (k as f64 / 16.0 - 0.1);
+                sp.eval_piece_into(i, s, &mut y, &mut dy, &mut ddy);
+                eval_power_into(&c[2 * i..2 * i + 2], s - w[0], &mut yp, &mut dyp, &mut ddyp);
+                for d in 0..2 {
+                    for (a, b) in [(y[d], yp[d]), (dy[d], dyp[d]), (ddy[d], ddyp[d])] {
+                        assert!(
+                            (a - b).abs() <= 1e-13 * (1.0 + a.abs()),
+                            "piece {i} at {s}: {a} {b}"
+                        );
+                    }
+                }
+            }
         }
     }
 
