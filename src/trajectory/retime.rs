@@ -485,11 +485,14 @@ impl RatioCheck {
         // Non-uniform central differences (the last step is shorter).
         let (i01, i0, i1) = (1.0 / (h0 + h1), 1.0 / h0, 1.0 / h1);
         let (mut rv, mut ra) = (self.rv, self.ra);
-        for j in 0..self.inv_v.len() {
-            let v = (c[j] - a[j]) * i01;
-            let acc = 2.0 * ((c[j] - b[j]) * i1 - (b[j] - a[j]) * i0) * i01;
-            rv = rv.max(v.abs() * self.inv_v[j]);
-            ra = ra.max(acc.abs() * self.inv_a[j]);
+        let limits = self.inv_v.iter().zip(&self.inv_a);
+        for (((a, b), c), (inv_v, inv_a)) in a.iter().zip(b).zip(c).zip(limits) {
+            let v = (c - a) * i01;
+            let acc = 2.0 * ((c - b) * i1 - (b - a) * i0) * i01;
+            // (f64::max without its NaN branch: a NaN ratio is skipped too.)
+            let (rv_j, ra_j) = (v.abs() * inv_v, acc.abs() * inv_a);
+            rv = if rv_j > rv { rv_j } else { rv };
+            ra = if ra_j > ra { ra_j } else { ra };
         }
         (self.rv, self.ra) = (rv, ra);
     }
@@ -705,12 +708,14 @@ impl RowTable {
     }
 
     /// Point k's (k < last) upper lines again (all but the slot) from the
-    /// stored bound on |u|: the lines [`RowTable::point_lines`] built.
-    fn upper_lines(&self, r: &Rows<'_>, k: usize, upper: &mut [Line]) {
+    /// stored bound on |u|: the lines [`RowTable::point_lines`] built; the
+    /// rows' [`Rows::accel_limit`] per joint into `limits`.
+    fn upper_lines(&self, r: &Rows<'_>, k: usize, upper: &mut [Line], limits: &mut [(f64, f64)]) {
         let (n, ddq) = (r.n, r.ddq);
         let (i0, i1) = (k * n, (k + 1) * n);
         for j in 0..n {
             let (lim, m1) = r.accel_limit(k, j, self.u_bound[k]);
+            limits[j] = (lim, m1);
             let ends = [
                 (r.inv_dq[i0 + j], ddq[i0 + j]),
                 (r.inv_next(k, j), ddq[i1 + j]),
@@ -849,6 +854,75 @@ fn feasible_x_pairwise(lower: &[Line], upper: &[Line], x_max: f64) -> Option<(f6
     (lo <= hi).then_some((lo, hi))
 }
 
+/// The binding constraints counted point by point along the grid: per joint
+/// and kind (velocity, acceleration) the active points and the runs of
+/// consecutive ones as path intervals.
+struct BindingTally {
+    counts: Vec<[usize; 2]>,
+    intervals: Vec<[Vec<[f64; 2]>; 2]>,
+    interval_counts: Vec<[usize; 2]>,
+    was_active: Vec<[bool; 2]>,
+}
+
+impl BindingTally {
+    fn new(n: usize) -> Self {
+        Self {
+            counts: vec![[0; 2]; n],
+            intervals: vec![[Vec::new(), Vec::new()]; n],
+            interval_counts: vec![[0; 2]; n],
+            was_active: vec![[false; 2]; n],
+        }
+    }
+
+    /// The next grid point, at path fraction `frac`; `active(j)`: whether
+    /// joint j's velocity and acceleration limits bind there.
+    fn point(&mut self, frac: f64, active: impl Fn(usize) -> [bool; 2]) {
+        for j in 0..self.counts.len() {
+            let active = active(j);
+            for c in 0..2 {
+                if active[c] {
+                    self.counts[j][c] += 1;
+                    if !self.was_active[j][c] {
+                        self.interval_counts[j][c] += 1;
+                        if self.intervals[j][c].len() < MAX_BINDING_INTERVALS {
+                            self.intervals[j][c].push([frac, frac]);
+                        }
+                    } else if self.interval_counts[j][c] <= MAX_BINDING_INTERVALS {
+                        if let Some(iv) = self.intervals[j][c].last_mut() {
+                            iv[1] = frac;
+                        }
+                    }
+                }
+                self.was_active[j][c] = active[c];
+            }
+        }
+    }
+
+    /// The binding constraints of `points` grid points, most frequent first.
+    fn finish(mut self, points: usize) -> Vec<Binding> {
+        let total = points as f64;
+        let mut binding: Vec<Binding> = Vec::new();
+        for j in 0..self.counts.len() {
+            for (c, kind) in [LimitKind::Velocity, LimitKind::Acceleration]
+                .into_iter()
+                .enumerate()
+            {
+                if self.counts[j][c] > 0 {
+                    binding.push(Binding {
+                        joint: j,
+                        kind,
+                        fraction: self.counts[j][c] as f64 / total,
+                        path_intervals: std::mem::take(&mut self.intervals[j][c]),
+                        interval_count: self.interval_counts[j][c],
+                    });
+                }
+            }
+        }
+        binding.sort_by(|p, q| q.fraction.total_cmp(&p.fraction));
+        binding
+    }
+}
+
 type GridSolution = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<Binding>);
 
 /// TOPP-RA on the grid: backward controllable sets, greedy forward pass,
@@ -884,13 +958,27 @@ fn solve_grid(r: &Rows<'_>) -> Result<GridSolution, RetimeError> {
         return Err(RetimeError::Infeasible { index: 0 });
     }
     // Forward: the largest admissible u at each step (the slot's upper line
-    // keeps x_{k+1} <= hi_{k+1}).
+    // keeps x_{k+1} <= hi_{k+1}), and the binding constraints at each grid
+    // point as it is passed (the interval's u on its left).
     let mut x = vec![0.0; grid.len()];
     let mut u = vec![0.0; last];
+    let mut limits = vec![(0.0, 0.0); n];
+    let mut tally = BindingTally::new(n);
+    let s_end = grid[last] - grid[0];
+    let frac = |k: usize| (grid[k] - grid[0]) / s_end;
+    // The speed within 1e-6 relative of its bound, or the acceleration row
+    // within 1e-6 of its limit (both less their margins).
+    let active = |k: usize, x: f64, u: f64, j: usize, (lim, nu): (f64, f64)| {
+        let i = k * n + j;
+        [
+            x >= table.x_vel[i] * (1.0 - 2e-6),
+            (dq[i] * u + ddq[i] * x).abs() >= (lim - nu * x) * (1.0 - 1e-6),
+        ]
+    };
     for k in 0..last {
         let d2 = 2.0 * (grid[k + 1] - grid[k]);
         let upper = &mut lines.upper;
-        table.upper_lines(r, k, &mut upper[..slot]);
+        table.upper_lines(r, k, &mut upper[..slot], &mut limits);
         upper[slot] = (hi[k + 1] / d2, -1.0 / d2);
         let uk = upper
             .iter()
@@ -899,9 +987,15 @@ fn solve_grid(r: &Rows<'_>) -> Result<GridSolution, RetimeError> {
         let x_next = (x[k] + d2 * uk).clamp(lo[k + 1], hi[k + 1]).max(0.0);
         x[k + 1] = x_next;
         u[k] = (x_next - x[k]) / d2;
+        tally.point(frac(k), |j| active(k, x[k], u[k], j, limits[j]));
     }
     x[last] = 0.0;
     u[last - 1] = (x[last] - x[last - 1]) / (2.0 * (grid[last] - grid[last - 1]));
+    // The last point, at rest, has the last interval's acceleration.
+    tally.point(frac(last), |j| {
+        active(last, x[last], u[last - 1], j, limits[j])
+    });
+    let binding = tally.finish(grid.len());
     let sdot: Vec<f64> = x.iter().map(|v| v.max(0.0).sqrt()).collect();
     let mut t = vec![0.0; grid.len()];
     for k in 0..last {
@@ -911,65 +1005,6 @@ fn solve_grid(r: &Rows<'_>) -> Result<GridSolution, RetimeError> {
         }
         t[k + 1] = t[k] + 2.0 * (grid[k + 1] - grid[k]) / den;
     }
-    // Binding constraints at each grid point (the interval's u on its left),
-    // with the runs of consecutive active points as path intervals: the
-    // speed within 1e-6 relative of its bound, or the acceleration row
-    // within 1e-6 of its limit (both less their margins).
-    let mut counts = vec![[0usize; 2]; n];
-    let mut intervals: Vec<[Vec<[f64; 2]>; 2]> = vec![[Vec::new(), Vec::new()]; n];
-    let mut interval_counts = vec![[0usize; 2]; n];
-    let mut was_active = vec![[false; 2]; n];
-    let s_end = grid[last] - grid[0];
-    let frac = |k: usize| (grid[k] - grid[0]) / s_end;
-    for k in 0..=last {
-        // (The last point, at rest, has the last interval's acceleration.)
-        let ki = k.min(last - 1);
-        let uk = u[ki];
-        for j in 0..n {
-            let i = k * n + j;
-            let (d1, d2) = (dq[i], ddq[i]);
-            let (lim, nu) = r.accel_limit(ki, j, table.u_bound[ki]);
-            let active = [
-                x[k] >= table.x_vel[i] * (1.0 - 2e-6),
-                (d1 * uk + d2 * x[k]).abs() >= (lim - nu * x[k]) * (1.0 - 1e-6),
-            ];
-            for c in 0..2 {
-                if active[c] {
-                    counts[j][c] += 1;
-                    if !was_active[j][c] {
-                        interval_counts[j][c] += 1;
-                        if intervals[j][c].len() < MAX_BINDING_INTERVALS {
-                            intervals[j][c].push([frac(k), frac(k)]);
-                        }
-                    } else if interval_counts[j][c] <= MAX_BINDING_INTERVALS {
-                        if let Some(iv) = intervals[j][c].last_mut() {
-                            iv[1] = frac(k);
-                        }
-                    }
-                }
-                was_active[j][c] = active[c];
-            }
-        }
-    }
-    let total = grid.len() as f64;
-    let mut binding: Vec<Binding> = Vec::new();
-    for j in 0..n {
-        for (c, kind) in [LimitKind::Velocity, LimitKind::Acceleration]
-            .into_iter()
-            .enumerate()
-        {
-            if counts[j][c] > 0 {
-                binding.push(Binding {
-                    joint: j,
-                    kind,
-                    fraction: counts[j][c] as f64 / total,
-                    path_intervals: std::mem::take(&mut intervals[j][c]),
-                    interval_count: interval_counts[j][c],
-                });
-            }
-        }
-    }
-    binding.sort_by(|p, q| q.fraction.total_cmp(&p.fraction));
     Ok((sdot, u, t, binding))
 }
 
