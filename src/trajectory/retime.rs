@@ -574,10 +574,10 @@ impl Rows<'_> {
         inv_or_zero(self.dq[i] + 2.0 * (self.grid[k + 1] - self.grid[k]) * self.ddq[i])
     }
 
-    /// Joint j's acceleration rows on interval k (k < last) with |u| <= u0
-    /// + u1 x there: (lim, nu), the row's limit lim - nu x [rad/s^2] (the
-    /// limit less the margin of the module docs; lim: less its constant
-    /// part, nu: its growth with x).
+    /// Joint j's acceleration rows on interval k (k < last) when |u| is at
+    /// most u0 + u1 x there: (lim, nu), the rows' limit being lim - nu x
+    /// [rad/s^2] (the limit less the margin of the module docs: lim less
+    /// its constant part, nu its growth with x).
     fn accel_limit(&self, k: usize, j: usize, (u0, u1): (f64, f64)) -> (f64, f64) {
         let (i0, i1) = (k * self.n + j, (k + 1) * self.n + j);
         // |c| / 8 <= (5/8) |b2| |u|.
@@ -680,9 +680,12 @@ impl RowTable {
                 (lines.inv_next[j], ddq[i1 + j]),
             ] {
                 let (c0, c1) = (a[j] * inv.abs(), d2.abs() * inv.abs());
-                if inv != 0.0 && c0 + c1 * x_ref < best {
-                    (u0, u1, best) = (c0, c1, c0 + c1 * x_ref);
-                }
+                let bound = c0 + c1 * x_ref;
+                // By selects: which row is tightest is not predictable.
+                let take = (inv != 0.0) & (bound < best);
+                u0 = if take { c0 } else { u0 };
+                u1 = if take { c1 } else { u1 };
+                best = if take { bound } else { best };
             }
         }
         let mut x_max = x_vel;
@@ -879,8 +882,8 @@ impl BindingTally {
     fn point(&mut self, frac: f64, active: impl Fn(usize) -> [bool; 2]) {
         for j in 0..self.counts.len() {
             let active = active(j);
-            for c in 0..2 {
-                if active[c] {
+            for (c, &on) in active.iter().enumerate() {
+                if on {
                     self.counts[j][c] += 1;
                     if !self.was_active[j][c] {
                         self.interval_counts[j][c] += 1;
@@ -893,7 +896,7 @@ impl BindingTally {
                         }
                     }
                 }
-                self.was_active[j][c] = active[c];
+                self.was_active[j][c] = on;
             }
         }
     }
@@ -1123,19 +1126,18 @@ impl Retimed {
         t.clear();
         t.extend((0..regular).map(|i| i as f64 * dt));
         t.push(self.duration_s);
+        let w = 3 * n;
         values.clear();
-        values.reserve(t.len() * 3 * n);
+        values.resize(t.len() * w, 0.0);
         let (mut k, mut piece) = (0, 0);
         let (s_first, s_last) = (self.grid_s[0], self.grid_s[self.grid_s.len() - 1]);
-        let w = 3 * n;
         for (i, &ti) in t.iter().enumerate() {
             let tc = ti.clamp(0.0, self.duration_s);
             k = self.interval_from(k, tc);
             let (s, sd, u) = self.path_state_in(k, tc);
             let s = s.clamp(s_first, s_last);
             piece = self.spline.piece_from(piece, s);
-            values.resize(values.len() + w, 0.0);
-            self.eval_into(piece, s, sd, u, &mut values[i * w..]);
+            self.eval_into(piece, s, sd, u, &mut values[i * w..(i + 1) * w]);
             if let Some(c) = check.as_deref_mut() {
                 if i >= 2 {
                     let q = |m: usize| &values[m * w..m * w + n];

@@ -220,11 +220,17 @@ impl CubicSpline {
 
 /// y, y', y'' at t = s - s_i [same unit as s] of one piece's power-basis
 /// coefficients `c` (one per dimension, from [`CubicSpline::power_basis`]).
-pub(crate) fn eval_power_into(c: &[[f64; 4]], t: f64, y: &mut [f64], dy: &mut [f64], ddy: &mut [f64]) {
-    for (d, k) in c.iter().enumerate() {
-        y[d] = k[0] + t * (k[1] + t * (k[2] + t * k[3]));
-        dy[d] = k[1] + t * (2.0 * k[2] + 3.0 * k[3] * t);
-        ddy[d] = 2.0 * k[2] + 6.0 * k[3] * t;
+pub(crate) fn eval_power_into(
+    c: &[[f64; 4]],
+    t: f64,
+    y: &mut [f64],
+    dy: &mut [f64],
+    ddy: &mut [f64],
+) {
+    for (((k, y), dy), ddy) in c.iter().zip(y).zip(dy).zip(ddy) {
+        *y = k[0] + t * (k[1] + t * (k[2] + t * k[3]));
+        *dy = k[1] + t * (2.0 * k[2] + 3.0 * k[3] * t);
+        *ddy = 2.0 * k[2] + 6.0 * k[3] * t;
     }
 }
 
