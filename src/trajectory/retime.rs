@@ -33,7 +33,7 @@
 
 use crate::math::VecN;
 
-use super::spline::{eval_power_into, CubicSpline, SplineError};
+use super::spline::{eval_power, CubicSpline, SplineError};
 
 /// Relative excess over a limit that the sample check tolerates (rounding
 /// of the finite differences; the acceptance slack is 1e-6).
@@ -1069,8 +1069,8 @@ impl Retimed {
         let (s, sd, u) = self.path_state(t);
         let s = s.clamp(self.grid_s[0], self.grid_s[self.grid_s.len() - 1]);
         let n = self.spline.dim();
-        let mut v = vec![0.0; 3 * n];
-        self.eval_into(self.spline.piece(s), s, sd, u, &mut v);
+        let mut v = Vec::with_capacity(3 * n);
+        self.eval_extend(self.spline.piece(s), s, sd, u, &mut v);
         RetimedSample {
             t,
             q: v[..n].to_vec(),
@@ -1079,18 +1079,18 @@ impl Retimed {
         }
     }
 
-    /// q, q_dot, q_ddot into `out` (3 dim values) from the path state (s in
-    /// piece `piece` of the spline, s_dot, s_ddot).
-    fn eval_into(&self, piece: usize, s: f64, sd: f64, u: f64, out: &mut [f64]) {
+    /// q, q_dot, q_ddot (n values each) appended to `out`, from the path
+    /// state (s in piece `piece` of the spline, s_dot, s_ddot).
+    fn eval_extend(&self, piece: usize, s: f64, sd: f64, u: f64, out: &mut Vec<f64>) {
         let n = self.spline.dim();
-        let (q, rest) = out.split_at_mut(n);
-        let (d1, d2) = rest.split_at_mut(n);
+        let c = &self.power[piece * n..(piece + 1) * n];
         let t = s - self.spline.knots()[piece];
-        eval_power_into(&self.power[piece * n..(piece + 1) * n], t, q, d1, d2);
-        for (a, b) in d1.iter_mut().zip(d2.iter_mut()) {
-            *b = *b * sd * sd + *a * u;
-            *a *= sd;
-        }
+        out.extend(c.iter().map(|c| eval_power(c, t).0));
+        out.extend(c.iter().map(|c| eval_power(c, t).1 * sd));
+        out.extend(c.iter().map(|c| {
+            let (_, dy, ddy) = eval_power(c, t);
+            ddy * sd * sd + dy * u
+        }));
     }
 
     /// Samples every `dt` [s] from 0, the last at the duration (the last
@@ -1128,7 +1128,7 @@ impl Retimed {
         t.push(self.duration_s);
         let w = 3 * n;
         values.clear();
-        values.resize(t.len() * w, 0.0);
+        values.reserve(t.len() * w);
         let (mut k, mut piece) = (0, 0);
         let (s_first, s_last) = (self.grid_s[0], self.grid_s[self.grid_s.len() - 1]);
         for (i, &ti) in t.iter().enumerate() {
@@ -1137,7 +1137,7 @@ impl Retimed {
             let (s, sd, u) = self.path_state_in(k, tc);
             let s = s.clamp(s_first, s_last);
             piece = self.spline.piece_from(piece, s);
-            self.eval_into(piece, s, sd, u, &mut values[i * w..(i + 1) * w]);
+            self.eval_extend(piece, s, sd, u, values);
             if let Some(c) = check.as_deref_mut() {
                 if i >= 2 {
                     let q = |m: usize| &values[m * w..m * w + n];

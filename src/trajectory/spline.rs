@@ -173,7 +173,7 @@ impl CubicSpline {
     /// The power-basis coefficients of every piece, piece-major then by
     /// dimension: y = c0 + c1 t + c2 t^2 + c3 t^3 in t = s - s_i, the cubic
     /// of [`CubicSpline::eval_piece_into`] (to rounding), for
-    /// [`eval_power_into`] (no division per evaluation).
+    /// [`eval_power`] (no division per evaluation).
     pub fn power_basis(&self) -> Vec<[f64; 4]> {
         let dim = self.dim;
         let mut c = Vec::with_capacity((self.s.len() - 1) * dim);
@@ -218,20 +218,16 @@ impl CubicSpline {
     }
 }
 
-/// y, y', y'' at t = s - s_i [same unit as s] of one piece's power-basis
-/// coefficients `c` (one per dimension, from [`CubicSpline::power_basis`]).
-pub(crate) fn eval_power_into(
-    c: &[[f64; 4]],
-    t: f64,
-    y: &mut [f64],
-    dy: &mut [f64],
-    ddy: &mut [f64],
-) {
-    for (((k, y), dy), ddy) in c.iter().zip(y).zip(dy).zip(ddy) {
-        *y = k[0] + t * (k[1] + t * (k[2] + t * k[3]));
-        *dy = k[1] + t * (2.0 * k[2] + 3.0 * k[3] * t);
-        *ddy = 2.0 * k[2] + 6.0 * k[3] * t;
-    }
+/// (y, y', y'') at t = s - s_i [same unit as s] of one power-basis cubic
+/// [c0, c1, c2, c3] (one piece and dimension of
+/// [`CubicSpline::power_basis`]).
+#[inline]
+pub(crate) fn eval_power(c: &[f64; 4], t: f64) -> (f64, f64, f64) {
+    (
+        c[0] + t * (c[1] + t * (c[2] + t * c[3])),
+        c[1] + t * (2.0 * c[2] + 3.0 * c[3] * t),
+        2.0 * c[2] + 6.0 * c[3] * t,
+    )
 }
 
 #[cfg(test)]
@@ -342,8 +338,8 @@ mod tests {
             for k in 0..=20 {
                 let s = w[0] + (w[1] - w[0]) * (k as f64 / 16.0 - 0.1);
                 sp.eval_piece_into(i, s, &mut y, &mut dy, &mut ddy);
-                eval_power_into(&c[2 * i..2 * i + 2], s - w[0], &mut yp, &mut dyp, &mut ddyp);
                 for d in 0..2 {
+                    (yp[d], dyp[d], ddyp[d]) = eval_power(&c[2 * i + d], s - w[0]);
                     for (a, b) in [(y[d], yp[d]), (dy[d], dyp[d]), (ddy[d], ddyp[d])] {
                         assert!(
                             (a - b).abs() <= 1e-13 * (1.0 + a.abs()),
