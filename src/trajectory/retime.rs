@@ -33,7 +33,7 @@
 
 use crate::math::VecN;
 
-use super::spline::{CubicSpline, SplineError};
+use super::spline::{eval_power, CubicSpline, SplineError};
 
 /// Relative excess over a limit that the sample check tolerates (rounding
 /// of the finite differences; the acceptance slack is 1e-6).
@@ -288,6 +288,8 @@ impl serde::Serialize for RetimedSamples {
 #[derive(Clone, Debug)]
 pub struct Retimed {
     spline: CubicSpline,
+    /// The spline's power basis ([`CubicSpline::power_basis`]).
+    power: Vec<[f64; 4]>,
     grid_s: Vec<f64>,
     grid_t: Vec<f64>,
     sdot: Vec<f64>,
@@ -352,8 +354,7 @@ pub fn topp_ra(
         SplineError::TooFewKnots { got } => RetimeError::TooFewWaypoints { got },
         _ => RetimeError::BadWaypoint { index: 0 },
     })?;
-    // Grid: the knots, each interval split evenly to reach min_grid; q' and
-    // q'' at each point from its piece (the last point: the last piece's end).
+    // Grid: the knots, each interval split evenly to reach min_grid.
     let per = options
         .min_grid
         .div_ceil(n_way - 1)
@@ -361,33 +362,14 @@ pub fn topp_ra(
         .max(1);
     let len = (n_way - 1) * per + 1;
     let mut grid = Vec::with_capacity(len);
-    let (mut dq, mut ddq) = (vec![0.0; len * n], vec![0.0; len * n]);
-    let mut y = vec![0.0; n];
-    for (i, w) in s.windows(2).enumerate() {
-        for k in 0..per {
-            let sk = w[0] + (w[1] - w[0]) * k as f64 / per as f64;
-            let g = grid.len();
-            spline.eval_piece_into(
-                i,
-                sk,
-                &mut y,
-                &mut dq[g * n..(g + 1) * n],
-                &mut ddq[g * n..(g + 1) * n],
-            );
-            grid.push(sk);
-        }
+    for w in s.windows(2) {
+        grid.extend((0..per).map(|k| w[0] + (w[1] - w[0]) * k as f64 / per as f64));
     }
-    spline.eval_piece_into(
-        n_way - 2,
-        acc,
-        &mut y,
-        &mut dq[(len - 1) * n..],
-        &mut ddq[(len - 1) * n..],
-    );
     grid.push(acc);
     let mut v_lim = vel_max.to_vec();
     let mut a_lim = acc_max.to_vec();
     let mut out = Retimed {
+        power: spline.power_basis(),
         spline,
         grid_s: grid,
         grid_t: Vec::new(),
@@ -400,14 +382,27 @@ pub fn topp_ra(
         rounds: 0,
         samples: RetimedSamples::default(),
     };
-    let mut table = LineTable::default();
     loop {
-        table.build(&out.grid_s, &dq, &ddq, n, &v_lim, &a_lim);
-        let (sdot, sddot, grid_t, binding) = solve_grid(&out.grid_s, &mut table, &dq, &ddq)?;
+        // The grid's derivatives per round, freed before the samples are
+        // made (which then reuse their memory).
+        let (dq, ddq) = grid_derivatives(&out.spline, &out.grid_s, per);
+        let inv_dq: Vec<f64> = dq.iter().map(|d| inv_or_zero(*d)).collect();
+        let rows = Rows {
+            grid: &out.grid_s,
+            dq: &dq,
+            ddq: &ddq,
+            inv_dq: &inv_dq,
+            n,
+            v: &v_lim,
+            a: &a_lim,
+        };
+        let (sdot, sddot, grid_t, binding) = solve_grid(&rows)?;
+        drop((dq, ddq, inv_dq));
         out.duration_s = *grid_t.last().unwrap_or(&0.0);
         (out.sdot, out.sddot, out.grid_t, out.binding) = (sdot, sddot, grid_t, binding);
-        out.samples_into(options.sample_dt);
-        let (rv, ra) = sample_ratios(&out.samples, vel_max, acc_max);
+        let mut check = RatioCheck::new(vel_max, acc_max);
+        out.samples_into(options.sample_dt, &mut check);
+        let (rv, ra) = (check.rv, check.ra);
         out.max_velocity_ratio = rv;
         out.max_acceleration_ratio = ra;
         // Rounding of the differences themselves is ~1e-10 relative: below
@@ -425,6 +420,21 @@ pub fn topp_ra(
         }
         out.rounds += 1;
     }
+}
+
+/// q' and q'' at the grid points (row-major points x joints), each from its
+/// spline piece (`per` points a piece; the last point: the last piece's end).
+fn grid_derivatives(spline: &CubicSpline, grid: &[f64], per: usize) -> (Vec<f64>, Vec<f64>) {
+    let n = spline.dim();
+    let last_piece = spline.knots().len() - 2;
+    let (mut dq, mut ddq) = (vec![0.0; grid.len() * n], vec![0.0; grid.len() * n]);
+    let mut y = vec![0.0; n];
+    for (g, &sg) in grid.iter().enumerate() {
+        let r = g * n..(g + 1) * n;
+        let piece = (g / per).min(last_piece);
+        spline.eval_piece_into(piece, sg, &mut y, &mut dq[r.clone()], &mut ddq[r]);
+    }
+    (dq, ddq)
 }
 
 /// Largest |q_dot_j| / v_j and |q_ddot_j| / a_j over the samples, by
@@ -475,11 +485,14 @@ impl RatioCheck {
         // Non-uniform central differences (the last step is shorter).
         let (i01, i0, i1) = (1.0 / (h0 + h1), 1.0 / h0, 1.0 / h1);
         let (mut rv, mut ra) = (self.rv, self.ra);
-        for j in 0..self.inv_v.len() {
-            let v = (c[j] - a[j]) * i01;
-            let acc = 2.0 * ((c[j] - b[j]) * i1 - (b[j] - a[j]) * i0) * i01;
-            rv = rv.max(v.abs() * self.inv_v[j]);
-            ra = ra.max(acc.abs() * self.inv_a[j]);
+        let limits = self.inv_v.iter().zip(&self.inv_a);
+        for (((a, b), c), (inv_v, inv_a)) in a.iter().zip(b).zip(c).zip(limits) {
+            let v = (c - a) * i01;
+            let acc = 2.0 * ((c - b) * i1 - (b - a) * i0) * i01;
+            // (f64::max without its NaN branch: a NaN ratio is skipped too.)
+            let (rv_j, ra_j) = (v.abs() * inv_v, acc.abs() * inv_a);
+            rv = if rv_j > rv { rv_j } else { rv };
+            ra = if ra_j > ra { ra_j } else { ra };
         }
         (self.rv, self.ra) = (rv, ra);
     }
@@ -493,173 +506,231 @@ const NO_LOWER: Line = (f64::NEG_INFINITY, 0.0);
 /// An upper line no x makes active.
 const NO_UPPER: Line = (f64::INFINITY, 0.0);
 
-/// Every grid point's constraints as lines in (x, u), built once per round
-/// with that round's limits: per point k, joint j and end of interval k
-/// (k, then TOPP-RA's first-order interpolation of the row at k + 1 with
-/// x_{k+1} = x_k + 2 D_k u_k) one lower and one upper line, then one slot
-/// for the next controllable set's line (written by the backward pass), and
-/// the largest admissible x. The margins of the module docs are in the
-/// lines and bounds.
-#[derive(Default)]
-struct LineTable {
+/// The inputs of a round's constraints: the grid, q' and q'' at its points
+/// (row-major points x `n`) with the [`inv_or_zero`] reciprocals of q',
+/// and the round's limits `v` [rad/s] and `a` [rad/s^2].
+struct Rows<'a> {
+    grid: &'a [f64],
+    dq: &'a [f64],
+    ddq: &'a [f64],
+    inv_dq: &'a [f64],
     n: usize,
-    /// Lines per point: 2 n + 1.
-    stride: usize,
-    lower: Vec<Line>,
-    upper: Vec<Line>,
-    /// Per point: x <= x_max (velocity, and rows without u).
-    x_max: Vec<f64>,
+    v: &'a [f64],
+    a: &'a [f64],
+}
+
+/// Every grid point's constraint data for one round's limits, per point and
+/// joint the velocity bound on x, per point the bound on |u| that the
+/// acceleration rows' margins scale ([`Rows::accel_limit`]). The rows as lines in (x, u) (per point k, joint j and end of
+/// interval k (k, then TOPP-RA's first-order interpolation of the row at
+/// k + 1 with x_{k+1} = x_k + 2 D_k u_k) one lower and one upper line, then
+/// one slot for the next controllable set's line) are rebuilt from these
+/// into a [`PointLines`] when a pass reaches the point: a few hundred bytes
+/// of scratch instead of a table of lines (whose fresh pages cost more than
+/// the lines). The margins of the module docs are in the lines and bounds.
+#[derive(Default)]
+struct RowTable {
     /// Per point and joint: the velocity bound on x [rad^2/s^2].
     x_vel: Vec<f64>,
-    /// Per point and joint: the acceleration rows' limit less the margin's
-    /// constant part [rad/s^2] (the last point: the last interval's).
-    lim: Vec<f64>,
-    /// Per point and joint: the margin's growth with x (limit lim - nu x).
-    nu: Vec<f64>,
-    /// 1 / q'_j at each point and joint (0 where |q'_j| <= 1e-12).
-    inv_dq: Vec<f64>,
+    /// Per point k < last: |u| <= u0 + u1 x on interval k (the margins').
+    u_bound: Vec<(f64, f64)>,
+}
+
+/// One grid point's lines: 2 n + 1 lower and upper lines (joint j's row at
+/// end e in 2 j + e, the slot last), and [`Rows::inv_next`] per joint.
+struct PointLines {
+    lower: Vec<Line>,
+    upper: Vec<Line>,
+    inv_next: Vec<f64>,
+}
+
+impl PointLines {
+    fn new(n: usize) -> Self {
+        Self {
+            lower: vec![NO_LOWER; 2 * n + 1],
+            upper: vec![NO_UPPER; 2 * n + 1],
+            inv_next: vec![0.0; n],
+        }
+    }
 }
 
 /// Rows |d1 u + d2 x| <= a with |d1| at most this are bounds on x alone.
 const MIN_D1: f64 = 1e-12;
 
-impl LineTable {
-    /// The lines of `grid` (q' = `dq`, q'' = `ddq`, row-major points x `n`)
-    /// under the limits `v` [rad/s] and `a` [rad/s^2]; buffers reused.
-    fn build(&mut self, grid: &[f64], dq: &[f64], ddq: &[f64], n: usize, v: &[f64], a: &[f64]) {
-        let len = grid.len();
-        let stride = 2 * n + 1;
-        self.n = n;
-        self.stride = stride;
-        for (buf, fill) in [(&mut self.lower, NO_LOWER), (&mut self.upper, NO_UPPER)] {
-            buf.clear();
-            buf.resize(len * stride, fill);
-        }
-        for (buf, fill) in [
-            (&mut self.x_vel, f64::INFINITY),
-            (&mut self.lim, 0.0),
-            (&mut self.nu, 0.0),
-        ] {
-            buf.clear();
-            buf.resize(len * n, fill);
-        }
-        self.x_max.clear();
-        self.x_max.resize(len, 0.0);
-        self.inv_dq.clear();
-        self.inv_dq.extend(
-            dq.iter()
-                .map(|d| if d.abs() > MIN_D1 { 1.0 / d } else { 0.0 }),
-        );
-        let mut inv_next = vec![0.0; n];
-        for k in 0..len - 1 {
-            let d = grid[k + 1] - grid[k];
-            let (i0, i1) = (k * n, (k + 1) * n);
-            // Velocity inside interval k: q'_j(f) = p0 + b1 f + b2 f^2 / 2
-            // for the fraction f in [0, 1] (b1 = D q''_j(s_k), b2 = D^2 q'''_j).
-            for j in 0..n {
-                let (p0, p1) = (dq[i0 + j], dq[i1 + j]);
-                let b1 = d * ddq[i0 + j];
-                let b2 = d * (ddq[i1 + j] - ddq[i0 + j]);
-                let (mut q_min, mut q_max) = (p0.abs().min(p1.abs()), p0.abs().max(p1.abs()));
-                let mut r_min = self.inv_dq[i0 + j].abs().max(self.inv_dq[i1 + j].abs());
-                if p0 * p1 <= 0.0 || r_min == 0.0 {
-                    q_min = 0.0;
-                }
-                // q' has its extremum inside where q'' changes sign.
-                if b1 * (b1 + b2) < 0.0 {
-                    let qv = p0 - 0.5 * b1 * b1 / b2;
-                    q_max = q_max.max(qv.abs());
-                    if qv * p0 <= 0.0 {
-                        q_min = 0.0;
-                    } else if qv.abs() < q_min {
-                        q_min = qv.abs();
-                        r_min = 1.0 / q_min;
-                    }
-                }
-                if q_max <= MIN_D1 {
-                    continue;
-                }
-                let wb = 1.0 / (q_max * q_max);
-                let (mut w0, mut w1) = (wb, wb);
-                if q_min > 0.0 {
-                    // |X''| / v^2 <= 6 q'_f^2 / q'^4 + 2 |q'_ff| / |q'|^3.
-                    let q2 = b1.abs().max((b1 + b2).abs());
-                    let r2 = r_min * r_min;
-                    let bound = (6.0 * q2 * q2 * r2 + 2.0 * b2.abs() * r_min) * r2 / 8.0;
-                    let (e0, e1) = (self.inv_dq[i0 + j], self.inv_dq[i1 + j]);
-                    let (a0, a1) = (e0 * e0 - bound, e1 * e1 - bound);
-                    if a0 + a1 > 2.0 * wb {
-                        (w0, w1) = (a0, a1);
-                    }
-                }
-                let v2 = v[j] * v[j];
-                self.x_vel[i0 + j] = self.x_vel[i0 + j].min(v2 * w0);
-                self.x_vel[i1 + j] = self.x_vel[i1 + j].min(v2 * w1);
-            }
-            let x_vel = self.x_vel[i0..i1]
-                .iter()
-                .copied()
-                .fold(f64::INFINITY, f64::min);
-            // |u| <= u0 + u1 x from the one row tightest at x_vel / 4.
-            let x_ref = if x_vel.is_finite() { 0.25 * x_vel } else { 0.0 };
-            let (mut u0, mut u1, mut best) = (f64::INFINITY, 0.0, f64::INFINITY);
-            for j in 0..n {
-                let d2_next = ddq[i1 + j];
-                let d1_next = dq[i1 + j] + 2.0 * d * d2_next;
-                inv_next[j] = if d1_next.abs() > MIN_D1 {
-                    1.0 / d1_next
-                } else {
-                    0.0
-                };
-                for (inv, d2) in [(self.inv_dq[i0 + j], ddq[i0 + j]), (inv_next[j], d2_next)] {
-                    let (c0, c1) = (a[j] * inv.abs(), d2.abs() * inv.abs());
-                    if inv != 0.0 && c0 + c1 * x_ref < best {
-                        (u0, u1, best) = (c0, c1, c0 + c1 * x_ref);
-                    }
-                }
-            }
-            let mut x_max = x_vel;
-            let base = k * stride;
-            for j in 0..n {
-                // |c| / 8 <= (5/8) |b2| |u|.
-                let g = 0.625 * (ddq[i1 + j] - ddq[i0 + j]).abs() * d;
-                let (m0, m1) = if g == 0.0 {
-                    (0.0, 0.0)
-                } else {
-                    (g * u0, g * u1)
-                };
-                // A margin over half the limit (a sharp bend at a high speed
-                // bound): the sample check decides.
-                let lim = (a[j] - m0).max(0.5 * a[j]);
-                self.lim[i0 + j] = lim;
-                self.nu[i0 + j] = m1;
-                let ends = [
-                    (self.inv_dq[i0 + j], ddq[i0 + j]),
-                    (inv_next[j], ddq[i1 + j]),
-                ];
-                for (e, (inv, d2)) in ends.into_iter().enumerate() {
-                    if inv != 0.0 {
-                        let (c, dv) = (lim * inv.abs(), m1 * inv.abs());
-                        let slope = -d2 * inv;
-                        self.lower[base + 2 * j + e] = (-c, slope + dv);
-                        self.upper[base + 2 * j + e] = (c, slope - dv);
-                    } else if d2 != 0.0 || m1 != 0.0 {
-                        x_max = x_max.min(lim / (d2.abs() + m1));
-                    }
-                }
-            }
-            self.x_max[k] = x_max;
-        }
-        // The last point: at rest; its acceleration is the last interval's.
-        let (l0, l1) = ((len - 2) * n, (len - 1) * n);
-        self.lim.copy_within(l0..l1, l1);
-        self.nu.copy_within(l0..l1, l1);
+/// 1 / d, or 0 where |d| <= [`MIN_D1`].
+fn inv_or_zero(d: f64) -> f64 {
+    if d.abs() > MIN_D1 {
+        1.0 / d
+    } else {
+        0.0
+    }
+}
+
+impl Rows<'_> {
+    /// 1 / q'_j at the far end of interval k ([`inv_or_zero`]) as TOPP-RA's
+    /// row there interpolates it: q'_{k+1} + 2 D_k q''_{k+1}.
+    fn inv_next(&self, k: usize, j: usize) -> f64 {
+        let i = (k + 1) * self.n + j;
+        inv_or_zero(self.dq[i] + 2.0 * (self.grid[k + 1] - self.grid[k]) * self.ddq[i])
     }
 
-    /// Point k's lines: (lower, upper), the slot last.
-    fn lines_mut(&mut self, k: usize) -> (&mut [Line], &mut [Line]) {
-        let r = k * self.stride..(k + 1) * self.stride;
-        (&mut self.lower[r.clone()], &mut self.upper[r])
+    /// Joint j's acceleration rows on interval k (k < last) when |u| is at
+    /// most u0 + u1 x there: (lim, nu), the rows' limit being lim - nu x
+    /// [rad/s^2] (the limit less the margin of the module docs: lim less
+    /// its constant part, nu its growth with x).
+    fn accel_limit(&self, k: usize, j: usize, (u0, u1): (f64, f64)) -> (f64, f64) {
+        let (i0, i1) = (k * self.n + j, (k + 1) * self.n + j);
+        // |c| / 8 <= (5/8) |b2| |u|.
+        let g = 0.625 * (self.ddq[i1] - self.ddq[i0]).abs() * (self.grid[k + 1] - self.grid[k]);
+        let (m0, m1) = if g == 0.0 {
+            (0.0, 0.0)
+        } else {
+            (g * u0, g * u1)
+        };
+        // A margin over half the limit (a sharp bend at a high speed
+        // bound): the sample check decides.
+        ((self.a[j] - m0).max(0.5 * self.a[j]), m1)
+    }
+}
+
+/// The lower and upper line of the row |q' u + q'' x| <= lim - m1 x with
+/// `inv` = 1 / q' (not 0) and `d2` = q''.
+fn row_lines(lim: f64, m1: f64, inv: f64, d2: f64) -> (Line, Line) {
+    let (c, dv) = (lim * inv.abs(), m1 * inv.abs());
+    let slope = -d2 * inv;
+    ((-c, slope + dv), (c, slope - dv))
+}
+
+impl RowTable {
+    /// Cleared for `len` points of `n` joints (no velocity bound yet).
+    fn reset(&mut self, len: usize, n: usize) {
+        self.x_vel.clear();
+        self.x_vel.resize(len * n, f64::INFINITY);
+        self.u_bound.clear();
+        self.u_bound.resize(len - 1, (0.0, 0.0));
+    }
+
+    /// Interval k's velocity bounds into `x_vel` at points k and k + 1.
+    fn add_interval_velocity(&mut self, r: &Rows<'_>, k: usize) {
+        let (n, dq, ddq) = (r.n, r.dq, r.ddq);
+        let d = r.grid[k + 1] - r.grid[k];
+        let (i0, i1) = (k * n, (k + 1) * n);
+        // Velocity inside interval k: q'_j(f) = p0 + b1 f + b2 f^2 / 2
+        // for the fraction f in [0, 1] (b1 = D q''_j(s_k), b2 = D^2 q'''_j).
+        for j in 0..n {
+            let (p0, p1) = (dq[i0 + j], dq[i1 + j]);
+            let (e0, e1) = (r.inv_dq[i0 + j], r.inv_dq[i1 + j]);
+            let b1 = d * ddq[i0 + j];
+            let b2 = d * (ddq[i1 + j] - ddq[i0 + j]);
+            let (mut q_min, mut q_max) = (p0.abs().min(p1.abs()), p0.abs().max(p1.abs()));
+            let mut r_min = e0.abs().max(e1.abs());
+            if p0 * p1 <= 0.0 || r_min == 0.0 {
+                q_min = 0.0;
+            }
+            // q' has its extremum inside where q'' changes sign.
+            if b1 * (b1 + b2) < 0.0 {
+                let qv = p0 - 0.5 * b1 * b1 / b2;
+                q_max = q_max.max(qv.abs());
+                if qv * p0 <= 0.0 {
+                    q_min = 0.0;
+                } else if qv.abs() < q_min {
+                    q_min = qv.abs();
+                    r_min = 1.0 / q_min;
+                }
+            }
+            if q_max <= MIN_D1 {
+                continue;
+            }
+            let wb = 1.0 / (q_max * q_max);
+            let (mut w0, mut w1) = (wb, wb);
+            if q_min > 0.0 {
+                // |X''| / v^2 <= 6 q'_f^2 / q'^4 + 2 |q'_ff| / |q'|^3.
+                let q2 = b1.abs().max((b1 + b2).abs());
+                let r2 = r_min * r_min;
+                let bound = (6.0 * q2 * q2 * r2 + 2.0 * b2.abs() * r_min) * r2 / 8.0;
+                let (a0, a1) = (e0 * e0 - bound, e1 * e1 - bound);
+                if a0 + a1 > 2.0 * wb {
+                    (w0, w1) = (a0, a1);
+                }
+            }
+            let v2 = r.v[j] * r.v[j];
+            self.x_vel[i0 + j] = self.x_vel[i0 + j].min(v2 * w0);
+            self.x_vel[i1 + j] = self.x_vel[i1 + j].min(v2 * w1);
+        }
+    }
+
+    /// Point k's (k < last) acceleration rows as lines into `lines` (all
+    /// but the slot), the bound on |u| of their margins into `u_bound`;
+    /// returns the largest admissible x. Needs point k's final `x_vel`
+    /// (intervals k - 1 and k added).
+    fn point_lines(&mut self, r: &Rows<'_>, k: usize, lines: &mut PointLines) -> f64 {
+        let (n, ddq, a) = (r.n, r.ddq, r.a);
+        let (i0, i1) = (k * n, (k + 1) * n);
+        let x_vel = self.x_vel[i0..i1]
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
+        // |u| <= u0 + u1 x from the one row tightest at x_vel / 4.
+        let x_ref = if x_vel.is_finite() { 0.25 * x_vel } else { 0.0 };
+        let (mut u0, mut u1, mut best) = (f64::INFINITY, 0.0, f64::INFINITY);
+        for j in 0..n {
+            lines.inv_next[j] = r.inv_next(k, j);
+            for (inv, d2) in [
+                (r.inv_dq[i0 + j], ddq[i0 + j]),
+                (lines.inv_next[j], ddq[i1 + j]),
+            ] {
+                let (c0, c1) = (a[j] * inv.abs(), d2.abs() * inv.abs());
+                let bound = c0 + c1 * x_ref;
+                // By selects: which row is tightest is not predictable.
+                let take = (inv != 0.0) & (bound < best);
+                u0 = if take { c0 } else { u0 };
+                u1 = if take { c1 } else { u1 };
+                best = if take { bound } else { best };
+            }
+        }
+        let mut x_max = x_vel;
+        self.u_bound[k] = (u0, u1);
+        for j in 0..n {
+            let (lim, m1) = r.accel_limit(k, j, (u0, u1));
+            let ends = [
+                (r.inv_dq[i0 + j], ddq[i0 + j]),
+                (lines.inv_next[j], ddq[i1 + j]),
+            ];
+            for (e, (inv, d2)) in ends.into_iter().enumerate() {
+                (lines.lower[2 * j + e], lines.upper[2 * j + e]) = if inv != 0.0 {
+                    row_lines(lim, m1, inv, d2)
+                } else {
+                    if d2 != 0.0 || m1 != 0.0 {
+                        x_max = x_max.min(lim / (d2.abs() + m1));
+                    }
+                    (NO_LOWER, NO_UPPER)
+                };
+            }
+        }
+        x_max
+    }
+
+    /// Point k's (k < last) upper lines again (all but the slot) from the
+    /// stored bound on |u|: the lines [`RowTable::point_lines`] built; the
+    /// rows' [`Rows::accel_limit`] per joint into `limits`.
+    fn upper_lines(&self, r: &Rows<'_>, k: usize, upper: &mut [Line], limits: &mut [(f64, f64)]) {
+        let (n, ddq) = (r.n, r.ddq);
+        let (i0, i1) = (k * n, (k + 1) * n);
+        for j in 0..n {
+            let (lim, m1) = r.accel_limit(k, j, self.u_bound[k]);
+            limits[j] = (lim, m1);
+            let ends = [
+                (r.inv_dq[i0 + j], ddq[i0 + j]),
+                (r.inv_next(k, j), ddq[i1 + j]),
+            ];
+            for (e, (inv, d2)) in ends.into_iter().enumerate() {
+                upper[2 * j + e] = if inv != 0.0 {
+                    row_lines(lim, m1, inv, d2).1
+                } else {
+                    NO_UPPER
+                };
+            }
+        }
     }
 }
 
@@ -696,6 +767,38 @@ fn feasible_from_rest(lower: &[Line], upper: &[Line], x_max: f64) -> Option<(f64
     Some((0.0, newton_edge(lower, upper, x_max, x_max, true)?))
 }
 
+/// The first of `lines` with the largest value at `x` (`sign` 1: the
+/// lower envelope's line) or the smallest (`sign` -1: the upper one's);
+/// (0, 0) if every value is infinite that way (no line active).
+///
+/// The extreme value is found first in four independent lanes (no chain of
+/// selects from line to line), then its first line.
+#[inline]
+fn active_line(lines: &[Line], x: f64, sign: f64) -> Line {
+    let value = |&(a, b): &Line| sign * (a + b * x);
+    let mut lanes = [f64::NEG_INFINITY; 4];
+    let mut chunks = lines.chunks_exact(4);
+    for chunk in &mut chunks {
+        for (m, l) in lanes.iter_mut().zip(chunk) {
+            let v = value(l);
+            *m = if v > *m { v } else { *m };
+        }
+    }
+    for (m, l) in lanes.iter_mut().zip(chunks.remainder()) {
+        let v = value(l);
+        *m = if v > *m { v } else { *m };
+    }
+    let best = lanes[0].max(lanes[1]).max(lanes[2].max(lanes[3]));
+    if best == f64::NEG_INFINITY {
+        return (0.0, 0.0);
+    }
+    lines
+        .iter()
+        .find(|l| value(l) == best)
+        .copied()
+        .unwrap_or((0.0, 0.0))
+}
+
 /// The feasible edge reached from `x` moving left (`from_right`) or right;
 /// None when no feasible x in [0, x_max] lies on that side.
 fn newton_edge(
@@ -707,24 +810,8 @@ fn newton_edge(
 ) -> Option<f64> {
     let mut previous: Option<[f64; 4]> = None;
     for _ in 0..4 * (lower.len() + upper.len()) {
-        // The active lines, by selects rather than branches (which way a
-        // comparison goes is not predictable).
-        let (mut al, mut be, mut lmax) = (0.0, 0.0, f64::NEG_INFINITY);
-        for &(a, b) in lower {
-            let v = a + b * x;
-            let more = v > lmax;
-            al = if more { a } else { al };
-            be = if more { b } else { be };
-            lmax = if more { v } else { lmax };
-        }
-        let (mut ga, mut de, mut umin) = (0.0, 0.0, f64::INFINITY);
-        for &(g, d) in upper {
-            let v = g + d * x;
-            let less = v < umin;
-            ga = if less { g } else { ga };
-            de = if less { d } else { de };
-            umin = if less { v } else { umin };
-        }
+        let (al, be) = active_line(lower, x, 1.0);
+        let (ga, de) = active_line(upper, x, -1.0);
         // The pairwise form's tolerance: (be - de) x <= ga - al + slack.
         let slack = 1e-12 * (ga.abs() + al.abs()).max(1.0);
         let (c, r) = (be - de, ga - al);
@@ -770,31 +857,103 @@ fn feasible_x_pairwise(lower: &[Line], upper: &[Line], x_max: f64) -> Option<(f6
     (lo <= hi).then_some((lo, hi))
 }
 
+/// The binding constraints counted point by point along the grid: per joint
+/// and kind (velocity, acceleration) the active points and the runs of
+/// consecutive ones as path intervals.
+struct BindingTally {
+    counts: Vec<[usize; 2]>,
+    intervals: Vec<[Vec<[f64; 2]>; 2]>,
+    interval_counts: Vec<[usize; 2]>,
+    was_active: Vec<[bool; 2]>,
+}
+
+impl BindingTally {
+    fn new(n: usize) -> Self {
+        Self {
+            counts: vec![[0; 2]; n],
+            intervals: vec![[Vec::new(), Vec::new()]; n],
+            interval_counts: vec![[0; 2]; n],
+            was_active: vec![[false; 2]; n],
+        }
+    }
+
+    /// The next grid point, at path fraction `frac`; `active(j)`: whether
+    /// joint j's velocity and acceleration limits bind there.
+    fn point(&mut self, frac: f64, active: impl Fn(usize) -> [bool; 2]) {
+        for j in 0..self.counts.len() {
+            let active = active(j);
+            for (c, &on) in active.iter().enumerate() {
+                if on {
+                    self.counts[j][c] += 1;
+                    if !self.was_active[j][c] {
+                        self.interval_counts[j][c] += 1;
+                        if self.intervals[j][c].len() < MAX_BINDING_INTERVALS {
+                            self.intervals[j][c].push([frac, frac]);
+                        }
+                    } else if self.interval_counts[j][c] <= MAX_BINDING_INTERVALS {
+                        if let Some(iv) = self.intervals[j][c].last_mut() {
+                            iv[1] = frac;
+                        }
+                    }
+                }
+                self.was_active[j][c] = on;
+            }
+        }
+    }
+
+    /// The binding constraints of `points` grid points, most frequent first.
+    fn finish(mut self, points: usize) -> Vec<Binding> {
+        let total = points as f64;
+        let mut binding: Vec<Binding> = Vec::new();
+        for j in 0..self.counts.len() {
+            for (c, kind) in [LimitKind::Velocity, LimitKind::Acceleration]
+                .into_iter()
+                .enumerate()
+            {
+                if self.counts[j][c] > 0 {
+                    binding.push(Binding {
+                        joint: j,
+                        kind,
+                        fraction: self.counts[j][c] as f64 / total,
+                        path_intervals: std::mem::take(&mut self.intervals[j][c]),
+                        interval_count: self.interval_counts[j][c],
+                    });
+                }
+            }
+        }
+        binding.sort_by(|p, q| q.fraction.total_cmp(&p.fraction));
+        binding
+    }
+}
+
 type GridSolution = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<Binding>);
 
 /// TOPP-RA on the grid: backward controllable sets, greedy forward pass,
 /// times and binding constraints.
-fn solve_grid(
-    grid: &[f64],
-    table: &mut LineTable,
-    dq: &[f64],
-    ddq: &[f64],
-) -> Result<GridSolution, RetimeError> {
-    let n = table.n;
+fn solve_grid(r: &Rows<'_>) -> Result<GridSolution, RetimeError> {
+    let (grid, dq, ddq, n) = (r.grid, r.dq, r.ddq, r.n);
     let last = grid.len() - 1;
     let slot = 2 * n;
-    // Backward: K_last = {0}; K_k = {x: exists u, x + 2 D u in K_{k+1}}.
+    let mut lines = PointLines::new(n);
+    // Freed before the samples are made (which then take its memory).
+    let mut table = RowTable::default();
+    table.reset(grid.len(), n);
+    // Backward: K_last = {0}; K_k = {x: exists u, x + 2 D u in K_{k+1}};
+    // point k's rows once intervals k and k - 1 gave its velocity bounds.
     let mut lo = vec![0.0; grid.len()];
     let mut hi = vec![0.0; grid.len()];
+    table.add_interval_velocity(r, last - 1);
     for k in (0..last).rev() {
+        if k > 0 {
+            table.add_interval_velocity(r, k - 1);
+        }
+        let x_max = table.point_lines(r, k, &mut lines);
         let d2 = 2.0 * (grid[k + 1] - grid[k]);
-        let x_max = table.x_max[k];
-        let (lower, upper) = table.lines_mut(k);
         // The next set's bounds as the slot's two lines.
-        lower[slot] = (lo[k + 1] / d2, -1.0 / d2);
-        upper[slot] = (hi[k + 1] / d2, -1.0 / d2);
-        let (a_k, b_k) =
-            feasible_from_rest(lower, upper, x_max).ok_or(RetimeError::Infeasible { index: k })?;
+        lines.lower[slot] = (lo[k + 1] / d2, -1.0 / d2);
+        lines.upper[slot] = (hi[k + 1] / d2, -1.0 / d2);
+        let (a_k, b_k) = feasible_from_rest(&lines.lower, &lines.upper, x_max)
+            .ok_or(RetimeError::Infeasible { index: k })?;
         lo[k] = a_k;
         hi[k] = b_k;
     }
@@ -802,12 +961,28 @@ fn solve_grid(
         return Err(RetimeError::Infeasible { index: 0 });
     }
     // Forward: the largest admissible u at each step (the slot's upper line
-    // keeps x_{k+1} <= hi_{k+1}).
+    // keeps x_{k+1} <= hi_{k+1}), and the binding constraints at each grid
+    // point as it is passed (the interval's u on its left).
     let mut x = vec![0.0; grid.len()];
     let mut u = vec![0.0; last];
+    let mut limits = vec![(0.0, 0.0); n];
+    let mut tally = BindingTally::new(n);
+    let s_end = grid[last] - grid[0];
+    let frac = |k: usize| (grid[k] - grid[0]) / s_end;
+    // The speed within 1e-6 relative of its bound, or the acceleration row
+    // within 1e-6 of its limit (both less their margins).
+    let active = |k: usize, x: f64, u: f64, j: usize, (lim, nu): (f64, f64)| {
+        let i = k * n + j;
+        [
+            x >= table.x_vel[i] * (1.0 - 2e-6),
+            (dq[i] * u + ddq[i] * x).abs() >= (lim - nu * x) * (1.0 - 1e-6),
+        ]
+    };
     for k in 0..last {
         let d2 = 2.0 * (grid[k + 1] - grid[k]);
-        let (_, upper) = table.lines_mut(k);
+        let upper = &mut lines.upper;
+        table.upper_lines(r, k, &mut upper[..slot], &mut limits);
+        upper[slot] = (hi[k + 1] / d2, -1.0 / d2);
         let uk = upper
             .iter()
             .map(|(g, d)| g + d * x[k])
@@ -815,9 +990,15 @@ fn solve_grid(
         let x_next = (x[k] + d2 * uk).clamp(lo[k + 1], hi[k + 1]).max(0.0);
         x[k + 1] = x_next;
         u[k] = (x_next - x[k]) / d2;
+        tally.point(frac(k), |j| active(k, x[k], u[k], j, limits[j]));
     }
     x[last] = 0.0;
     u[last - 1] = (x[last] - x[last - 1]) / (2.0 * (grid[last] - grid[last - 1]));
+    // The last point, at rest, has the last interval's acceleration.
+    tally.point(frac(last), |j| {
+        active(last, x[last], u[last - 1], j, limits[j])
+    });
+    let binding = tally.finish(grid.len());
     let sdot: Vec<f64> = x.iter().map(|v| v.max(0.0).sqrt()).collect();
     let mut t = vec![0.0; grid.len()];
     for k in 0..last {
@@ -827,62 +1008,6 @@ fn solve_grid(
         }
         t[k + 1] = t[k] + 2.0 * (grid[k + 1] - grid[k]) / den;
     }
-    // Binding constraints at each grid point (the interval's u on its left),
-    // with the runs of consecutive active points as path intervals: the
-    // speed within 1e-6 relative of its bound, or the acceleration row
-    // within 1e-6 of its limit (both less their margins).
-    let mut counts = vec![[0usize; 2]; n];
-    let mut intervals: Vec<[Vec<[f64; 2]>; 2]> = vec![[Vec::new(), Vec::new()]; n];
-    let mut interval_counts = vec![[0usize; 2]; n];
-    let mut was_active = vec![[false; 2]; n];
-    let s_end = grid[last] - grid[0];
-    let frac = |k: usize| (grid[k] - grid[0]) / s_end;
-    for k in 0..=last {
-        let uk = u[k.min(last - 1)];
-        for j in 0..n {
-            let i = k * n + j;
-            let (d1, d2) = (dq[i], ddq[i]);
-            let active = [
-                x[k] >= table.x_vel[i] * (1.0 - 2e-6),
-                (d1 * uk + d2 * x[k]).abs() >= (table.lim[i] - table.nu[i] * x[k]) * (1.0 - 1e-6),
-            ];
-            for c in 0..2 {
-                if active[c] {
-                    counts[j][c] += 1;
-                    if !was_active[j][c] {
-                        interval_counts[j][c] += 1;
-                        if intervals[j][c].len() < MAX_BINDING_INTERVALS {
-                            intervals[j][c].push([frac(k), frac(k)]);
-                        }
-                    } else if interval_counts[j][c] <= MAX_BINDING_INTERVALS {
-                        if let Some(iv) = intervals[j][c].last_mut() {
-                            iv[1] = frac(k);
-                        }
-                    }
-                }
-                was_active[j][c] = active[c];
-            }
-        }
-    }
-    let total = grid.len() as f64;
-    let mut binding: Vec<Binding> = Vec::new();
-    for j in 0..n {
-        for (c, kind) in [LimitKind::Velocity, LimitKind::Acceleration]
-            .into_iter()
-            .enumerate()
-        {
-            if counts[j][c] > 0 {
-                binding.push(Binding {
-                    joint: j,
-                    kind,
-                    fraction: counts[j][c] as f64 / total,
-                    path_intervals: std::mem::take(&mut intervals[j][c]),
-                    interval_count: interval_counts[j][c],
-                });
-            }
-        }
-    }
-    binding.sort_by(|p, q| q.fraction.total_cmp(&p.fraction));
     Ok((sdot, u, t, binding))
 }
 
@@ -944,8 +1069,8 @@ impl Retimed {
         let (s, sd, u) = self.path_state(t);
         let s = s.clamp(self.grid_s[0], self.grid_s[self.grid_s.len() - 1]);
         let n = self.spline.dim();
-        let mut v = vec![0.0; 3 * n];
-        self.eval_into(self.spline.piece(s), s, sd, u, &mut v);
+        let mut v = Vec::with_capacity(3 * n);
+        self.eval_extend(self.spline.piece(s), s, sd, u, &mut v);
         RetimedSample {
             t,
             q: v[..n].to_vec(),
@@ -954,55 +1079,71 @@ impl Retimed {
         }
     }
 
-    /// q, q_dot, q_ddot into `out` (3 dim values) from the path state (s in
-    /// piece `piece` of the spline, s_dot, s_ddot).
-    fn eval_into(&self, piece: usize, s: f64, sd: f64, u: f64, out: &mut [f64]) {
+    /// q, q_dot, q_ddot (n values each) appended to `out`, from the path
+    /// state (s in piece `piece` of the spline, s_dot, s_ddot).
+    fn eval_extend(&self, piece: usize, s: f64, sd: f64, u: f64, out: &mut Vec<f64>) {
         let n = self.spline.dim();
-        let (q, rest) = out.split_at_mut(n);
-        let (d1, d2) = rest.split_at_mut(n);
-        self.spline.eval_piece_into(piece, s, q, d1, d2);
-        for (a, b) in d1.iter_mut().zip(d2.iter_mut()) {
-            *b = *b * sd * sd + *a * u;
-            *a *= sd;
-        }
+        let c = &self.power[piece * n..(piece + 1) * n];
+        let t = s - self.spline.knots()[piece];
+        out.extend(c.iter().map(|c| eval_power(c, t).0));
+        out.extend(c.iter().map(|c| eval_power(c, t).1 * sd));
+        out.extend(c.iter().map(|c| {
+            let (_, dy, ddy) = eval_power(c, t);
+            ddy * sd * sd + dy * u
+        }));
     }
 
     /// Samples every `dt` [s] from 0, the last at the duration (the last
     /// step between dt/2 and 3 dt/2, so that differences stay well scaled).
     pub fn sample_every(&self, dt: f64) -> RetimedSamples {
         let mut samples = RetimedSamples::default();
-        self.sample_into(dt, &mut samples);
+        self.sample_into(dt, &mut samples, None);
         samples
     }
 
-    /// [`Retimed::sample_every`] into `self.samples` (its buffers reused).
-    fn samples_into(&mut self, dt: f64) {
+    /// [`Retimed::sample_every`] into `self.samples` (its buffers reused),
+    /// each sample's central differences into `check` as it is made.
+    fn samples_into(&mut self, dt: f64, check: &mut RatioCheck) {
         let mut samples = std::mem::take(&mut self.samples);
-        self.sample_into(dt, &mut samples);
+        self.sample_into(dt, &mut samples, Some(check));
         self.samples = samples;
     }
 
-    /// [`Retimed::sample_every`] into `samples` (cleared first). The grid
-    /// interval and the spline piece are followed from sample to sample
-    /// instead of searched.
-    fn sample_into(&self, dt: f64, samples: &mut RetimedSamples) {
+    /// [`Retimed::sample_every`] into `samples` (cleared first), and with
+    /// `check` [`sample_ratios`]'s differences as the samples are made. The
+    /// grid interval and the spline piece are followed from sample to
+    /// sample instead of searched.
+    fn sample_into(
+        &self,
+        dt: f64,
+        samples: &mut RetimedSamples,
+        mut check: Option<&mut RatioCheck>,
+    ) {
         let n = self.spline.dim();
         let regular = self.regular_samples(dt);
-        samples.dim = n;
-        samples.t.clear();
-        samples.t.extend((0..regular).map(|i| i as f64 * dt));
-        samples.t.push(self.duration_s);
-        samples.values.clear();
-        samples.values.resize(samples.t.len() * 3 * n, 0.0);
+        let RetimedSamples { dim, t, values } = samples;
+        *dim = n;
+        t.clear();
+        t.extend((0..regular).map(|i| i as f64 * dt));
+        t.push(self.duration_s);
+        let w = 3 * n;
+        values.clear();
+        values.reserve(t.len() * w);
         let (mut k, mut piece) = (0, 0);
         let (s_first, s_last) = (self.grid_s[0], self.grid_s[self.grid_s.len() - 1]);
-        for (&t, v) in samples.t.iter().zip(samples.values.chunks_exact_mut(3 * n)) {
-            let t = t.clamp(0.0, self.duration_s);
-            k = self.interval_from(k, t);
-            let (s, sd, u) = self.path_state_in(k, t);
+        for (i, &ti) in t.iter().enumerate() {
+            let tc = ti.clamp(0.0, self.duration_s);
+            k = self.interval_from(k, tc);
+            let (s, sd, u) = self.path_state_in(k, tc);
             let s = s.clamp(s_first, s_last);
             piece = self.spline.piece_from(piece, s);
-            self.eval_into(piece, s, sd, u, v);
+            self.eval_extend(piece, s, sd, u, values);
+            if let Some(c) = check.as_deref_mut() {
+                if i >= 2 {
+                    let q = |m: usize| &values[m * w..m * w + n];
+                    c.add(t[i - 1] - t[i - 2], ti - t[i - 1], q(i - 2), q(i - 1), q(i));
+                }
+            }
         }
     }
 }
