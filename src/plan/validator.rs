@@ -156,6 +156,16 @@ pub struct MotionValidator<'a> {
     /// constant of the model: the capsule's bounding sphere about its
     /// axis midpoint).
     sphere_radius: Vec<f64>,
+    /// Lower bounds of the clearance of each link-obstacle pair
+    /// (`c * n_obs + o`) on the current motion, each with the s at which it
+    /// holds (see [`Self::cover`]).
+    memo_pairs: Vec<(f64, f64)>,
+    /// Per capsule: a lower bound of its clearance from every obstacle, and
+    /// the s at which it holds.
+    memo_capsules: Vec<(f64, f64)>,
+    /// Per self pair: a lower bound of its clearance and the s at which it
+    /// holds.
+    memo_self: Vec<(f64, f64)>,
     /// Scratch: interpolated configuration.
     q: Vec<f64>,
     /// Scratch: |q1 - q0| per joint.
@@ -220,6 +230,33 @@ const SQUARED_MARGIN: f64 = 1e-9;
 
 /// Rounding margin [m] subtracted from the separating-axis bound.
 const SAT_MARGIN: f64 = 1e-9;
+
+/// Rounding margin [m] subtracted from a lower bound carried along a motion
+/// to another state (the interpolated states are exact to about 1e-16 rad).
+const CARRY_MARGIN: f64 = 1e-9;
+
+/// No lower bound known yet (a memo entry of [`MotionValidator::cover`]).
+const NO_MEMO: (f64, f64) = (f64::NEG_INFINITY, 0.0);
+
+/// The lower bound to remember for a pair that the squared bounding-sphere
+/// test `d2 >= reach^2` ruled out against `limit` (its clearance is then at
+/// least `limit`, without a square root), given `old`, a bound carried to
+/// the same state.
+#[inline]
+fn proven(reach: f64, limit: f64, old: f64) -> f64 {
+    if reach > 0.0 {
+        limit.max(old)
+    } else {
+        old
+    }
+}
+
+/// The lower bound `memo` = (lb, s0) carried to s along the current motion,
+/// for a pair whose clearance changes by at most `bound` per unit s.
+#[inline]
+fn carried(memo: (f64, f64), bound: f64, s: f64) -> f64 {
+    memo.0 - bound * (s - memo.1).abs() - CARRY_MARGIN
+}
 
 /// An oriented box in its own frame: p_box = rotation^T (p_w - center).
 #[derive(Clone, Copy, Debug)]
@@ -377,6 +414,9 @@ impl<'a> MotionValidator<'a> {
                 .iter()
                 .map(|c| 0.5 * (c.b_frame - c.a_frame).norm() + c.radius)
                 .collect(),
+            memo_pairs: vec![NO_MEMO; robot.capsules.len() * world.len()],
+            memo_capsules: vec![NO_MEMO; robot.capsules.len()],
+            memo_self: vec![NO_MEMO; robot.self_pairs.len()],
             q: vec![0.0; n],
             dq_abs: vec![0.0; n],
             evaluations: 0,
@@ -532,6 +572,9 @@ impl<'a> MotionValidator<'a> {
                 .sum();
         }
         self.last_limiting = usize::MAX;
+        self.memo_pairs.fill(NO_MEMO);
+        self.memo_capsules.fill(NO_MEMO);
+        self.memo_self.fill(NO_MEMO);
     }
 
     /// A of the local bound at the state of the last `update`: rho_cj from
@@ -677,38 +720,57 @@ impl<'a> MotionValidator<'a> {
         (b * t).min(a * t + 0.5 * c * t * t)
     }
 
-    /// Covering radius h in s units at the configuration `q` of the current
-    /// motion: every pair stays above the floor on [s - h, s + h]; capped
-    /// at `cap`. A pair can only bring h below `cap` when a lower bound of
-    /// its clearance (bounding spheres; the separating axes for a box) lies
-    /// within the displacement bound over `cap`; those pairs' lower bounds
-    /// give lower bounds of their covering radii (keys). The pair that
-    /// limited the previous state and the pair of smallest key go first,
-    /// then every pair whose key is still below the smallest radius found:
-    /// its clearance is the lower bound when that is within [`TIGHT`] of an
-    /// upper bound, else the exact distance (after a finer lower bound).
-    /// None when q is not valid (a pair at or below the floor).
-    fn cover(&mut self, q: &[f64], cap: f64) -> Option<f64> {
+    /// Covering radius h in s units at the configuration `q` = q(s) of the
+    /// current motion: every pair stays above the floor on [s - h, s + h];
+    /// capped at `cap`. A pair can only bring h below `cap` when a lower
+    /// bound of its clearance lies within the displacement bound over
+    /// `cap`; those pairs' lower bounds give lower bounds of their covering
+    /// radii (keys). The lower bounds are carried along the motion: one
+    /// that held at s0 less B |s - s0| holds at s (a pair's clearance
+    /// changes by at most its bound B per unit s), per pair and per capsule
+    /// (its smallest over the obstacles), so a pair or a capsule far from
+    /// everything costs no new bound for many states; a fresh bound is the
+    /// bounding spheres' (the separating axes for a box) or an exact
+    /// distance. The pair that limited the previous state and the pair of
+    /// smallest key go first, then every pair whose key is still below the
+    /// smallest radius found: its clearance is the lower bound when that is
+    /// within [`TIGHT`] of an upper bound, else the exact distance (after a
+    /// finer lower bound). With `cap` at most [`PROBE_CAP`] (a probe) no
+    /// bound is remembered. None when q is not valid (a pair at or below
+    /// the floor).
+    fn cover(&mut self, q: &[f64], s: f64, cap: f64) -> Option<f64> {
         self.update(q);
         self.set_axes();
         self.evaluations += 1;
         let floor = self.options.clearance_m;
+        let remember = cap > PROBE_CAP;
         let mut candidates = std::mem::take(&mut self.candidates);
         candidates.clear();
         let n_obs = self.world.len();
         let n_caps = self.segments_w.len();
         let mut smallest = (f64::INFINITY, usize::MAX);
         for c in 0..n_caps {
+            // Only pairs closer than floor + reach can limit h below cap.
+            // The global bound B cap is at least the local one, so a pair
+            // it rules out is ruled out without computing the local bound.
+            let b_c = self.bound[c];
+            let limit_global = floor + b_c * cap;
+            if carried(self.memo_capsules[c], b_c, s) >= limit_global {
+                continue;
+            }
             let (a, b) = self.segments_w[c];
             let r = self.radii[c];
             let center = (a + b) * 0.5;
             let half = 0.5 * (b - a).norm() + r;
-            // Only pairs closer than floor + reach can limit h below cap.
-            // The global bound B cap is at least the local one, so a pair
-            // it rules out is ruled out without computing the local bound.
-            let limit_global = floor + self.bound[c] * cap;
             let mut limit = f64::NAN;
+            let mut capsule_lb = f64::INFINITY;
             for o in 0..n_obs {
+                let index = c * n_obs + o;
+                let old = carried(self.memo_pairs[index], b_c, s);
+                if old >= limit_global {
+                    capsule_lb = capsule_lb.min(old);
+                    continue;
+                }
                 let (oc, or) = self.obstacle_spheres[o];
                 // sphere_lb >= limit without the square root where it holds
                 // (most pairs): |center - oc| >= limit + half + or, squared,
@@ -716,55 +778,74 @@ impl<'a> MotionValidator<'a> {
                 let d2 = (center - oc).norm_squared();
                 let reach = limit_global + half + or + SQUARED_MARGIN;
                 if reach <= 0.0 || d2 >= reach * reach {
+                    if remember {
+                        let lb = proven(reach, limit_global, old);
+                        self.memo_pairs[index] = (lb, s);
+                        capsule_lb = capsule_lb.min(lb);
+                    }
                     continue;
                 }
                 if limit.is_nan() {
                     self.capsule_local(c);
                     limit = floor + self.reach_over(c, cap);
                 }
-                let reach = limit + half + or + SQUARED_MARGIN;
-                if reach <= 0.0 || d2 >= reach * reach {
-                    continue;
-                }
                 let sphere_lb = d2.sqrt() - half - or;
-                if sphere_lb >= limit {
-                    continue;
-                }
-                let (lb, ub) = match &self.boxes[o] {
-                    Some(bx) => {
-                        let (lo, hi) = bx.bounds_segment(&a, &b);
-                        (sphere_lb.max(lo - r - SAT_MARGIN), hi - r)
+                let reach = limit + half + or + SQUARED_MARGIN;
+                let (lb, ub) = if d2 >= reach * reach || sphere_lb >= limit {
+                    (sphere_lb, f64::INFINITY)
+                } else {
+                    match &self.boxes[o] {
+                        Some(bx) => {
+                            let (lo, hi) = bx.bounds_segment(&a, &b);
+                            (sphere_lb.max(lo - r - SAT_MARGIN), hi - r)
+                        }
+                        None => (sphere_lb, f64::INFINITY),
                     }
-                    None => (sphere_lb, f64::INFINITY),
                 };
+                if remember {
+                    let carried_lb = (lb - SQUARED_MARGIN).max(old);
+                    self.memo_pairs[index] = (carried_lb, s);
+                    capsule_lb = capsule_lb.min(carried_lb);
+                }
                 if lb >= limit {
                     continue;
                 }
-                let index = c * n_obs + o;
                 let key = self.pair_cover(index, lb - floor);
                 candidates.push(Candidate { key, index, lb, ub });
                 if key < smallest.0 {
                     smallest = (key, candidates.len() - 1);
                 }
             }
+            if remember {
+                self.memo_capsules[c] = (capsule_lb, s);
+            }
         }
         let offset = n_caps * n_obs;
         for k in 0..self.self_pairs.len() {
+            let pb = self.pair_bound[k];
+            let limit_global = floor + pb * cap;
+            let old = carried(self.memo_self[k], pb, s);
+            if old >= limit_global {
+                continue;
+            }
             let (i, j) = self.self_pairs[k];
             let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
             // The bounding-sphere bound squared, against the global bound
             // and the model's sphere radii (with a rounding margin): most
             // pairs are ruled out without a square root.
             let d2 = ((si.0 + si.1) * 0.5 - (sj.0 + sj.1) * 0.5).norm_squared();
-            let reach = floor
-                + self.pair_bound[k] * cap
-                + self.sphere_radius[i]
-                + self.sphere_radius[j]
-                + SQUARED_MARGIN;
+            let spheres = self.sphere_radius[i] + self.sphere_radius[j];
+            let reach = limit_global + spheres + SQUARED_MARGIN;
             if d2 >= reach * reach {
+                if remember {
+                    self.memo_self[k] = (proven(reach, limit_global, old), s);
+                }
                 continue;
             }
             let lb = lower_bound_capsules(si, self.radii[i], sj, self.radii[j]);
+            if remember {
+                self.memo_self[k] = ((lb - SQUARED_MARGIN).max(old), s);
+            }
             self.pair_local_of(k);
             if lb >= floor + self.reach_over(n_caps + k, cap) {
                 continue;
@@ -827,6 +908,15 @@ impl<'a> MotionValidator<'a> {
                 valid = false;
                 break;
             }
+            if remember {
+                // A better lower bound to carry (the entry holds at s).
+                let memo = if cand.index < offset {
+                    &mut self.memo_pairs[cand.index]
+                } else {
+                    &mut self.memo_self[cand.index - offset]
+                };
+                memo.0 = memo.0.max(d - SQUARED_MARGIN);
+            }
             let radius = self.pair_cover(cand.index, d - floor) * COVER_SHRINK;
             if radius < h {
                 h = radius;
@@ -862,7 +952,7 @@ impl<'a> MotionValidator<'a> {
         if !self.midpoint_not_refused(q0, q1) {
             return false;
         }
-        let Some(h0) = self.cover(q0, 1.0) else {
+        let Some(h0) = self.cover(q0, 0.0, 1.0) else {
             return false;
         };
         if h0 >= 1.0 {
@@ -877,19 +967,19 @@ impl<'a> MotionValidator<'a> {
             // and a free one needs the midpoint anyway.
             self.lerp(q0, q1, 0.5);
             let q = std::mem::take(&mut self.q);
-            let cover = self.cover(&q, 0.5);
+            let cover = self.cover(&q, 0.5, 0.5);
             self.q = q;
             let Some(hm) = cover else {
                 return false;
             };
-            let Some(h1) = self.cover(q1, 0.5) else {
+            let Some(h1) = self.cover(q1, 1.0, 0.5) else {
                 return false;
             };
             checks += 1;
             queue.push_back((0.0, h0, 0.5, hm));
             queue.push_back((0.5, hm, 1.0, h1));
         } else {
-            let Some(h1) = self.cover(q1, 1.0) else {
+            let Some(h1) = self.cover(q1, 1.0, 1.0) else {
                 return false;
             };
             queue.push_back((0.0, h0, 1.0, h1));
@@ -905,7 +995,7 @@ impl<'a> MotionValidator<'a> {
             let sm = 0.5 * (sa + sb);
             self.lerp(q0, q1, sm);
             let q = std::mem::take(&mut self.q);
-            let cover = self.cover(&q, 0.5 * (sb - sa));
+            let cover = self.cover(&q, sm, 0.5 * (sb - sa));
             self.q = q;
             let Some(hm) = cover else {
                 return false;
@@ -925,7 +1015,7 @@ impl<'a> MotionValidator<'a> {
             return false;
         }
         self.set_motion(q, q);
-        self.cover(q, PROBE_CAP).is_some()
+        self.cover(q, 0.0, PROBE_CAP).is_some()
     }
 
     /// False when the midpoint of q0 -> q1 is certainly not valid (as
@@ -942,7 +1032,7 @@ impl<'a> MotionValidator<'a> {
         let warm = self.last_limiting;
         self.lerp(q0, q1, 0.5);
         let q = std::mem::take(&mut self.q);
-        let ok = self.cover(&q, PROBE_CAP).is_some();
+        let ok = self.cover(&q, 0.5, PROBE_CAP).is_some();
         self.q = q;
         self.last_limiting = warm;
         ok
@@ -957,7 +1047,7 @@ impl<'a> MotionValidator<'a> {
         self.set_motion(q0, q1);
         let stop = self.options.advance_stop_m;
         let total: f64 = self.bound.iter().cloned().fold(0.0, f64::max);
-        let cover0 = self.cover(q0, ADVANCE_FIRST_CAP)?;
+        let cover0 = self.cover(q0, 0.0, ADVANCE_FIRST_CAP)?;
         if cover0 >= 1.0 {
             return Some(1.0);
         }
@@ -975,7 +1065,7 @@ impl<'a> MotionValidator<'a> {
                 checks += 1;
                 end = Some(if self.robot.within_limits(q1) {
                     // Capped at 1 - s: a longer radius meets s no better.
-                    self.cover(q1, 1.0 - s).map_or(1.0, |h| 1.0 - h)
+                    self.cover(q1, 1.0, 1.0 - s).map_or(1.0, |h| 1.0 - h)
                 } else {
                     1.0
                 });
@@ -990,7 +1080,7 @@ impl<'a> MotionValidator<'a> {
             let next = s + h;
             self.lerp(q0, q1, next);
             let q = std::mem::take(&mut self.q);
-            let cover = self.cover(&q, (1.0 - next).min(ADVANCE_GROWTH * h));
+            let cover = self.cover(&q, next, (1.0 - next).min(ADVANCE_GROWTH * h));
             self.q = q;
             checks += 1;
             match cover {
@@ -1313,6 +1403,79 @@ mod tests {
         }
         println!("accepted {accepted}, refused {refused}");
         assert!(accepted > 5 && refused > 5, "{accepted} {refused}");
+    }
+
+    /// The lower bounds `cover` carries along a motion hold: after states
+    /// visited in random order with random caps, every remembered bound,
+    /// carried to any state of the motion, is at most that pair's exact
+    /// clearance there (link-obstacle pairs, each capsule's smallest, self
+    /// pairs).
+    #[test]
+    fn carried_lower_bounds_hold_along_the_motion() {
+        let robot = builtin("panda").unwrap();
+        let world = World::new(&[
+            Obstacle {
+                name: "wall".into(),
+                shape: ObstacleShape::Box {
+                    center: Vec3::new(0.55, 0.0, 0.4),
+                    half_extents: Vec3::new(0.05, 0.4, 0.4),
+                    rotation: crate::math::Rot3::identity(),
+                },
+            },
+            Obstacle {
+                name: "ball".into(),
+                shape: ObstacleShape::Sphere {
+                    center: Vec3::new(-0.3, 0.4, 0.6),
+                    radius: 0.15,
+                },
+            },
+        ])
+        .unwrap();
+        let mut v = MotionValidator::new(&robot, &world, ValidatorOptions::default());
+        let mut rng = Lcg::new(5);
+        let (n_obs, n_caps) = (world.len(), robot.capsules.len());
+        let (mut checked, mut remembered) = (0usize, 0usize);
+        for _ in 0..40 {
+            let q0 = random_q(&robot, &mut rng);
+            let q1: Vec<f64> = q0.iter().map(|q| q + rng.uniform(-0.4, 0.4)).collect();
+            v.set_motion(&q0, &q1);
+            let at =
+                |s: f64| -> Vec<f64> { q0.iter().zip(&q1).map(|(a, b)| a + s * (b - a)).collect() };
+            for _ in 0..6 {
+                let s = rng.uniform(0.0, 1.0);
+                if v.cover(&at(s), s, rng.uniform(0.01, 1.0)).is_none() {
+                    break;
+                }
+                for k in 0..=20 {
+                    let s2 = k as f64 / 20.0;
+                    v.update(&at(s2));
+                    for c in 0..n_caps {
+                        let (a, b) = v.segments_w[c];
+                        let mut nearest = f64::INFINITY;
+                        for o in 0..n_obs {
+                            let d = world.proximity(&a, &b, v.radii[c], ObstacleId(o)).distance;
+                            nearest = nearest.min(d);
+                            let lb = carried(v.memo_pairs[c * n_obs + o], v.bound[c], s2);
+                            assert!(lb <= d, "pair ({c}, {o}) at {s2}: {lb} > {d}");
+                            remembered += usize::from(lb.is_finite());
+                            checked += 1;
+                        }
+                        let lb = carried(v.memo_capsules[c], v.bound[c], s2);
+                        assert!(lb <= nearest, "capsule {c} at {s2}: {lb} > {nearest}");
+                    }
+                    for (k, &(i, j)) in v.self_pairs.iter().enumerate() {
+                        let (si, sj) = (v.segments_w[i], v.segments_w[j]);
+                        let d = crate::geometry::query::proximity_capsule_capsule(
+                            &si.0, &si.1, v.radii[i], &sj.0, &sj.1, v.radii[j],
+                        )
+                        .distance;
+                        let lb = carried(v.memo_self[k], v.pair_bound[k], s2);
+                        assert!(lb <= d, "self pair {k} at {s2}: {lb} > {d}");
+                    }
+                }
+            }
+        }
+        assert!(remembered > checked / 4, "{remembered} of {checked}");
     }
 
     /// The probes refuse only what the certification refuses (a probe
