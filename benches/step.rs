@@ -584,8 +584,9 @@ fn profile_shape(kind: &str) {
     let step_us = started.elapsed().as_secs_f64() * 1e6 / calls;
     let s = take_search_stats();
     println!(
-        "{kind}: warm clearance + gradient {step_us:.2} us (min {min:.5} m); per step {:.2} searches, {:.1} nodes, {:.1} primitives, {:.1} exact, {:.4} full",
+        "{kind}: warm clearance + gradient {step_us:.2} us (min {min:.5} m); per step {:.2} searches ({:.2} from near-triangle lists), {:.1} nodes, {:.1} primitives, {:.1} exact, {:.4} full",
         s.queries as f64 / calls,
+        s.listed as f64 / calls,
         s.nodes as f64 / calls,
         s.primitives as f64 / calls,
         s.exact as f64 / calls,

@@ -19,6 +19,7 @@ use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhLeafCost, BvhNode, Tra
 
 use super::convert::from_glam;
 use super::exact::Proximity;
+use super::shape::mesh::NearList;
 use super::shape::Placed;
 use super::world::{ClosestPair, ObstacleId};
 use crate::math::Vec3;
@@ -71,6 +72,11 @@ pub struct ProximityCache {
     pair_version: u64,
     /// Pair (capsule c, obstacle o) at c * obstacles + o.
     pairs: Vec<PairBound>,
+    /// The near triangles of the same pairs, for a mesh obstacle.
+    lists: Vec<NearList>,
+    /// Tests: no near lists (the reference answers).
+    #[cfg(test)]
+    no_lists: bool,
 }
 
 /// A lower bound `lower` [m] of one (capsule, obstacle) pair's signed
@@ -113,13 +119,26 @@ impl ProximityCache {
         Self::default()
     }
 
-    /// `count` pair bounds, all unknown if the tree changed.
+    /// `count` pair bounds (and near-triangle lists), all unknown if the
+    /// tree changed.
     pub(crate) fn prepare_pairs(&mut self, count: usize, version: u64) {
         if self.pairs.len() != count || self.pair_version != version {
             self.pairs.clear();
             self.pairs.resize(count, PairBound::NONE);
+            self.lists.iter_mut().for_each(NearList::clear);
+            self.lists.resize_with(count, NearList::default);
             self.pair_version = version;
         }
+    }
+
+    /// The near-triangle list of pair `slot` (for a mesh obstacle).
+    #[inline]
+    pub(crate) fn pair_list(&mut self, slot: usize) -> Option<&mut NearList> {
+        #[cfg(test)]
+        if self.no_lists {
+            return None;
+        }
+        Some(&mut self.lists[slot])
     }
 
     /// The bound of pair `slot` now that its capsule is at a-b (radius r).
@@ -821,6 +840,74 @@ mod tests {
         }
         println!("small scene: {cached_searches} mesh/cloud searches with pair bounds, {plain_searches} without");
         assert!(cached_searches < plain_searches);
+    }
+
+    /// A closed mesh (and a sphere) along a motion of small steps with
+    /// jumps far beyond the near lists' reach: the cached closest pair with
+    /// near-triangle lists is the one without them, bit for bit (pair,
+    /// distance, witnesses, normal; each world has its own copy of the mesh
+    /// so their warm starts stay apart), and most mesh queries are
+    /// answered from the lists.
+    #[test]
+    fn near_lists_keep_the_cached_closest_pair_bit_for_bit() {
+        use crate::geometry::shape::{mesh::near_list_tests::cylinder_mesh, take_search_stats};
+        use crate::geometry::{Obstacle, ObstacleShape};
+        use std::sync::Arc;
+        let world = || {
+            let shapes = [
+                ObstacleShape::Mesh {
+                    mesh: Arc::new(cylinder_mesh(120, 20)),
+                    rotation: crate::math::rot_from_rpy(0.3, -0.2, 0.1),
+                    translation: Vec3::new(0.45, 0.05, 0.3),
+                },
+                ObstacleShape::Sphere {
+                    center: Vec3::new(0.1, -0.35, 0.7),
+                    radius: 0.06,
+                },
+            ];
+            let obstacles: Vec<Obstacle> = shapes
+                .into_iter()
+                .enumerate()
+                .map(|(i, shape)| Obstacle {
+                    name: format!("o{i}"),
+                    shape,
+                })
+                .collect();
+            World::new(&obstacles).unwrap()
+        };
+        let (listed, plain) = (world(), world());
+        let radii = vec![0.03; 4];
+        let (mut cache, mut reference) = (ProximityCache::new(), ProximityCache::new());
+        reference.no_lists = true;
+        let (mut hint, mut plain_hint) = (None, None);
+        let mut rng = Lcg::new(23);
+        let (mut t, mut jumps, mut on_mesh) = (0.0, 0, 0);
+        let (mut queries, mut from_lists) = (0, 0);
+        for k in 0..4000 {
+            if rng.uniform(0.0, 1.0) < 0.02 {
+                t += rng.uniform(0.05, 1.0);
+                jumps += 1;
+            } else {
+                t += rng.uniform(0.0, 0.002);
+            }
+            let segs = arm_like_chain(t);
+            take_search_stats();
+            let got = listed
+                .closest_pair_cached(&segs, &radii, hint, &mut cache)
+                .unwrap();
+            let s = take_search_stats();
+            (queries, from_lists) = (queries + s.queries, from_lists + s.listed);
+            let want = plain
+                .closest_pair_cached(&segs, &radii, plain_hint, &mut reference)
+                .unwrap();
+            assert_eq!(got, want, "step {k}");
+            on_mesh += usize::from(got.obstacle == ObstacleId(0));
+            hint = Some((got.capsule, got.obstacle));
+            plain_hint = Some((want.capsule, want.obstacle));
+        }
+        println!("near lists: {jumps} jumps, closest on the mesh {on_mesh} of 4000 steps; {from_lists} of {queries} mesh queries from the lists");
+        assert!(jumps > 40 && on_mesh > 1000);
+        assert!(from_lists as f64 > 0.5 * queries as f64 && from_lists < queries);
     }
 
     /// The cached pairs-below query along a motion, with a limit that

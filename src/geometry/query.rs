@@ -6,6 +6,7 @@
 use super::broad_phase::{beats, ProximityCache, LINEAR_SCAN_MAX};
 use super::exact::{closest_points_segment_segment, Proximity};
 use super::shape::fallback::proximity_parry;
+use super::shape::mesh::NearList;
 use super::world::{ClosestPair, ObstacleId, World};
 use crate::math::Vec3;
 
@@ -193,7 +194,21 @@ impl World {
         id: ObstacleId,
         limit: f64,
     ) -> Option<Proximity> {
-        match self.placed[id.0].distance_capsule_within(a_w, b_w, radius, limit) {
+        self.proximity_within_listed(a_w, b_w, radius, id, limit, None)
+    }
+
+    /// [`World::proximity_within`] with the caller's list of the pair's
+    /// near triangles (a mesh obstacle; the same answer).
+    fn proximity_within_listed(
+        &self,
+        a_w: &Vec3,
+        b_w: &Vec3,
+        radius: f64,
+        id: ObstacleId,
+        limit: f64,
+        list: Option<&mut NearList>,
+    ) -> Option<Proximity> {
+        match self.placed[id.0].distance_capsule_within(a_w, b_w, radius, limit, list) {
             Some(within) => within,
             None => Some(self.proximity(a_w, b_w, radius, id)),
         }
@@ -266,12 +281,20 @@ impl World {
         let n = self.len();
         cache.prepare_pairs(segments_w.len() * n, self.broad.version());
         let hint = hint.filter(|(c, o)| *c < segments_w.len() && o.0 < n);
-        let mut best = self.hint_pair(segments_w, radii, hint);
-        if let Some(h) = &best {
-            let (a, b) = &segments_w[h.capsule];
-            let slot = h.capsule * n + h.obstacle.0;
-            cache.set_pair_bound(slot, a, b, radii[h.capsule], h.proximity.distance);
-        }
+        // The hinted pair first, with its list of near triangles.
+        let mut best = hint.map(|(c, o)| {
+            let (a, b) = &segments_w[c];
+            let slot = c * n + o.0;
+            let proximity = self
+                .proximity_within_listed(a, b, radii[c], o, f64::INFINITY, cache.pair_list(slot))
+                .unwrap_or_else(|| self.proximity(a, b, radii[c], o));
+            cache.set_pair_bound(slot, a, b, radii[c], proximity.distance);
+            ClosestPair {
+                capsule: c,
+                obstacle: o,
+                proximity,
+            }
+        });
         for (c, (a, b)) in segments_w.iter().enumerate() {
             let r = radii[c];
             for (o, placed) in self.placed.iter().enumerate() {
@@ -291,7 +314,8 @@ impl World {
                 // reach above it, the answer is a lasting bound.
                 let limit =
                     best.map_or(f64::INFINITY, |b| b.proximity.distance) + PAIR_BOUND_REACH_M;
-                let Some(proximity) = self.proximity_within(a, b, r, id, limit) else {
+                let list = cache.pair_list(slot);
+                let Some(proximity) = self.proximity_within_listed(a, b, r, id, limit, list) else {
                     // Certainly above the limit (finite: none is above +inf).
                     let lower = if limit.is_finite() {
                         limit

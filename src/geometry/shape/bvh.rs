@@ -83,6 +83,9 @@ pub struct SearchStats {
     /// Searches of a closed mesh run again without the limit (the limited
     /// one found no surface near an axis that may be inside).
     pub full_searches: u32,
+    /// Queries answered from a caller's list of near triangles, no tree
+    /// (also counted in `queries`).
+    pub listed: u32,
 }
 
 impl SearchStats {
@@ -94,7 +97,18 @@ impl SearchStats {
             primitives: self.primitives - before.primitives,
             exact: self.exact - before.exact,
             full_searches: self.full_searches - before.full_searches,
+            listed: self.listed - before.listed,
         }
+    }
+
+    /// Adds `other`'s counts (wrapping).
+    pub(crate) fn add(&mut self, other: &SearchStats) {
+        self.queries = self.queries.wrapping_add(other.queries);
+        self.nodes = self.nodes.wrapping_add(other.nodes);
+        self.primitives = self.primitives.wrapping_add(other.primitives);
+        self.exact = self.exact.wrapping_add(other.exact);
+        self.full_searches = self.full_searches.wrapping_add(other.full_searches);
+        self.listed = self.listed.wrapping_add(other.listed);
     }
 }
 
@@ -108,6 +122,7 @@ thread_local! {
             primitives: 0,
             exact: 0,
             full_searches: 0,
+            listed: 0,
         })
     };
 }
@@ -117,11 +132,7 @@ thread_local! {
 pub(crate) fn record(stats: &SearchStats) {
     TOTALS.with(|t| {
         let mut sum = t.get();
-        sum.queries = sum.queries.wrapping_add(stats.queries);
-        sum.nodes = sum.nodes.wrapping_add(stats.nodes);
-        sum.primitives = sum.primitives.wrapping_add(stats.primitives);
-        sum.exact = sum.exact.wrapping_add(stats.exact);
-        sum.full_searches = sum.full_searches.wrapping_add(stats.full_searches);
+        sum.add(stats);
         t.set(sum);
     });
 }

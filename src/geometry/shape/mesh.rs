@@ -151,6 +151,83 @@ impl PartialEq for TriMesh {
     }
 }
 
+/// Reach [m] of a [`NearList`] above the distance it was filled at: the
+/// list lasts while its segment moves less than the reach (minus how much
+/// nearer the nearest triangle came).
+/// (Measured on the `shapes` bench's warm mesh step: 0.2-1 mm with 64
+/// triangles are about even; 16 triangles refill too often.)
+pub(crate) const NEAR_LIST_REACH_M: f64 = 0.0005;
+/// Most triangles of a [`NearList`] (the nearest kept; the rest bound is
+/// then the first one left out).
+pub(crate) const NEAR_LIST_CAPACITY: usize = 64;
+
+/// A caller's scratch for one (segment, mesh) pair across calls
+/// ([`TriMesh::nearest_listed`]): the triangles within a reach of the
+/// nearest one when the segment was at s0-s1, and a lower bound `rest` [m]
+/// of every other triangle's distance from it then.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct NearList {
+    /// The mesh it belongs to (its address; 0: empty).
+    mesh: usize,
+    s0: Vec3,
+    s1: Vec3,
+    rest: f64,
+    /// The listed triangles and their distances from s0-s1 then [m],
+    /// nearest first.
+    near: Vec<(f64, u32)>,
+}
+
+impl NearList {
+    /// Forgets the list (the mesh moved, or another caller's world).
+    pub(crate) fn clear(&mut self) {
+        self.mesh = 0;
+    }
+}
+
+/// The least distance offered so far and the triangle holding it, as the
+/// tree search chooses among ties: the hinted triangle if it ties, else
+/// unknown (the search order decides).
+struct Least {
+    hint: u32,
+    cost: f64,
+    best: u32,
+    ties: u32,
+    hint_ties: bool,
+}
+
+impl Least {
+    fn new(hint: u32) -> Self {
+        Self {
+            hint,
+            cost: f64::INFINITY,
+            best: u32::MAX,
+            ties: 0,
+            hint_ties: false,
+        }
+    }
+
+    fn cost(&self) -> f64 {
+        self.cost
+    }
+
+    #[inline]
+    fn offer(&mut self, k: u32, cost: f64) {
+        if cost < self.cost {
+            (self.cost, self.best, self.ties, self.hint_ties) = (cost, k, 1, k == self.hint);
+        } else if cost == self.cost {
+            self.ties += 1;
+            if k == self.hint {
+                (self.best, self.hint_ties) = (k, true);
+            }
+        }
+    }
+
+    /// The triangle the tree search would return, when it is known.
+    fn unique(&self) -> Option<u32> {
+        (self.best != u32::MAX && (self.ties == 1 || self.hint_ties)).then_some(self.best)
+    }
+}
+
 /// An exact closest pair between a segment and a triangle.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct SegTri {
@@ -468,20 +545,8 @@ impl TriMesh {
             limit,
             start,
             |leaf, best| {
-                let k = leaf as usize;
-                let tri = self.triangle(k);
-                // The distance to the triangle is at least that to its plane
-                // when the segment does not cross it.
-                let n = &self.face_normals[k];
-                let (da, db) = (n.dot(&(s0 - tri[0])), n.dot(&(s1 - tri[0])));
-                if da * db > 0.0 && da.abs().min(db.abs()) - LB_MARGIN > best {
-                    return None;
-                }
-                if support_lower_bound(s0, s1, &tri) > best {
-                    return None;
-                }
+                let st = self.closest_unless_beyond(leaf as usize, s0, s1, best)?;
                 exact.set(exact.get() + 1);
-                let st = closest_segment_triangle(s0, s1, &tri);
                 Some((st.dist2.sqrt(), st))
             },
             stats,
@@ -491,6 +556,202 @@ impl TriMesh {
         let (k, _, st) = found?;
         self.hints.set(s0, s1, k);
         Some((k as usize, st))
+    }
+
+    /// The closest points of triangle k to the segment s0-s1, or None when
+    /// a cheap bound shows the triangle farther than `cut` [m]: its plane
+    /// (when the segment does not cross it), then the support bound.
+    #[inline]
+    fn closest_unless_beyond(&self, k: usize, s0: &Vec3, s1: &Vec3, cut: f64) -> Option<SegTri> {
+        let tri = self.triangle(k);
+        let n = &self.face_normals[k];
+        let (da, db) = (n.dot(&(s0 - tri[0])), n.dot(&(s1 - tri[0])));
+        if da * db > 0.0 && da.abs().min(db.abs()) - LB_MARGIN > cut {
+            return None;
+        }
+        if support_lower_bound(s0, s1, &tri) > cut {
+            return None;
+        }
+        Some(closest_segment_triangle(s0, s1, &tri))
+    }
+
+    /// [`TriMesh::nearest_within`], the same answer, with the caller's
+    /// [`NearList`] for this segment's pair (temporal coherence): while the
+    /// segment has moved less than the list's reach allows, the nearest
+    /// triangle is provably in the list, and only the list is evaluated;
+    /// otherwise one search up to a reach above the nearest refills it.
+    pub(crate) fn nearest_listed(
+        &self,
+        s0: &Vec3,
+        s1: &Vec3,
+        limit: f64,
+        list: &mut NearList,
+        stats: &mut SearchStats,
+    ) -> Option<(usize, SegTri)> {
+        let me = self as *const Self as usize;
+        if !(finite(s0) && finite(s1)) || limit.is_nan() {
+            list.mesh = 0;
+            return self.nearest_within(s0, s1, limit, stats);
+        }
+        let hint = self.hints.get(s0, s1);
+        // Rounding of the distances at both ends and of the displacement.
+        let margin = 2.0 * (LB_MARGIN + 1e-14 * self.scale.max(s0.amax()).max(s1.amax()));
+        if list.mesh == me {
+            let moved = (s0 - list.s0).norm().max((s1 - list.s1).norm());
+            // Every triangle outside the list is at least this far now
+            // (the distance is 1-Lipschitz in the larger end displacement).
+            let rest = list.rest - moved - margin;
+            let mut least = Least::new(hint);
+            let (mut seen, mut exact) = (0, 0);
+            // Each listed distance (or lower bound) moves to s0-s1: the
+            // exact distance where one is computed, else the bound less
+            // `moved` (and half the margin for this step's rounding).
+            let shift = moved + 0.5 * margin;
+            for entry in &mut list.near {
+                let cut = least.cost().min(rest);
+                if entry.0 - moved - margin > cut {
+                    entry.0 -= shift;
+                    continue;
+                }
+                seen += 1;
+                match self.closest_unless_beyond(entry.1 as usize, s0, s1, cut) {
+                    Some(st) => {
+                        exact += 1;
+                        entry.0 = st.dist2.sqrt();
+                        least.offer(entry.1, entry.0);
+                    }
+                    None => entry.0 -= shift,
+                }
+            }
+            list.rest -= shift;
+            (list.s0, list.s1) = (*s0, *s1);
+            // Nearest first again (nearly sorted: insertion sort).
+            for i in 1..list.near.len() {
+                let mut j = i;
+                while j > 0 && list.near[j - 1].0 > list.near[j].0 {
+                    list.near.swap(j - 1, j);
+                    j -= 1;
+                }
+            }
+            let listed = SearchStats {
+                queries: 1,
+                primitives: seen,
+                exact,
+                listed: 1,
+                ..SearchStats::default()
+            };
+            stats.add(&listed);
+            super::bvh::record(&listed);
+            if least.cost() < rest {
+                // The nearest triangle is in the list (ties: the tree's
+                // choice is known only when the hint is among them).
+                let Some(k) = least.unique() else {
+                    return self.nearest_within(s0, s1, limit, stats);
+                };
+                if least.cost() > limit {
+                    return None;
+                }
+                self.hints.set(s0, s1, k);
+                return Some((k as usize, self.closest(k as usize, s0, s1)));
+            }
+            if rest > limit {
+                // Every triangle is farther than the limit.
+                return None;
+            }
+        }
+        self.refill(s0, s1, limit, hint, list, stats)
+    }
+
+    /// The search of [`TriMesh::nearest_listed`] that refills the list:
+    /// every triangle within the reach of the hint's distance (or of the
+    /// limit, if less; or of the nearest, without either), the nearest
+    /// [`NEAR_LIST_CAPACITY`] of them kept.
+    fn refill(
+        &self,
+        s0: &Vec3,
+        s1: &Vec3,
+        limit: f64,
+        hint: u32,
+        list: &mut NearList,
+        stats: &mut SearchStats,
+    ) -> Option<(usize, SegTri)> {
+        list.mesh = 0;
+        let hinted = (hint as usize) < self.triangles.len();
+        let hint_cost = if hinted {
+            self.closest(hint as usize, s0, s1).dist2.sqrt()
+        } else {
+            f64::INFINITY
+        };
+        let mut base = hint_cost.min(limit);
+        // Without a hint or a limit: the nearest first (the answer), then
+        // the list around it.
+        let mut first = None;
+        if !base.is_finite() {
+            let found = self.nearest_within(s0, s1, limit, stats)?;
+            base = found.1.dist2.sqrt();
+            first = Some(found);
+        }
+        let reach = base + NEAR_LIST_REACH_M;
+        if !reach.is_finite() {
+            return self.nearest_within(s0, s1, limit, stats);
+        }
+        let before = *stats;
+        stats.queries += 1;
+        let bound = SegmentBound::new(s0, s1, self.scale);
+        list.near.clear();
+        if hinted && hint_cost <= reach {
+            list.near.push((hint_cost, hint));
+        }
+        let mut exact = u32::from(hinted);
+        self.bvh.nearest(
+            |node, best| bound.lower_bound_above(node, best),
+            reach,
+            None,
+            |leaf, _| {
+                if leaf != hint {
+                    if let Some(st) = self.closest_unless_beyond(leaf as usize, s0, s1, reach) {
+                        exact += 1;
+                        let cost = st.dist2.sqrt();
+                        if cost <= reach {
+                            list.near.push((cost, leaf));
+                        }
+                    }
+                }
+                None::<(f64, ())>
+            },
+            stats,
+        );
+        stats.exact += exact;
+        super::bvh::record(&stats.since(&before));
+        // Nearest first (then by index, for a deterministic list).
+        list.near
+            .sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+        let cap = NEAR_LIST_CAPACITY;
+        list.rest = list.near.get(cap).map_or(reach, |f| f.0.min(reach));
+        // (A tie at the minimum cut here reads as a tie still: cap >= 2.)
+        list.near.truncate(cap);
+        (list.s0, list.s1, list.mesh) = (*s0, *s1, self as *const Self as usize);
+        if first.is_some() {
+            return first;
+        }
+        // Every triangle within `reach` was found, the nearest among them.
+        let mut least = Least::new(hint);
+        for &(cost, k) in &list.near {
+            least.offer(k, cost);
+        }
+        if least.cost() > limit {
+            return None;
+        }
+        let Some(k) = least.unique() else {
+            return self.nearest_within(s0, s1, limit, stats);
+        };
+        self.hints.set(s0, s1, k);
+        Some((k as usize, self.closest(k as usize, s0, s1)))
+    }
+
+    /// The closest points of triangle k to the segment s0-s1.
+    fn closest(&self, k: usize, s0: &Vec3, s1: &Vec3) -> SegTri {
+        closest_segment_triangle(s0, s1, &self.triangle(k))
     }
 
     /// Signed distance, witnesses and normal to the capsule with axis
@@ -513,6 +774,7 @@ impl TriMesh {
         s1: &Vec3,
         radius: f64,
         limit: f64,
+        list: Option<&mut NearList>,
         stats: &mut SearchStats,
     ) -> Option<Proximity> {
         let axis_limit = limit + radius;
@@ -523,7 +785,11 @@ impl TriMesh {
             // Only an axis inside a closed mesh can be that close.
             return self.closed.then(|| self.proximity(s0, s1, radius));
         }
-        if let Some((k, st)) = self.nearest_within(s0, s1, axis_limit, stats) {
+        let nearest = match list {
+            Some(list) => self.nearest_listed(s0, s1, axis_limit, list, stats),
+            None => self.nearest_within(s0, s1, axis_limit, stats),
+        };
+        if let Some((k, st)) = nearest {
             return Some(self.signed(k, &st, radius));
         }
         if !self.closed || !segment_meets_box(s0, s1, &self.bounds) {
@@ -790,13 +1056,16 @@ impl PlacedMesh {
     }
 
     /// [`PlacedMesh::distance_capsule`] when the distance is at most
-    /// `limit` [m]; None only when it is certainly above `limit`.
+    /// `limit` [m]; None only when it is certainly above `limit`. With the
+    /// caller's list of this pair's near triangles, when it has one (the
+    /// same answer; see [`TriMesh::nearest_listed`]).
     pub(crate) fn distance_capsule_within(
         &self,
         a_w: &Vec3,
         b_w: &Vec3,
         radius: f64,
         limit: f64,
+        list: Option<&mut NearList>,
     ) -> Option<Proximity> {
         let r = &self.rotation;
         let to_local = |p: &Vec3| r.tr_mul(&(p - self.translation));
@@ -806,6 +1075,7 @@ impl PlacedMesh {
             &to_local(b_w),
             radius,
             limit,
+            list,
             &mut stats,
         )?;
         Some(self.to_world(p))
@@ -1357,7 +1627,7 @@ pub(crate) mod tests {
             let full = mesh.proximity(&a, &b, r);
             let limit = full.distance + rng.uniform(-0.1, 0.1);
             let before = stats.full_searches;
-            match mesh.proximity_within(&a, &b, r, limit, &mut stats) {
+            match mesh.proximity_within(&a, &b, r, limit, None, &mut stats) {
                 Some(p) => assert_eq!(p.distance, full.distance, "case {k}"),
                 None => {
                     assert!(full.distance > limit, "case {k}");
@@ -1373,6 +1643,144 @@ pub(crate) mod tests {
         }
         println!("two boxes: {escaped} escaping rays, {inside} points inside, {pruned} pruned, {searched} full searches");
         assert!(escaped > 1000 && inside > 200 && pruned > 500);
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod near_list_tests {
+    use super::*;
+    use crate::math::Lcg;
+
+    /// A closed cylinder about z (radius 5 cm, 40 cm tall) of `seg`
+    /// segments around and `rings` rings, with capped fans.
+    pub(crate) fn cylinder_mesh(seg: usize, rings: usize) -> TriMesh {
+        let (mut v, mut t) = (Vec::new(), Vec::new());
+        let ring = |i: usize, j: usize| (i * seg + j % seg) as u32;
+        for i in 0..=rings {
+            let z = 0.4 * i as f64 / rings as f64;
+            for j in 0..seg {
+                let th = std::f64::consts::TAU * j as f64 / seg as f64;
+                v.push(Vec3::new(0.05 * th.cos(), 0.05 * th.sin(), z));
+            }
+        }
+        let (bottom, top) = (v.len() as u32, v.len() as u32 + 1);
+        v.push(Vec3::new(0.0, 0.0, 0.0));
+        v.push(Vec3::new(0.0, 0.0, 0.4));
+        for j in 0..seg {
+            for i in 0..rings {
+                t.push([ring(i, j), ring(i, j + 1), ring(i + 1, j + 1)]);
+                t.push([ring(i, j), ring(i + 1, j + 1), ring(i + 1, j)]);
+            }
+            t.push([bottom, ring(0, j + 1), ring(0, j)]);
+            t.push([top, ring(rings, j), ring(rings, j + 1)]);
+        }
+        TriMesh::new(v, t).unwrap()
+    }
+
+    fn bits(found: &Option<(usize, SegTri)>) -> Option<(usize, [u64; 8], Feature)> {
+        found.as_ref().map(|(k, st)| {
+            let (p, q) = (st.p, st.q);
+            let b = [st.dist2, st.t, p.x, p.y, p.z, q.x, q.y, q.z].map(f64::to_bits);
+            (*k, b, st.feature)
+        })
+    }
+
+    /// Along a random walk of a segment (small steps, and now and then a
+    /// jump far beyond the list's reach, or a change of length), the
+    /// near-list search gives bit for bit the tree search's answer (the
+    /// triangle, its closest points and feature, or None below a limit),
+    /// and so does the signed proximity; two copies of the mesh keep their
+    /// warm-start tables apart, so they stay equal only if every answer,
+    /// ties included, is the same. Most queries are answered from the list
+    /// and the jumps refill it.
+    #[test]
+    fn near_lists_give_the_tree_answer_along_a_motion() {
+        for (name, make) in [
+            ("cylinder", (|| cylinder_mesh(80, 12)) as fn() -> TriMesh),
+            ("box", || tests::box_mesh(&Vec3::new(0.1, 0.05, 0.2))),
+        ] {
+            let (listed_mesh, tree_mesh) = (make(), make());
+            let mut rng = Lcg::new(17);
+            let mut list = NearList::default();
+            let mut stats = SearchStats::default();
+            let (mut jumps, mut limited, mut none, mut off_face) = (0, 0, 0, 0);
+            let mut a = Vec3::new(0.08, 0.0, 0.2);
+            let mut b = a + Vec3::new(0.05, 0.1, 0.05);
+            let steps = 6000;
+            for k in 0..steps {
+                let u = rng.uniform(0.0, 1.0);
+                if u < 0.03 {
+                    // A jump of 1-10 cm (the reach is 0.5 mm).
+                    let d = Vec3::new(
+                        rng.uniform(-1.0, 1.0),
+                        rng.uniform(-1.0, 1.0),
+                        rng.uniform(-1.0, 1.0),
+                    );
+                    a += d * rng.uniform(0.01, 0.1);
+                    jumps += 1;
+                } else if u < 0.05 {
+                    b = a + Vec3::new(
+                        rng.uniform(-0.1, 0.1),
+                        rng.uniform(-0.1, 0.1),
+                        rng.uniform(-0.1, 0.1),
+                    );
+                } else if u < 0.06 {
+                    // An exact repeat, and a point segment.
+                    b = a;
+                }
+                let step = 3e-4;
+                a += Vec3::new(
+                    rng.uniform(-step, step),
+                    rng.uniform(-step, step),
+                    rng.uniform(-step, step),
+                );
+                b += Vec3::new(
+                    rng.uniform(-step, step),
+                    rng.uniform(-step, step),
+                    rng.uniform(-step, step),
+                );
+                // Keep the segment near the mesh.
+                a = a.map(|x| x.clamp(-0.2, 0.5));
+                b = b.map(|x| x.clamp(-0.2, 0.5));
+                let exact = tree_mesh.nearest(&a, &b).1.dist2.sqrt();
+                let limit = if rng.uniform(0.0, 1.0) < 0.5 {
+                    f64::INFINITY
+                } else {
+                    limited += 1;
+                    exact + rng.uniform(-0.004, 0.004)
+                };
+                // The full search above went to tree_mesh; the listed copy
+                // asks the same first, so their tables stay in step.
+                listed_mesh.nearest(&a, &b);
+                let got = listed_mesh.nearest_listed(&a, &b, limit, &mut list, &mut stats);
+                let want = tree_mesh.nearest_within(&a, &b, limit, &mut SearchStats::default());
+                assert_eq!(bits(&got), bits(&want), "{name} step {k}");
+                none += usize::from(want.is_none());
+                if let Some((_, st)) = &want {
+                    off_face += usize::from(st.feature != Feature::Face);
+                }
+                let r = rng.uniform(0.0, 0.05);
+                let plimit = exact - r + rng.uniform(-0.004, 0.004);
+                let got =
+                    listed_mesh.proximity_within(&a, &b, r, plimit, Some(&mut list), &mut stats);
+                let want = tree_mesh.proximity_within(
+                    &a,
+                    &b,
+                    r,
+                    plimit,
+                    None,
+                    &mut SearchStats::default(),
+                );
+                assert_eq!(got, want, "{name} step {k} proximity");
+            }
+            println!(
+                "{name}: {steps} steps, {jumps} jumps, {limited} limited ({none} none), {off_face} on an edge or vertex; of {} queries {} from the list",
+                stats.queries, stats.listed
+            );
+            assert!(jumps > 100 && none > 100 && off_face > 100);
+            assert!(stats.listed as f64 > 0.5 * stats.queries as f64);
+            assert!(stats.listed < stats.queries);
+        }
     }
 }
 

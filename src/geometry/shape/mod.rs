@@ -212,7 +212,8 @@ impl Placed {
     /// distance above `limit` [m]: `Some(None)` when the distance is
     /// certainly above `limit` (the mesh and cloud searches then stop
     /// early; a primitive answers in full), otherwise as
-    /// [`Placed::distance_capsule`].
+    /// [`Placed::distance_capsule`]. A mesh uses the caller's `list` of the
+    /// pair's near triangles, when given (the same answer).
     #[inline]
     pub(crate) fn distance_capsule_within(
         &self,
@@ -220,10 +221,11 @@ impl Placed {
         b_w: &Vec3,
         radius: f64,
         limit: f64,
+        list: Option<&mut mesh::NearList>,
     ) -> Option<Option<Proximity>> {
         match self {
             Placed::Core(..) => self.distance_capsule(a_w, b_w, radius).map(Some),
-            Placed::Mesh(m) => Some(m.distance_capsule_within(a_w, b_w, radius, limit)),
+            Placed::Mesh(m) => Some(m.distance_capsule_within(a_w, b_w, radius, limit, list)),
             Placed::Cloud(c) => Some(c.distance_capsule_within(a_w, b_w, radius, limit)),
         }
     }
