@@ -671,6 +671,19 @@ mod tests {
             .collect()
     }
 
+    /// The world of these shapes (obstacles o0, o1, ...).
+    fn world_of(shapes: impl IntoIterator<Item = crate::geometry::ObstacleShape>) -> World {
+        let obstacles: Vec<crate::geometry::Obstacle> = shapes
+            .into_iter()
+            .enumerate()
+            .map(|(i, shape)| crate::geometry::Obstacle {
+                name: format!("o{i}"),
+                shape,
+            })
+            .collect();
+        World::new(&obstacles).unwrap()
+    }
+
     fn brute_force(world: &World, segs: &[(Vec3, Vec3)], radii: &[f64]) -> f64 {
         let mut brute = f64::INFINITY;
         for (c, (a, b)) in segs.iter().enumerate() {
@@ -770,7 +783,7 @@ mod tests {
     #[test]
     fn pair_bounds_keep_the_small_scene_closest_pair_exact() {
         use crate::geometry::shape::{take_search_stats, PointCloud};
-        use crate::geometry::{Obstacle, ObstacleShape};
+        use crate::geometry::ObstacleShape;
         use std::sync::Arc;
         let mesh = Arc::new(super::super::shape::mesh::tests::box_mesh(&Vec3::new(
             0.1, 0.05, 0.2,
@@ -805,15 +818,7 @@ mod tests {
                 radius: 0.08,
             },
         ];
-        let obstacles: Vec<Obstacle> = shapes
-            .into_iter()
-            .enumerate()
-            .map(|(i, shape)| Obstacle {
-                name: format!("o{i}"),
-                shape,
-            })
-            .collect();
-        let world = World::new(&obstacles).unwrap();
+        let world = world_of(shapes);
         assert!(world.len() <= LINEAR_SCAN_MAX);
         let radii = vec![0.03; 4];
         let mut cache = ProximityCache::new();
@@ -851,7 +856,7 @@ mod tests {
     #[test]
     fn near_lists_keep_the_cached_closest_pair_bit_for_bit() {
         use crate::geometry::shape::{mesh::near_list_tests::cylinder_mesh, take_search_stats};
-        use crate::geometry::{Obstacle, ObstacleShape};
+        use crate::geometry::ObstacleShape;
         use std::sync::Arc;
         let world = || {
             let shapes = [
@@ -865,15 +870,7 @@ mod tests {
                     radius: 0.06,
                 },
             ];
-            let obstacles: Vec<Obstacle> = shapes
-                .into_iter()
-                .enumerate()
-                .map(|(i, shape)| Obstacle {
-                    name: format!("o{i}"),
-                    shape,
-                })
-                .collect();
-            World::new(&obstacles).unwrap()
+            world_of(shapes)
         };
         let (listed, plain) = (world(), world());
         let radii = vec![0.03; 4];
