@@ -496,6 +496,19 @@ fn unit(v: [f64; 3]) -> [f64; 3] {
     }
 }
 
+/// The six distinct entries of d d^T in the order the scatter uses
+/// (xx, yy, zz, xy, xz, yz).
+fn outer6(d: [f64; 3]) -> [f64; 6] {
+    [
+        d[0] * d[0],
+        d[1] * d[1],
+        d[2] * d[2],
+        d[0] * d[1],
+        d[0] * d[2],
+        d[1] * d[2],
+    ]
+}
+
 /// The unit eigenvector of the least eigenvalue of the covariance `cov`
 /// (xx, yy, zz, xy, xz, yz), in closed form (Smith 1961 for the
 /// eigenvalues, the largest cross product of two rows of A - lambda I for
@@ -675,15 +688,7 @@ fn slabs(nodes: &mut [Node], ranges: &[(u32, u32)], order: &[u32], prims: &Prims
                     let mean = mean.map(|x| x / count);
                     let mut scatter = [0.0; 6];
                     for c in part {
-                        let d = [c[0] - mean[0], c[1] - mean[1], c[2] - mean[2]];
-                        let m = [
-                            d[0] * d[0],
-                            d[1] * d[1],
-                            d[2] * d[2],
-                            d[0] * d[1],
-                            d[0] * d[2],
-                            d[1] * d[2],
-                        ];
+                        let m = outer6([c[0] - mean[0], c[1] - mean[1], c[2] - mean[2]]);
                         (0..6).for_each(|j| scatter[j] += m[j]);
                     }
                     (count, mean, scatter)
@@ -694,14 +699,7 @@ fn slabs(nodes: &mut [Node], ranges: &[(u32, u32)], order: &[u32], prims: &Prims
                     let d = [mb[0] - ma[0], mb[1] - ma[1], mb[2] - ma[2]];
                     let mean = [0, 1, 2].map(|j| ma[j] + d[j] * nb / count);
                     let w = na * nb / count;
-                    let dd = [
-                        d[0] * d[0],
-                        d[1] * d[1],
-                        d[2] * d[2],
-                        d[0] * d[1],
-                        d[0] * d[2],
-                        d[1] * d[2],
-                    ];
+                    let dd = outer6(d);
                     let scatter = [0, 1, 2, 3, 4, 5].map(|j| sa[j] + sb[j] + dd[j] * w);
                     (count, mean, scatter)
                 };
