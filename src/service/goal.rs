@@ -188,30 +188,15 @@ mod tests {
     #[tokio::test]
     async fn an_answer_with_more_waypoints_than_counted_grows_its_reservation() {
         let (state, robot, world, mut bound, mut reservation) = reserved().await;
+        let fit = |bound: &mut SizeBound, reservation: &mut Reservation, waypoints| {
+            fit_waypoints(&state, bound, reservation, &robot, &world, waypoints, false)
+        };
         let before = reservation.bytes();
         // Within the count: unchanged.
-        fit_waypoints(
-            &state,
-            &mut bound,
-            &mut reservation,
-            &robot,
-            &world,
-            256,
-            false,
-        )
-        .unwrap();
+        fit(&mut bound, &mut reservation, 256).unwrap();
         assert_eq!(reservation.bytes(), before);
         // 5000 waypoints: the reservation holds the larger bound.
-        fit_waypoints(
-            &state,
-            &mut bound,
-            &mut reservation,
-            &robot,
-            &world,
-            5000,
-            false,
-        )
-        .unwrap();
+        fit(&mut bound, &mut reservation, 5000).unwrap();
         let want = SizeBound::of_planned(&robot, &world, bound.samples, 5000, false);
         assert_eq!(bound.peak_bytes(), want.peak_bytes());
         assert!(reservation.bytes() >= want.peak_bytes() && reservation.bytes() > before);
@@ -220,20 +205,14 @@ mod tests {
     #[tokio::test]
     async fn a_budget_without_room_for_the_waypoints_is_503_busy() {
         let (state, robot, world, mut bound, mut reservation) = reserved().await;
+        let fit = |bound: &mut SizeBound, reservation: &mut Reservation, waypoints| {
+            fit_waypoints(&state, bound, reservation, &robot, &world, waypoints, false)
+        };
         // Everything else of the budget taken by another request.
         let rest = state.budget.available_bytes();
         let deadline = tokio::time::Instant::now() + std::time::Duration::from_millis(50);
         let _other = state.budget.reserve(rest, deadline).await.unwrap();
-        let err = fit_waypoints(
-            &state,
-            &mut bound,
-            &mut reservation,
-            &robot,
-            &world,
-            100_000,
-            false,
-        )
-        .unwrap_err();
+        let err = fit(&mut bound, &mut reservation, 100_000).unwrap_err();
         assert_eq!(err.status.as_u16(), 503);
         assert_eq!(err.code, crate::service::ErrorCode::Busy);
     }
