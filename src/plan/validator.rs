@@ -113,6 +113,9 @@ pub struct MotionValidator<'a> {
     radii: Vec<f64>,
     poses_w: Vec<Pose>,
     segments_w: Vec<(Vec3, Vec3)>,
+    /// Each capsule's axis midpoint in the world [m] (its bounding
+    /// sphere's centre, radius `sphere_radius`).
+    centers_w: Vec<Vec3>,
     /// Scratch: B_c of the current motion.
     bound: Vec<f64>,
     /// Per self pair (i, j), the joints that move the two capsules
@@ -156,16 +159,9 @@ pub struct MotionValidator<'a> {
     /// constant of the model: the capsule's bounding sphere about its
     /// axis midpoint).
     sphere_radius: Vec<f64>,
-    /// Lower bounds of the clearance of each link-obstacle pair
-    /// (`c * n_obs + o`) on the current motion, each with the s at which it
-    /// holds (see [`Self::cover`]).
-    memo_pairs: Vec<(f64, f64)>,
     /// Per capsule: a lower bound of its clearance from every obstacle, and
     /// the s at which it holds.
     memo_capsules: Vec<(f64, f64)>,
-    /// Per self pair: a lower bound of its clearance and the s at which it
-    /// holds.
-    memo_self: Vec<(f64, f64)>,
     /// Scratch: interpolated configuration.
     q: Vec<f64>,
     /// Scratch: |q1 - q0| per joint.
@@ -214,8 +210,9 @@ struct Candidate {
     index: usize,
     /// Lower bound of its clearance [m].
     lb: f64,
-    /// Upper bound of its clearance [m] (+inf when unknown).
-    ub: f64,
+    /// A link-box pair: its lower bound is the separating-axis one, and an
+    /// upper bound is computed when the pair is evaluated.
+    boxed: bool,
 }
 
 /// A lower bound closer than this fraction of the margin to the upper bound
@@ -237,19 +234,6 @@ const CARRY_MARGIN: f64 = 1e-9;
 
 /// No lower bound known yet (a memo entry of [`MotionValidator::cover`]).
 const NO_MEMO: (f64, f64) = (f64::NEG_INFINITY, 0.0);
-
-/// The lower bound to remember for a pair that the squared bounding-sphere
-/// test `d2 >= reach^2` ruled out against `limit` (its clearance is then at
-/// least `limit`, without a square root), given `old`, a bound carried to
-/// the same state.
-#[inline]
-fn proven(reach: f64, limit: f64, old: f64) -> f64 {
-    if reach > 0.0 {
-        limit.max(old)
-    } else {
-        old
-    }
-}
 
 /// The lower bound `memo` = (lb, s0) carried to s along the current motion,
 /// for a pair whose clearance changes by at most `bound` per unit s.
@@ -282,12 +266,11 @@ impl BoxFrame {
         }
     }
 
-    /// Lower and upper bounds [m] of the distance between the segment a-b
-    /// and the solid box: the largest gap of the projections on the box's
-    /// axes (projection is 1-Lipschitz), and the smaller distance of the
-    /// endpoints and the midpoint.
+    /// A lower bound [m] of the distance between the segment a-b and the
+    /// solid box: the largest gap of the projections on the box's axes
+    /// (projection is 1-Lipschitz).
     #[inline]
-    fn bounds_segment(&self, a: &Vec3, b: &Vec3) -> (f64, f64) {
+    fn gap_segment(&self, a: &Vec3, b: &Vec3) -> f64 {
         let pa = self.rotation_t * (a - self.center);
         let pb = self.rotation_t * (b - self.center);
         let mut gap = 0.0_f64;
@@ -295,16 +278,28 @@ impl BoxFrame {
             let (lo, hi) = (pa[i].min(pb[i]), pa[i].max(pb[i]));
             gap = gap.max(lo - self.half[i]).max(-self.half[i] - hi);
         }
-        let point = |p: &Vec3| {
+        gap
+    }
+
+    /// An upper bound [m] of the distance between the segment a-b and the
+    /// solid box: the smallest distance of its endpoints and its midpoint
+    /// (one square root, of the smallest squared distance).
+    #[inline]
+    fn upper_segment(&self, a: &Vec3, b: &Vec3) -> f64 {
+        let pa = self.rotation_t * (a - self.center);
+        let pb = self.rotation_t * (b - self.center);
+        let squared = |p: &Vec3| {
             let mut sq = 0.0;
             for i in 0..3 {
                 let e = (p[i].abs() - self.half[i]).max(0.0);
                 sq += e * e;
             }
-            sq.sqrt()
+            sq
         };
-        let ub = point(&pa).min(point(&pb)).min(point(&((pa + pb) * 0.5)));
-        (gap, ub)
+        squared(&pa)
+            .min(squared(&pb))
+            .min(squared(&((pa + pb) * 0.5)))
+            .sqrt()
     }
 }
 
@@ -406,6 +401,7 @@ impl<'a> MotionValidator<'a> {
             radii: robot.capsules.iter().map(|c| c.radius).collect(),
             poses_w: vec![Pose::identity(); n + 1],
             segments_w: vec![(Vec3::zeros(), Vec3::zeros()); robot.capsules.len()],
+            centers_w: vec![Vec3::zeros(); robot.capsules.len()],
             bound: vec![0.0; robot.capsules.len()],
             local_ready: vec![false; robot.capsules.len()],
             pair_local_ready: vec![false; robot.self_pairs.len()],
@@ -414,9 +410,7 @@ impl<'a> MotionValidator<'a> {
                 .iter()
                 .map(|c| 0.5 * (c.b_frame - c.a_frame).norm() + c.radius)
                 .collect(),
-            memo_pairs: vec![NO_MEMO; robot.capsules.len() * world.len()],
             memo_capsules: vec![NO_MEMO; robot.capsules.len()],
-            memo_self: vec![NO_MEMO; robot.self_pairs.len()],
             q: vec![0.0; n],
             dq_abs: vec![0.0; n],
             evaluations: 0,
@@ -484,10 +478,16 @@ impl<'a> MotionValidator<'a> {
 
     fn update(&mut self, q: &[f64]) {
         self.robot.forward_kinematics_into(q, &mut self.poses_w);
-        for (seg, cap) in self.segments_w.iter_mut().zip(&self.robot.capsules) {
+        for ((seg, center), cap) in self
+            .segments_w
+            .iter_mut()
+            .zip(self.centers_w.iter_mut())
+            .zip(&self.robot.capsules)
+        {
             let pose = &self.poses_w[cap.frame];
             seg.0 = pose.rotation * cap.a_frame + pose.translation.vector;
             seg.1 = pose.rotation * cap.b_frame + pose.translation.vector;
+            *center = (seg.0 + seg.1) * 0.5;
         }
     }
 
@@ -572,9 +572,7 @@ impl<'a> MotionValidator<'a> {
                 .sum();
         }
         self.last_limiting = usize::MAX;
-        self.memo_pairs.fill(NO_MEMO);
         self.memo_capsules.fill(NO_MEMO);
-        self.memo_self.fill(NO_MEMO);
     }
 
     /// A of the local bound at the state of the last `update`: rho_cj from
@@ -618,9 +616,11 @@ impl<'a> MotionValidator<'a> {
         let mut sum = 0.0;
         for j in 0..cap.frame.min(n) {
             let r = self.reach[c * n + j];
+            // The capsule's own joint: r is already its exact distance.
             let rho = if self.robot.joints[j].kind == JointKind::Revolute
                 && r > 0.0
                 && self.dq_abs[j] > 0.0
+                && j + 1 < cap.frame
             {
                 let (o, axis) = &self.axes_w[j];
                 let dist = |p: &Vec3| (p - o).cross(axis).norm_squared();
@@ -665,6 +665,36 @@ impl<'a> MotionValidator<'a> {
                 self.pair_local[k],
                 self.pair_curvature[k],
             )
+        }
+    }
+
+    /// Exact clearance [m] of pair `index` (obstacle pairs first,
+    /// `c * n_obs + o`, then self pairs) at the state of the last `update`,
+    /// with its local bound made ready for [`Self::pair_cover`].
+    fn exact_pair(&mut self, index: usize) -> f64 {
+        let n_obs = self.world.len();
+        let offset = self.segments_w.len() * n_obs;
+        if index < offset {
+            let (c, o) = (index / n_obs, index % n_obs);
+            self.capsule_local(c);
+            let (a, b) = &self.segments_w[c];
+            self.world
+                .proximity(a, b, self.radii[c], ObstacleId(o))
+                .distance
+        } else {
+            let k = index - offset;
+            self.pair_local_of(k);
+            let (i, j) = self.self_pairs[k];
+            let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
+            crate::geometry::query::proximity_capsule_capsule(
+                &si.0,
+                &si.1,
+                self.radii[i],
+                &sj.0,
+                &sj.1,
+                self.radii[j],
+            )
+            .distance
         }
     }
 
@@ -748,7 +778,27 @@ impl<'a> MotionValidator<'a> {
         candidates.clear();
         let n_obs = self.world.len();
         let n_caps = self.segments_w.len();
+        let mut h = cap;
+        let mut limiting = usize::MAX;
+        // Warm start: the pair that limited the last state, evaluated
+        // exactly before any other (its radius bounds h, so the pairs
+        // below are culled against h instead of cap).
+        let warm = self.last_limiting;
+        if remember && warm != usize::MAX {
+            let d = self.exact_pair(warm);
+            if d <= floor {
+                self.candidates = candidates;
+                return None;
+            }
+            let radius = self.pair_cover(warm, d - floor) * COVER_SHRINK;
+            if radius < h {
+                h = radius;
+                limiting = warm;
+            }
+        }
+        let cap = h;
         let mut smallest = (f64::INFINITY, usize::MAX);
+        let spheres = std::mem::take(&mut self.obstacle_spheres);
         for c in 0..n_caps {
             // Only pairs closer than floor + reach can limit h below cap.
             // The global bound B cap is at least the local one, so a pair
@@ -760,58 +810,48 @@ impl<'a> MotionValidator<'a> {
             }
             let (a, b) = self.segments_w[c];
             let r = self.radii[c];
-            let center = (a + b) * 0.5;
-            let half = 0.5 * (b - a).norm() + r;
+            let center = self.centers_w[c];
+            let half = self.sphere_radius[c];
+            // sphere_lb >= limit_global without the square root where it
+            // holds (most pairs): |center - oc| >= limit_global + half + or,
+            // squared, with a rounding margin so that no closer pair is
+            // skipped; such a pair's clearance is at least limit_global.
+            let reach_global = limit_global + half + SQUARED_MARGIN;
             let mut limit = f64::NAN;
             let mut capsule_lb = f64::INFINITY;
-            for o in 0..n_obs {
-                let index = c * n_obs + o;
-                let old = carried(self.memo_pairs[index], b_c, s);
-                if old >= limit_global {
-                    capsule_lb = capsule_lb.min(old);
-                    continue;
-                }
-                let (oc, or) = self.obstacle_spheres[o];
-                // sphere_lb >= limit without the square root where it holds
-                // (most pairs): |center - oc| >= limit + half + or, squared,
-                // with a rounding margin so that no closer pair is skipped.
+            for (o, &(oc, or)) in spheres.iter().enumerate() {
                 let d2 = (center - oc).norm_squared();
-                let reach = limit_global + half + or + SQUARED_MARGIN;
-                if reach <= 0.0 || d2 >= reach * reach {
-                    if remember {
-                        let lb = proven(reach, limit_global, old);
-                        self.memo_pairs[index] = (lb, s);
-                        capsule_lb = capsule_lb.min(lb);
-                    }
+                let reach = reach_global + or;
+                if reach > 0.0 && d2 >= reach * reach {
+                    capsule_lb = capsule_lb.min(limit_global);
                     continue;
                 }
                 if limit.is_nan() {
                     self.capsule_local(c);
                     limit = floor + self.reach_over(c, cap);
                 }
-                let sphere_lb = d2.sqrt() - half - or;
+                let sphere_lb = d2.sqrt() - half - or - SQUARED_MARGIN;
                 let reach = limit + half + or + SQUARED_MARGIN;
-                let (lb, ub) = if d2 >= reach * reach || sphere_lb >= limit {
-                    (sphere_lb, f64::INFINITY)
+                let (lb, boxed) = if d2 >= reach * reach || sphere_lb >= limit {
+                    (sphere_lb, false)
                 } else {
                     match &self.boxes[o] {
-                        Some(bx) => {
-                            let (lo, hi) = bx.bounds_segment(&a, &b);
-                            (sphere_lb.max(lo - r - SAT_MARGIN), hi - r)
-                        }
-                        None => (sphere_lb, f64::INFINITY),
+                        Some(bx) => (sphere_lb.max(bx.gap_segment(&a, &b) - r - SAT_MARGIN), true),
+                        None => (sphere_lb, false),
                     }
                 };
-                if remember {
-                    let carried_lb = (lb - SQUARED_MARGIN).max(old);
-                    self.memo_pairs[index] = (carried_lb, s);
-                    capsule_lb = capsule_lb.min(carried_lb);
-                }
+                capsule_lb = capsule_lb.min(lb);
                 if lb >= limit {
                     continue;
                 }
+                let index = c * n_obs + o;
                 let key = self.pair_cover(index, lb - floor);
-                candidates.push(Candidate { key, index, lb, ub });
+                candidates.push(Candidate {
+                    key,
+                    index,
+                    lb,
+                    boxed,
+                });
                 if key < smallest.0 {
                     smallest = (key, candidates.len() - 1);
                 }
@@ -820,32 +860,21 @@ impl<'a> MotionValidator<'a> {
                 self.memo_capsules[c] = (capsule_lb, s);
             }
         }
+        self.obstacle_spheres = spheres;
         let offset = n_caps * n_obs;
         for k in 0..self.self_pairs.len() {
-            let pb = self.pair_bound[k];
-            let limit_global = floor + pb * cap;
-            let old = carried(self.memo_self[k], pb, s);
-            if old >= limit_global {
-                continue;
-            }
+            let limit_global = floor + self.pair_bound[k] * cap;
             let (i, j) = self.self_pairs[k];
-            let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
             // The bounding-sphere bound squared, against the global bound
             // and the model's sphere radii (with a rounding margin): most
             // pairs are ruled out without a square root.
-            let d2 = ((si.0 + si.1) * 0.5 - (sj.0 + sj.1) * 0.5).norm_squared();
+            let d2 = (self.centers_w[i] - self.centers_w[j]).norm_squared();
             let spheres = self.sphere_radius[i] + self.sphere_radius[j];
             let reach = limit_global + spheres + SQUARED_MARGIN;
-            if d2 >= reach * reach {
-                if remember {
-                    self.memo_self[k] = (proven(reach, limit_global, old), s);
-                }
+            if reach > 0.0 && d2 >= reach * reach {
                 continue;
             }
-            let lb = lower_bound_capsules(si, self.radii[i], sj, self.radii[j]);
-            if remember {
-                self.memo_self[k] = ((lb - SQUARED_MARGIN).max(old), s);
-            }
+            let lb = d2.sqrt() - spheres - SQUARED_MARGIN;
             self.pair_local_of(k);
             if lb >= floor + self.reach_over(n_caps + k, cap) {
                 continue;
@@ -856,48 +885,40 @@ impl<'a> MotionValidator<'a> {
                 key,
                 index,
                 lb,
-                ub: f64::INFINITY,
+                boxed: false,
             });
             if key < smallest.0 {
                 smallest = (key, candidates.len() - 1);
             }
         }
-        let mut h = cap;
-        let mut limiting = usize::MAX;
         let mut valid = true;
-        // Warm start (the previous state's limiting pair, then the smallest
-        // key), then the rest in order: a pair is evaluated only while its
-        // key is below the smallest radius found so far.
-        let warm = candidates
-            .iter()
-            .position(|c| c.index == self.last_limiting)
-            .unwrap_or(usize::MAX);
-        let first = [
-            warm,
-            if smallest.1 == warm {
-                usize::MAX
-            } else {
-                smallest.1
-            },
-        ];
-        let order = first
+        // The smallest key first, then the rest in order: a pair is
+        // evaluated only while its key is below the smallest radius found
+        // so far (the warm pair is done).
+        let first = smallest.1;
+        let order = (first != usize::MAX)
+            .then_some(first)
             .into_iter()
-            .filter(|&i| i != usize::MAX)
-            .chain((0..candidates.len()).filter(|i| !first.contains(i)));
+            .chain((0..candidates.len()).filter(|&i| i != first));
         for i in order {
             let cand = candidates[i];
-            if cand.key >= h {
+            if cand.key >= h || cand.index == warm && remember {
                 continue;
             }
-            let d = if cand.lb > floor && cand.ub - cand.lb <= TIGHT * (cand.lb - floor) {
-                cand.lb
-            } else if cand.ub.is_finite() {
-                // A box: its separating-axis bound beats the finer one.
+            let d = if cand.boxed {
+                // A box: its separating-axis bound beats the finer one; it
+                // is the clearance when within TIGHT of the upper bound.
                 let (c, o) = (cand.index / n_obs, cand.index % n_obs);
                 let (a, b) = &self.segments_w[c];
-                self.world
-                    .proximity(a, b, self.radii[c], ObstacleId(o))
-                    .distance
+                let r = self.radii[c];
+                let ub = self.boxes[o]
+                    .as_ref()
+                    .map_or(f64::INFINITY, |bx| bx.upper_segment(a, b) - r);
+                if cand.lb > floor && ub - cand.lb <= TIGHT * (cand.lb - floor) {
+                    cand.lb
+                } else {
+                    self.world.proximity(a, b, r, ObstacleId(o)).distance
+                }
             } else {
                 match self.pair_distance(cand.index, h) {
                     Some(d) => d,
@@ -907,15 +928,6 @@ impl<'a> MotionValidator<'a> {
             if d <= floor {
                 valid = false;
                 break;
-            }
-            if remember {
-                // A better lower bound to carry (the entry holds at s).
-                let memo = if cand.index < offset {
-                    &mut self.memo_pairs[cand.index]
-                } else {
-                    &mut self.memo_self[cand.index - offset]
-                };
-                memo.0 = memo.0.max(d - SQUARED_MARGIN);
             }
             let radius = self.pair_cover(cand.index, d - floor) * COVER_SHRINK;
             if radius < h {
@@ -1406,10 +1418,9 @@ mod tests {
     }
 
     /// The lower bounds `cover` carries along a motion hold: after states
-    /// visited in random order with random caps, every remembered bound,
-    /// carried to any state of the motion, is at most that pair's exact
-    /// clearance there (link-obstacle pairs, each capsule's smallest, self
-    /// pairs).
+    /// visited in random order with random caps, every remembered bound
+    /// (each capsule's smallest over the obstacles), carried to any state
+    /// of the motion, is at most that capsule's exact clearance there.
     #[test]
     fn carried_lower_bounds_hold_along_the_motion() {
         let robot = builtin("panda").unwrap();
@@ -1455,22 +1466,11 @@ mod tests {
                         for o in 0..n_obs {
                             let d = world.proximity(&a, &b, v.radii[c], ObstacleId(o)).distance;
                             nearest = nearest.min(d);
-                            let lb = carried(v.memo_pairs[c * n_obs + o], v.bound[c], s2);
-                            assert!(lb <= d, "pair ({c}, {o}) at {s2}: {lb} > {d}");
-                            remembered += usize::from(lb.is_finite());
-                            checked += 1;
                         }
                         let lb = carried(v.memo_capsules[c], v.bound[c], s2);
                         assert!(lb <= nearest, "capsule {c} at {s2}: {lb} > {nearest}");
-                    }
-                    for (k, &(i, j)) in v.self_pairs.iter().enumerate() {
-                        let (si, sj) = (v.segments_w[i], v.segments_w[j]);
-                        let d = crate::geometry::query::proximity_capsule_capsule(
-                            &si.0, &si.1, v.radii[i], &sj.0, &sj.1, v.radii[j],
-                        )
-                        .distance;
-                        let lb = carried(v.memo_self[k], v.pair_bound[k], s2);
-                        assert!(lb <= d, "self pair {k} at {s2}: {lb} > {d}");
+                        remembered += usize::from(lb.is_finite());
+                        checked += 1;
                     }
                 }
             }
