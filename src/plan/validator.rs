@@ -752,22 +752,22 @@ impl<'a> MotionValidator<'a> {
 
     /// Covering radius h in s units at the configuration `q` = q(s) of the
     /// current motion: every pair stays above the floor on [s - h, s + h];
-    /// capped at `cap`. A pair can only bring h below `cap` when a lower
-    /// bound of its clearance lies within the displacement bound over
-    /// `cap`; those pairs' lower bounds give lower bounds of their covering
-    /// radii (keys). The lower bounds are carried along the motion: one
-    /// that held at s0 less B |s - s0| holds at s (a pair's clearance
-    /// changes by at most its bound B per unit s), per pair and per capsule
-    /// (its smallest over the obstacles), so a pair or a capsule far from
-    /// everything costs no new bound for many states; a fresh bound is the
-    /// bounding spheres' (the separating axes for a box) or an exact
-    /// distance. The pair that limited the previous state and the pair of
-    /// smallest key go first, then every pair whose key is still below the
-    /// smallest radius found: its clearance is the lower bound when that is
-    /// within [`TIGHT`] of an upper bound, else the exact distance (after a
-    /// finer lower bound). With `cap` at most [`PROBE_CAP`] (a probe) no
-    /// bound is remembered. None when q is not valid (a pair at or below
-    /// the floor).
+    /// capped at `cap`. The pair that limited the previous state is
+    /// evaluated first (exactly), and its radius becomes the cap of the
+    /// rest: a pair can only bring h lower when a lower bound of its
+    /// clearance lies within the displacement bound over that cap; those
+    /// pairs' lower bounds (the bounding spheres', the separating axes for
+    /// a box) give lower bounds of their covering radii (keys). Each
+    /// capsule's smallest lower bound over the obstacles is carried along
+    /// the motion: one that held at s0 less B |s - s0| holds at s (a pair's
+    /// clearance changes by at most its bound B per unit s), so a capsule
+    /// far from everything costs no new bound for many states. The pair of
+    /// smallest key goes next, then every pair whose key is still below
+    /// the smallest radius found: its clearance is the lower bound when
+    /// that is within [`TIGHT`] of an upper bound, else the exact distance
+    /// (after a finer lower bound). With `cap` at most [`PROBE_CAP`] (a
+    /// probe) no bound is remembered and there is no warm start. None when
+    /// q is not valid (a pair at or below the floor).
     fn cover(&mut self, q: &[f64], s: f64, cap: f64) -> Option<f64> {
         self.update(q);
         self.set_axes();
