@@ -281,24 +281,26 @@ impl BoxFrame {
         gap
     }
 
+    /// Squared distance [m^2] of the point p from the solid box.
+    #[inline]
+    fn squared_distance(&self, p: &Vec3) -> f64 {
+        let pb = self.rotation_t * (p - self.center);
+        let mut sq = 0.0;
+        for i in 0..3 {
+            let e = (pb[i].abs() - self.half[i]).max(0.0);
+            sq += e * e;
+        }
+        sq
+    }
+
     /// An upper bound [m] of the distance between the segment a-b and the
     /// solid box: the smallest distance of its endpoints and its midpoint
     /// (one square root, of the smallest squared distance).
     #[inline]
     fn upper_segment(&self, a: &Vec3, b: &Vec3) -> f64 {
-        let pa = self.rotation_t * (a - self.center);
-        let pb = self.rotation_t * (b - self.center);
-        let squared = |p: &Vec3| {
-            let mut sq = 0.0;
-            for i in 0..3 {
-                let e = (p[i].abs() - self.half[i]).max(0.0);
-                sq += e * e;
-            }
-            sq
-        };
-        squared(&pa)
-            .min(squared(&pb))
-            .min(squared(&((pa + pb) * 0.5)))
+        self.squared_distance(a)
+            .min(self.squared_distance(b))
+            .min(self.squared_distance(&((a + b) * 0.5)))
             .sqrt()
     }
 }
@@ -820,11 +822,23 @@ impl<'a> MotionValidator<'a> {
             let mut limit = f64::NAN;
             let mut capsule_lb = f64::INFINITY;
             for (o, &(oc, or)) in spheres.iter().enumerate() {
-                let d2 = (center - oc).norm_squared();
-                let reach = reach_global + or;
+                // The capsule's bounding sphere against the obstacle's,
+                // then against the box itself (a wall's sphere is far
+                // wider): d2 is the squared distance of the centre from the
+                // obstacle's bounding sphere centre (less `or`) or its box.
+                let mut d2 = (center - oc).norm_squared();
+                let mut reach = reach_global + or;
                 if reach > 0.0 && d2 >= reach * reach {
                     capsule_lb = capsule_lb.min(limit_global);
                     continue;
+                }
+                let mut or = or;
+                if let Some(bx) = &self.boxes[o] {
+                    (d2, or, reach) = (bx.squared_distance(&center), 0.0, reach_global);
+                    if reach > 0.0 && d2 >= reach * reach {
+                        capsule_lb = capsule_lb.min(limit_global);
+                        continue;
+                    }
                 }
                 if limit.is_nan() {
                     self.capsule_local(c);
