@@ -431,7 +431,33 @@ impl World {
         radii: &[f64],
         hint: Option<(usize, ObstacleId)>,
     ) -> Option<ClosestPair> {
-        let mut best = self.hint_pair(segments_w, radii, hint);
+        let best = self.hint_pair(segments_w, radii, hint);
+        self.closest_pair_from(segments_w, radii, best, hint)
+    }
+
+    /// The closest pair of these segments when it beats `best` (a pair of
+    /// any earlier query, e.g. another configuration), else `best`: the
+    /// bound of `best` prunes from the start, so a configuration farther
+    /// from everything than `best` costs lower bounds only. The minimum
+    /// over many configurations is this folded over them.
+    pub fn closest_pair_beating(
+        &self,
+        segments_w: &[(Vec3, Vec3)],
+        radii: &[f64],
+        best: Option<ClosestPair>,
+    ) -> Option<ClosestPair> {
+        self.closest_pair_from(segments_w, radii, best, None)
+    }
+
+    /// [`World::closest_pair`] from `best` (whose pair `skip`, when given,
+    /// was evaluated on these segments).
+    fn closest_pair_from(
+        &self,
+        segments_w: &[(Vec3, Vec3)],
+        radii: &[f64],
+        mut best: Option<ClosestPair>,
+        hint: Option<(usize, ObstacleId)>,
+    ) -> Option<ClosestPair> {
         if self.len() > LINEAR_SCAN_MAX {
             let exact = |a: &Vec3, b: &Vec3, r, id| self.proximity(a, b, r, id);
             return self.broad.closest_pair(

@@ -512,21 +512,31 @@ pub fn solve(
     })
 }
 
-/// The closest pair over configurations.
+/// The closest pair over configurations (a link-link pair only when
+/// strictly closer, as [`ClearanceEval::closest`] per configuration). The
+/// closest world pair so far prunes each configuration's query, so the
+/// configurations far from it cost lower bounds only.
 fn closest_over<'q>(
     robot: &Robot,
     world: &World,
     configurations: impl Iterator<Item = &'q Vec<f64>>,
 ) -> Option<PlanClearance> {
     let mut eval = ClearanceEval::new(robot);
+    let mut world_best: Option<crate::geometry::ClosestPair> = None;
     let mut best: Option<crate::geometry::Pair> = None;
     for q in configurations {
         eval.update(robot, q);
-        if let Some(p) = eval.closest(world, None) {
-            if best.is_none_or(|b| p.proximity.distance < b.proximity.distance) {
-                best = Some(p);
+        let found = world.closest_pair_beating(&eval.segments_w, &eval.radii, world_best);
+        if let Some(p) = found {
+            let below = world_best.map_or(f64::INFINITY, |w| w.proximity.distance);
+            if p.proximity.distance < below {
+                world_best = found;
+                if best.is_none_or(|b| p.proximity.distance < b.proximity.distance) {
+                    best = Some(p.into());
+                }
             }
         }
+        best = eval.with_self(best);
     }
     best.map(|p| {
         let (obstacle, self_collision) = pair_other(robot, world, p.other);
