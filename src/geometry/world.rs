@@ -409,6 +409,45 @@ mod tests {
         }
     }
 
+    /// `closest_pair_beating` folded over many configurations gives the
+    /// smallest distance over all of them, for the linear scan (3
+    /// obstacles) and the obstacle tree (9).
+    #[test]
+    fn closest_pair_beating_folds_to_the_minimum_over_configurations() {
+        for n_obs in [3usize, 9] {
+            let obstacles: Vec<Obstacle> = (0..n_obs)
+                .map(|i| {
+                    let a = i as f64 * std::f64::consts::TAU / n_obs as f64;
+                    cylinder(&format!("c{i}"), 0.5 * a.cos(), 0.5 * a.sin())
+                })
+                .collect();
+            let world = World::new(&obstacles).unwrap();
+            let mut rng = crate::test_support::Lcg::new(7);
+            for _ in 0..50 {
+                let mut best = None;
+                let mut brute = f64::INFINITY;
+                for _ in 0..20 {
+                    let segs = crate::test_support::random_segments(
+                        &mut rng,
+                        4,
+                        [-0.8, -0.8, 0.0],
+                        [0.8, 0.8, 1.0],
+                        0.3,
+                    );
+                    let radii = vec![0.05; 4];
+                    for (c, (a, b)) in segs.iter().enumerate() {
+                        for o in 0..world.len() {
+                            let d = world.proximity(a, b, radii[c], ObstacleId(o)).distance;
+                            brute = brute.min(d);
+                        }
+                    }
+                    best = world.closest_pair_beating(&segs, &radii, best);
+                }
+                assert_eq!(best.unwrap().proximity.distance, brute, "{n_obs} obstacles");
+            }
+        }
+    }
+
     #[test]
     fn deep_penetration_falls_back_to_parry() {
         let world = World::new(&[cylinder("a", 0.0, 0.0)]).unwrap();
