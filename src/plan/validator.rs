@@ -166,6 +166,10 @@ pub struct MotionValidator<'a> {
     q: Vec<f64>,
     /// Scratch: |q1 - q0| per joint.
     dq_abs: Vec<f64>,
+    /// Scratch: |q1 - q0| per revolute joint, 0 for a prismatic one.
+    dq_revolute: Vec<f64>,
+    /// True for each revolute joint.
+    revolute: Vec<bool>,
     /// Clearance evaluations so far.
     evaluations: u64,
 }
@@ -415,6 +419,12 @@ impl<'a> MotionValidator<'a> {
             memo_capsules: vec![NO_MEMO; robot.capsules.len()],
             q: vec![0.0; n],
             dq_abs: vec![0.0; n],
+            dq_revolute: vec![0.0; n],
+            revolute: robot
+                .joints
+                .iter()
+                .map(|j| j.kind == JointKind::Revolute)
+                .collect(),
             evaluations: 0,
         }
     }
@@ -535,43 +545,59 @@ impl<'a> MotionValidator<'a> {
 
     /// Set B_c for the motion with per-joint displacement `dq_abs`.
     fn set_motion(&mut self, q0: &[f64], q1: &[f64]) {
-        for ((d, a), b) in self.dq_abs.iter_mut().zip(q0).zip(q1) {
-            *d = (b - a).abs();
-        }
         let n = self.robot.dof();
+        for j in 0..n {
+            self.dq_abs[j] = (q1[j] - q0[j]).abs();
+            // |dq_j| over the revolute joints only (the local bound's C).
+            self.dq_revolute[j] = if self.revolute[j] {
+                self.dq_abs[j]
+            } else {
+                0.0
+            };
+        }
+        let dq = &self.dq_abs;
         for (c, bound) in self.bound.iter_mut().enumerate() {
-            *bound = self.reach[c * n..(c + 1) * n]
-                .iter()
-                .zip(&self.dq_abs)
-                .map(|(r, d)| r * d)
-                .sum();
+            let r = &self.reach[c * n..(c + 1) * n];
+            let mut sum = 0.0;
+            for j in 0..n {
+                sum += r[j] * dq[j];
+            }
+            *bound = sum;
         }
         // A self pair's distance only changes with the joints between its
         // frames: in the earlier frame, the earlier capsule is still and the
         // later one moves by at most sum_{lo <= j < hi} r_cj |dq_j|.
         for (pb, &(lo, hi, c)) in self.pair_bound.iter_mut().zip(&self.pair_joints) {
-            *pb = (lo..hi)
-                .map(|j| self.reach[c * n + j] * self.dq_abs[j])
-                .sum();
+            let r = &self.reach[c * n..(c + 1) * n];
+            let mut sum = 0.0;
+            for j in lo..hi {
+                sum += r[j] * dq[j];
+            }
+            *pb = sum;
         }
         // Local bound: G_cj = sum_{i > j} r_ci |dq_i| (suffix sums) and
         // C = sum_j |dq_j| G_cj over the revolute joints (module docs).
         for c in 0..self.bound.len() {
+            let r = &self.reach[c * n..(c + 1) * n];
+            let growth = &mut self.growth[c * n..(c + 1) * n];
             let mut suffix = 0.0;
             for j in (0..n).rev() {
-                self.growth[c * n + j] = suffix;
-                suffix += self.reach[c * n + j] * self.dq_abs[j];
+                growth[j] = suffix;
+                suffix += r[j] * dq[j];
             }
-            self.curvature[c] = (0..n)
-                .filter(|&j| self.robot.joints[j].kind == JointKind::Revolute)
-                .map(|j| self.dq_abs[j] * self.growth[c * n + j])
-                .sum();
+            let mut curvature = 0.0;
+            for (d, g) in self.dq_revolute.iter().zip(growth.iter()) {
+                curvature += d * g;
+            }
+            self.curvature[c] = curvature;
         }
         for (pc, &(lo, hi, c)) in self.pair_curvature.iter_mut().zip(&self.pair_joints) {
-            *pc = (lo..hi)
-                .filter(|&j| self.robot.joints[j].kind == JointKind::Revolute)
-                .map(|j| self.dq_abs[j] * self.growth[c * n + j])
-                .sum();
+            let growth = &self.growth[c * n..(c + 1) * n];
+            let mut curvature = 0.0;
+            for (d, g) in self.dq_revolute[lo..hi].iter().zip(&growth[lo..hi]) {
+                curvature += d * g;
+            }
+            *pc = curvature;
         }
         self.last_limiting = usize::MAX;
         self.memo_capsules.fill(NO_MEMO);
