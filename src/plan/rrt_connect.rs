@@ -191,8 +191,10 @@ fn extend(
 /// paths start -> m -> goal, m drawn around the start-goal midpoint in a box
 /// that widens linearly to the whole joint range over the attempts (its own
 /// sampler, so the search after failed bridges is the one without them).
-/// Each is probed first (m, then both segments' midpoints: a blocked one
-/// costs a few near-contact evaluations), then both segments certified.
+/// Each is probed first (m: a blocked one costs one near-contact
+/// evaluation), then both segments certified together, level by level
+/// ([`MotionValidator::check_motions`]: a bridge blocked on its second
+/// segment is refused before the first is covered finely).
 /// None once the search's time limit has passed.
 fn bridge(
     start: &[f64],
@@ -213,12 +215,7 @@ fn bridge(
             let half_width = spread * 0.5 * (hi - lo);
             *m = (0.5 * (s + g) + rng.uniform(-half_width, half_width)).clamp(*lo, *hi);
         }
-        if validator.probe_state(&mid)
-            && validator.probe_motion(start, &mid)
-            && validator.probe_motion(&mid, goal)
-            && validator.check_motion(start, &mid)
-            && validator.check_motion(&mid, goal)
-        {
+        if validator.probe_state(&mid) && validator.check_motions(&[(start, &mid), (&mid, goal)]) {
             return Some(vec![start.to_vec(), mid, goal.to_vec()]);
         }
     }

@@ -937,71 +937,67 @@ impl<'a> MotionValidator<'a> {
         }
     }
 
+    /// [`Self::cover`] at q(s) of the motion q0 -> q1 (the one set).
+    fn cover_at(&mut self, q0: &[f64], q1: &[f64], s: f64, cap: f64) -> Option<f64> {
+        self.lerp(q0, q1, s);
+        let q = std::mem::take(&mut self.q);
+        let cover = self.cover(&q, s, cap);
+        self.q = q;
+        cover
+    }
+
     /// True when the whole motion q0 -> q1 (straight in joint space) is
-    /// certified free: both ends valid, and covering intervals of checked
-    /// states, chosen by bisection (which finds a blocked motion early),
-    /// meet everywhere between them.
+    /// certified free ([`Self::check_motions`] of the one motion).
     pub fn check_motion(&mut self, q0: &[f64], q1: &[f64]) -> bool {
-        if !(self.robot.within_limits(q0) && self.robot.within_limits(q1)) {
+        self.check_motions(&[(q0, q1)])
+    }
+
+    /// True when every motion (straight in joint space) is certified free:
+    /// covering intervals of checked states meet everywhere on each, both
+    /// ends included. Each uncovered gap is checked at its centre (first
+    /// the whole motion's midpoint), the gaps breadth first and the motions
+    /// level by level (all motions' midpoints, then their gaps' centres,
+    /// ...): a blocked motion, even the last one of a path, is refused
+    /// after a few coarse checks, before the free ones are covered finely.
+    pub fn check_motions(&mut self, motions: &[(&[f64], &[f64])]) -> bool {
+        if motions
+            .iter()
+            .any(|(a, b)| !(self.robot.within_limits(a) && self.robot.within_limits(b)))
+        {
             return false;
         }
-        self.set_motion(q0, q1);
-        // A blocked motion (most of the simplification's candidates) is
-        // usually blocked at its midpoint: a probe there refuses it before
-        // the start's full cover is paid for.
-        if !self.midpoint_not_refused(q0, q1) {
-            return false;
-        }
-        let Some(h0) = self.cover(q0, 0.0, 1.0) else {
-            return false;
-        };
-        if h0 >= 1.0 {
-            return true;
-        }
-        // Intervals (s_a, h_a, s_b, h_b) whose inside is not yet covered.
-        let mut queue = std::collections::VecDeque::new();
-        let mut checks = 2usize;
-        if h0 < 0.5 {
-            // The midpoint before the far end: a blocked motion (most of
-            // the simplification's candidates) is usually blocked there,
-            // and a free one needs the midpoint anyway.
-            self.lerp(q0, q1, 0.5);
-            let q = std::mem::take(&mut self.q);
-            let cover = self.cover(&q, 0.5, 0.5);
-            self.q = q;
-            let Some(hm) = cover else {
-                return false;
-            };
-            let Some(h1) = self.cover(q1, 1.0, 0.5) else {
-                return false;
-            };
-            checks += 1;
-            queue.push_back((0.0, h0, 0.5, hm));
-            queue.push_back((0.5, hm, 1.0, h1));
-        } else {
-            let Some(h1) = self.cover(q1, 1.0, 1.0) else {
-                return false;
-            };
-            queue.push_back((0.0, h0, 1.0, h1));
-        }
-        while let Some((sa, ha, sb, hb)) = queue.pop_front() {
-            if sa + ha >= sb - hb {
+        // Gaps (motion, lo, hi) of s not yet covered (closed: both ends
+        // included), breadth first; a gap's children follow the gaps of
+        // its level, so each level's gaps of one motion are consecutive.
+        let mut queue: std::collections::VecDeque<(usize, f64, f64)> =
+            (0..motions.len()).map(|k| (k, 0.0, 1.0)).collect();
+        let max_checks = self
+            .options
+            .max_checks_per_motion
+            .saturating_mul(motions.len());
+        let mut checks = 0usize;
+        let mut current = usize::MAX;
+        while let Some((k, lo, hi)) = queue.pop_front() {
+            if hi <= lo {
                 continue;
             }
             checks += 1;
-            if checks > self.options.max_checks_per_motion {
+            if checks > max_checks {
                 return false;
             }
-            let sm = 0.5 * (sa + sb);
-            self.lerp(q0, q1, sm);
-            let q = std::mem::take(&mut self.q);
-            let cover = self.cover(&q, sm, 0.5 * (sb - sa));
-            self.q = q;
-            let Some(hm) = cover else {
+            let (q0, q1) = motions[k];
+            if current != k {
+                self.set_motion(q0, q1);
+                current = k;
+            }
+            // Capped at the gap's farther end: a longer radius covers
+            // nothing more (and s - cap <= lo, cap + s >= hi hold exactly).
+            let s = 0.5 * (lo + hi);
+            let Some(h) = self.cover_at(q0, q1, s, (s - lo).max(hi - s)) else {
                 return false;
             };
-            queue.push_back((sa, ha, sm, hm));
-            queue.push_back((sm, hm, sb, hb));
+            queue.push_back((k, lo, s - h));
+            queue.push_back((k, s + h, hi));
         }
         true
     }
@@ -1039,7 +1035,8 @@ impl<'a> MotionValidator<'a> {
     }
 
     /// Conservative advancement from q0 towards q1: the largest s in [0, 1]
-    /// reached by steps of certified covering radii, stopping where the
+    /// reached by steps of certified covering radii (each checked state's
+    /// interval meets the previous one's), stopping where the
     /// clearance margin above the floor falls below
     /// [`ValidatorOptions::advance_stop_m`]. The motion q0 -> q(s) is
     /// certified free. None when q0 itself is not valid.
@@ -1059,6 +1056,8 @@ impl<'a> MotionValidator<'a> {
         let mut end = None;
         let mut s = 0.0;
         let mut h = cover0;
+        let mut h_prev = 0.0_f64;
+        let mut optimistic = true;
         let mut checks = 1usize;
         loop {
             if end.is_none() && s + h >= TARGET_COVER_FROM {
@@ -1077,15 +1076,37 @@ impl<'a> MotionValidator<'a> {
             if h * total < stop || checks >= self.options.max_checks_per_motion {
                 return Some(s);
             }
+            // An optimistic step while the radii are not shrinking: to
+            // s + h + h, whose own covering interval usually reaches back
+            // to s + h (a free stretch in half the steps). When it does not
+            // (or that state is not valid), the plain step s + h follows,
+            // and the next step is a plain one too.
+            if optimistic && h >= h_prev && s + 2.0 * h < 1.0 {
+                let next = s + 2.0 * h;
+                let cover = self.cover_at(q0, q1, next, (1.0 - next).min(ADVANCE_GROWTH * h));
+                checks += 1;
+                match cover {
+                    Some(c) if next - c <= s + h => {
+                        h_prev = h;
+                        s = next;
+                        h = c;
+                        continue;
+                    }
+                    _ => optimistic = false,
+                }
+                if checks >= self.options.max_checks_per_motion {
+                    return Some(s);
+                }
+            } else {
+                optimistic = true;
+            }
             let next = s + h;
-            self.lerp(q0, q1, next);
-            let q = std::mem::take(&mut self.q);
-            let cover = self.cover(&q, next, (1.0 - next).min(ADVANCE_GROWTH * h));
-            self.q = q;
+            let cover = self.cover_at(q0, q1, next, (1.0 - next).min(ADVANCE_GROWTH * h));
             checks += 1;
             match cover {
                 Some(c) => {
                     s = next;
+                    h_prev = h;
                     h = c;
                 }
                 // Unreachable: next was covered by the previous state.
