@@ -1426,6 +1426,47 @@ mod tests {
         assert!(accepted > 5 && refused > 5, "{accepted} {refused}");
     }
 
+    /// Motions certified together, level by level, are certified exactly
+    /// when each one is on its own (random two-segment paths around the
+    /// test obstacles); a path refused on one segment costs fewer
+    /// evaluations together than the segments one after the other, the
+    /// free one covered first.
+    #[test]
+    fn motions_checked_together_agree_with_each_one_alone() {
+        let robot = builtin("panda").unwrap();
+        let world = panda_world();
+        let mut v = MotionValidator::new(&robot, &world, ValidatorOptions::default());
+        let mut rng = Lcg::new(5);
+        let (mut accepted, mut refused) = (0, 0);
+        let (mut together, mut in_turn) = (0, 0);
+        for _ in 0..300 {
+            let q: Vec<Vec<f64>> = (0..3).map(|_| random_q(&robot, &mut rng)).collect();
+            if !q.iter().all(|q| v.is_state_valid(q)) {
+                continue;
+            }
+            let e0 = v.evaluations();
+            let both = v.check_motions(&[(&q[0], &q[1]), (&q[1], &q[2])]);
+            let e1 = v.evaluations();
+            let first = v.check_motion(&q[0], &q[1]);
+            let second = v.check_motion(&q[1], &q[2]);
+            assert_eq!(both, first && second);
+            if both {
+                accepted += 1;
+            } else {
+                refused += 1;
+            }
+            if first && !second {
+                together += e1 - e0;
+                let e2 = v.evaluations();
+                assert!(v.check_motion(&q[0], &q[1]) && !v.check_motion(&q[1], &q[2]));
+                in_turn += v.evaluations() - e2;
+            }
+        }
+        println!("accepted {accepted}, refused {refused}; evaluations {together} together, {in_turn} in turn");
+        assert!(accepted > 5 && refused > 5, "{accepted} {refused}");
+        assert!(together < in_turn, "{together} {in_turn}");
+    }
+
     /// The lower bounds `cover` carries along a motion hold: after states
     /// visited in random order with random caps, every remembered bound,
     /// carried to any state of the motion, is at most that pair's exact
