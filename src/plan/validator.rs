@@ -1433,17 +1433,19 @@ mod tests {
     /// free one covered first.
     #[test]
     fn motions_checked_together_agree_with_each_one_alone() {
+        let mut rng = Lcg::new(5);
         let robot = builtin("panda").unwrap();
+        let paths: Vec<Vec<Vec<f64>>> = (0..300)
+            .map(|_| (0..3).map(|_| random_q(&robot, &mut rng)).collect())
+            .collect();
         let world = panda_world();
         let mut v = MotionValidator::new(&robot, &world, ValidatorOptions::default());
-        let mut rng = Lcg::new(5);
-        let (mut accepted, mut refused) = (0, 0);
-        let (mut together, mut in_turn) = (0, 0);
-        for _ in 0..300 {
-            let q: Vec<Vec<f64>> = (0..3).map(|_| random_q(&robot, &mut rng)).collect();
-            if !q.iter().all(|q| v.is_state_valid(q)) {
-                continue;
-            }
+        let (mut accepted, mut refused, mut together, mut in_turn) = (0, 0, 0, 0);
+        let valid: Vec<_> = paths
+            .iter()
+            .filter(|p| p.iter().all(|q| v.is_state_valid(q)))
+            .collect();
+        for q in valid {
             let e0 = v.evaluations();
             let both = v.check_motions(&[(&q[0], &q[1]), (&q[1], &q[2])]);
             let e1 = v.evaluations();
