@@ -710,20 +710,24 @@ impl<'a> MotionValidator<'a> {
                 .proximity(a, b, self.radii[c], ObstacleId(o))
                 .distance
         } else {
-            let k = index - offset;
-            self.pair_local_of(k);
-            let (i, j) = self.self_pairs[k];
-            let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
-            crate::geometry::query::proximity_capsule_capsule(
-                &si.0,
-                &si.1,
-                self.radii[i],
-                &sj.0,
-                &sj.1,
-                self.radii[j],
-            )
-            .distance
+            self.pair_local_of(index - offset);
+            self.self_pair_distance(index - offset)
         }
+    }
+
+    /// Exact clearance [m] of self pair k at the state of the last `update`.
+    fn self_pair_distance(&self, k: usize) -> f64 {
+        let (i, j) = self.self_pairs[k];
+        let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
+        crate::geometry::query::proximity_capsule_capsule(
+            &si.0,
+            &si.1,
+            self.radii[i],
+            &sj.0,
+            &sj.1,
+            self.radii[j],
+        )
+        .distance
     }
 
     /// Exact clearance [m] of candidate pair `index`, or None when its
@@ -744,19 +748,7 @@ impl<'a> MotionValidator<'a> {
                     .distance,
             )
         } else {
-            let (i, j) = self.self_pairs[index - offset];
-            let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
-            Some(
-                crate::geometry::query::proximity_capsule_capsule(
-                    &si.0,
-                    &si.1,
-                    self.radii[i],
-                    &sj.0,
-                    &sj.1,
-                    self.radii[j],
-                )
-                .distance,
-            )
+            Some(self.self_pair_distance(index - offset))
         }
     }
 
