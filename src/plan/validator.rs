@@ -519,20 +519,12 @@ impl<'a> MotionValidator<'a> {
                 best = best.min(self.world.proximity(a, b, r, id).distance);
             }
         }
-        for &(i, j) in &self.self_pairs {
+        for (k, &(i, j)) in self.self_pairs.iter().enumerate() {
             let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
             if lower_bound_capsules(si, self.radii[i], sj, self.radii[j]) >= best {
                 continue;
             }
-            let p = crate::geometry::query::proximity_capsule_capsule(
-                &si.0,
-                &si.1,
-                self.radii[i],
-                &sj.0,
-                &sj.1,
-                self.radii[j],
-            );
-            best = best.min(p.distance);
+            best = best.min(self.self_pair_distance(k));
         }
         best
     }
