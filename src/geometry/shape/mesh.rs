@@ -758,7 +758,7 @@ impl TriMesh {
     /// s0-s1 and `radius` [m], in the mesh frame (see the module docs).
     pub(crate) fn proximity(&self, s0: &Vec3, s1: &Vec3, radius: f64) -> Proximity {
         let (k, st) = self.nearest(s0, s1);
-        self.signed(k, &st, radius)
+        self.signed(k, &st, s0, radius)
     }
 
     /// [`TriMesh::proximity`] when its distance is at most `limit` [m];
@@ -790,7 +790,7 @@ impl TriMesh {
             None => self.nearest_within(s0, s1, axis_limit, stats),
         };
         if let Some((k, st)) = nearest {
-            return Some(self.signed(k, &st, radius));
+            return Some(self.signed(k, &st, s0, radius));
         }
         if !self.closed || !segment_meets_box(s0, s1, &self.bounds) {
             return None;
@@ -823,8 +823,9 @@ impl TriMesh {
         (0..6).any(|d| self.bvh.axis_ray_misses(&p, d % 3, d < 3, stats))
     }
 
-    /// The signed answer for the nearest triangle k and its closest points.
-    fn signed(&self, k: usize, st: &SegTri, radius: f64) -> Proximity {
+    /// The signed answer for the nearest triangle k and its closest points
+    /// to the axis s0-s1.
+    fn signed(&self, k: usize, st: &SegTri, s0: &Vec3, radius: f64) -> Proximity {
         // The length from the difference itself: dist2 underflows for
         // separations below 1e-154 m, and dividing by its root would give
         // a normal that is not unit (found by the shapes fuzz target).
@@ -837,8 +838,21 @@ impl TriMesh {
                 // hold (found by the shapes fuzz target).
                 let (lo, hi) = &self.bounds;
                 let in_box = (0..3).all(|i| st.p[i] >= lo[i] && st.p[i] <= hi[i]);
-                let outside =
-                    !self.closed || !in_box || out.dot(&self.pseudo_normal(k, st.feature)) >= 0.0;
+                //
+                // And an axis apart from the surface lies wholly in one
+                // region of space, so it is outside when a ray from its end
+                // s0 escapes, whatever the pseudo-normal says: a
+                // self-intersecting mesh fools that test, and
+                // `proximity_within` decides by this ray when no surface is
+                // near (found by the shapes fuzz target: an axis from x =
+                // -0.2 m into a warped box, signed -0.586 mm by the
+                // pseudo-normal, None within 0.414 mm by the ray). Asked
+                // only when the pseudo-normal says inside: for a mesh that
+                // does not intersect itself the ray then never escapes.
+                let outside = !self.closed
+                    || !in_box
+                    || out.dot(&self.pseudo_normal(k, st.feature)) >= 0.0
+                    || self.ray_escapes(s0, &mut SearchStats::default());
                 if outside {
                     (dist, out)
                 } else {
@@ -1643,6 +1657,54 @@ pub(crate) mod tests {
         }
         println!("two boxes: {escaped} escaping rays, {inside} points inside, {pruned} pruned, {searched} full searches");
         assert!(escaped > 1000 && inside > 200 && pruned > 500);
+    }
+
+    /// A closed but self-intersecting mesh (a box warped until its bottom
+    /// folds through itself; the shapes fuzz target's input
+    /// `shapes-within-799dd7dc.bin`): the pseudo-normal of the nearest
+    /// feature calls an axis from outside inside. An axis whose end has an
+    /// escaping ray is outside, in the full query and the limited one
+    /// alike, which agree for every limit.
+    #[test]
+    fn self_intersecting_closed_mesh_signs_by_the_escaping_ray() {
+        let v = vec![
+            Vec3::new(-0.1, -0.2, 0.0),
+            Vec3::new(0.0, -0.1962890625, -0.3),
+            Vec3::new(-0.1, -22.4, -0.3),
+            Vec3::new(0.1, 0.2, -0.001171875),
+            Vec3::new(-0.1, -0.2, 0.3),
+            Vec3::new(0.1, -0.2, 0.3),
+            Vec3::new(-0.1, 0.2, 0.3),
+            Vec3::new(0.1, 0.2, 0.3),
+        ];
+        let t = vec![
+            [0, 3, 2],
+            [0, 1, 3],
+            [4, 7, 5],
+            [4, 6, 7],
+            [0, 5, 1],
+            [0, 4, 5],
+            [2, 7, 6],
+            [2, 3, 7],
+            [0, 6, 4],
+            [0, 2, 6],
+            [1, 7, 3],
+            [1, 5, 7],
+        ];
+        let mesh = TriMesh::new(v, t).unwrap();
+        assert!(mesh.is_closed());
+        let (a, b) = (Vec3::new(-0.2, 0.05, 0.0), Vec3::zeros());
+        assert!(mesh.ray_escapes(&a, &mut SearchStats::default()));
+        let full = mesh.proximity(&a, &b, 0.0);
+        // 0.586 mm from the folded bottom, outside (it was -0.586 mm).
+        assert!(full.distance > 5e-4 && full.distance < 6e-4, "{full:?}");
+        let mut stats = SearchStats::default();
+        for limit in [-1.0, 0.0, 4e-4, full.distance, 1e-3, f64::INFINITY] {
+            match mesh.proximity_within(&a, &b, 0.0, limit, None, &mut stats) {
+                Some(p) => assert_eq!(p.distance, full.distance, "within {limit}"),
+                None => assert!(full.distance > limit, "None within {limit}: {full:?}"),
+            }
+        }
     }
 }
 
