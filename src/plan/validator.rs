@@ -46,6 +46,27 @@
 //! only). A pair with margin m = d - floor is then free for t below the
 //! larger of m / B and the root 2 m / (A + sqrt(A^2 + 2 C m)) of that
 //! quadratic; both hold, so the larger does.
+//!
+//! # The twist bound
+//! The sums above add the joints' contributions in magnitude; the motion
+//! itself adds them as vectors. At a checked state, the frame f of a
+//! capsule moves with the twist (omega_f, v_f) = sum_{j < f} dq_j (axis_j,
+//! o_j x axis_j) (a prismatic joint: (0, dq_j axis_j)), its points p with
+//! omega_f x p + v_f, so the capsule's largest point speed is exactly
+//! A' = max(|omega_f x a + v_f|, |omega_f x b + v_f|) + |omega_f| radius
+//! (the speed is convex along the axis a-b). A point's acceleration is
+//! sum_j dq_j d(phi_j)/ds, with phi_j = axis_j x (p - o_j): the axis turns
+//! with the joints before it, at |Omega_j| <= W_j = sum_{i < j} |dq_i|
+//! (revolute i), and p moves relative to it, so (p - o_j taken
+//! perpendicular to the axis, the sum unchanged) |d(phi_j)/ds| <=
+//! 2 W_j r_cj + sum_{j <= i < f} |dq_i| r_ci (a prismatic joint: W_j). So
+//! the speed stays below A' + C' |t| with C' = sum_j |dq_j| times that,
+//! and no point moves farther than A' t + C' t^2 / 2 over [s, s + t]. A
+//! self pair's later capsule moves relative to the earlier frame lo with
+//! the difference of the two frames' twists, and C' sums over lo..f only.
+//! C' is about 3 C, but A' is often far below A (the joints' contributions
+//! partly cancel), and a pair's covering radius is the largest of the three
+//! roots.
 
 use crate::geometry::{Obstacle, ObstacleId, ObstacleShape, World};
 use crate::math::{Pose, Vec3};
@@ -128,6 +149,23 @@ pub struct MotionValidator<'a> {
     curvature: Vec<f64>,
     /// Scratch: C of the local bound per self pair [m].
     pair_curvature: Vec<f64>,
+    /// Scratch: C' of the twist bound per capsule [m] (module docs).
+    twist_curvature: Vec<f64>,
+    /// Scratch: C' of the twist bound per self pair [m].
+    pair_twist_curvature: Vec<f64>,
+    /// Scratch: A' of the twist bound per capsule at the last checked
+    /// state [m] (made ready with `local`).
+    twist_local: Vec<f64>,
+    /// Scratch: A' of the twist bound per self pair at the last checked
+    /// state [m] (made ready with `pair_local`).
+    pair_twist_local: Vec<f64>,
+    /// Scratch: q1 - q0 per joint (signed).
+    dq: Vec<f64>,
+    /// Scratch: the twist (angular velocity, linear velocity of the point
+    /// at the world origin) of each frame along the current motion at the
+    /// last checked state, per unit s [rad, m]: frame f's points move with
+    /// omega x p + v.
+    twists_w: Vec<(Vec3, Vec3)>,
     /// Scratch: G_cj of the current motion, capsule-major [m].
     growth: Vec<f64>,
     /// Scratch: min(r_cj, rho_cj(q)) at the last checked state,
@@ -314,7 +352,7 @@ impl BoxFrame {
 /// of A t + C t^2 / 2 = m (local bound `a`, growth `c`; module docs).
 /// +inf for a pair that does not move; -inf at or below the floor.
 #[inline]
-fn cover_radius(m: f64, b: f64, a: f64, c: f64) -> f64 {
+fn cover_radius(m: f64, b: f64, a: f64, c: f64, a2: f64, c2: f64) -> f64 {
     if m <= 0.0 {
         return f64::NEG_INFINITY;
     }
@@ -323,11 +361,37 @@ fn cover_radius(m: f64, b: f64, a: f64, c: f64) -> f64 {
     }
     let global = m / b;
     let local = 2.0 * m / (a + (a * a + 2.0 * c * m).sqrt());
-    if local.is_finite() {
-        global.max(local)
-    } else {
-        global
+    let twist = 2.0 * m / (a2 + (a2 * a2 + 2.0 * c2 * m).sqrt());
+    // NaN-safe: a non-finite local radius falls back to the global one.
+    let mut h = global;
+    if local.is_finite() && local > h {
+        h = local;
     }
+    if twist.is_finite() && twist > h {
+        h = twist;
+    }
+    h
+}
+
+/// The displacement bound [m] over t [s units] of a capsule or self pair
+/// with global bound `b`, local bound (a, c) and twist bound (a2, c2)
+/// (module docs): each holds, so the least does.
+#[inline]
+fn displacement_over(t: f64, b: f64, a: f64, c: f64, a2: f64, c2: f64) -> f64 {
+    (b * t)
+        .min(a * t + 0.5 * c * t * t)
+        .min(a2 * t + 0.5 * c2 * t * t)
+}
+
+/// The largest speed [m per unit s] of a point of the capsule with axis
+/// a-b and `radius` [m] under the twist (omega, v) (points p move with
+/// omega x p + v): the larger at the axis ends (the speed is convex along
+/// the axis) plus |omega| radius.
+#[inline]
+fn twist_speed(omega: &Vec3, v: &Vec3, a: &Vec3, b: &Vec3, radius: f64) -> f64 {
+    let sa = (omega.cross(a) + v).norm_squared();
+    let sb = (omega.cross(b) + v).norm_squared();
+    sa.max(sb).sqrt() + omega.norm() * radius
 }
 
 /// Bounding sphere of an obstacle at its spec position (the validator
@@ -392,6 +456,12 @@ impl<'a> MotionValidator<'a> {
             reach,
             pair_bound: vec![0.0; pair_joints.len()],
             pair_curvature: vec![0.0; pair_joints.len()],
+            pair_twist_curvature: vec![0.0; pair_joints.len()],
+            pair_twist_local: vec![0.0; pair_joints.len()],
+            twist_curvature: vec![0.0; robot.capsules.len()],
+            twist_local: vec![0.0; robot.capsules.len()],
+            dq: vec![0.0; n],
+            twists_w: vec![(Vec3::zeros(), Vec3::zeros()); n + 1],
             pair_local: vec![0.0; pair_joints.len()],
             pair_joints,
             curvature: vec![0.0; robot.capsules.len()],
@@ -462,23 +532,32 @@ impl<'a> MotionValidator<'a> {
     }
 
     /// The local bounds [m] (module docs) of every capsule and every self
-    /// pair for the motion q -> q + t dq, t in [0, 1]: min(t B, A t + C t^2 / 2)
-    /// with A taken at q. Capsules first, then self pairs.
+    /// pair for the motion q -> q + t dq, t in [0, 1]: min(t B, A t + C t^2 / 2,
+    /// A' t + C' t^2 / 2) with A and A' taken at q. Capsules first, then
+    /// self pairs.
     pub fn local_displacement_bounds(&mut self, q: &[f64], dq: &[f64], t: f64) -> Vec<f64> {
         let q1: Vec<f64> = q.iter().zip(dq).map(|(a, d)| a + d).collect();
         self.set_motion(q, &q1);
         self.update(q);
         self.set_local();
-        let local = |b: f64, a: f64, c: f64| (t * b).min(a * t + 0.5 * c * t * t);
-        let caps =
-            (0..self.bound.len()).map(|c| local(self.bound[c], self.local[c], self.curvature[c]));
-        let pairs = (0..self.pair_bound.len()).map(|k| {
-            local(
-                self.pair_bound[k],
-                self.pair_local[k],
-                self.pair_curvature[k],
-            )
-        });
+        let n_caps = self.bound.len();
+        (0..n_caps + self.pair_bound.len())
+            .map(|k| self.reach_over(k, t))
+            .collect()
+    }
+
+    /// The twist bounds A' t + C' t^2 / 2 [m] alone (module docs), as
+    /// [`Self::local_displacement_bounds`] lists them.
+    #[cfg(test)]
+    fn twist_displacement_bounds(&mut self, q: &[f64], dq: &[f64], t: f64) -> Vec<f64> {
+        let q1: Vec<f64> = q.iter().zip(dq).map(|(a, d)| a + d).collect();
+        self.set_motion(q, &q1);
+        self.update(q);
+        self.set_local();
+        let f = |a: f64, c: f64| a * t + 0.5 * c * t * t;
+        let caps = (0..self.bound.len()).map(|c| f(self.twist_local[c], self.twist_curvature[c]));
+        let pairs = (0..self.pair_bound.len())
+            .map(|k| f(self.pair_twist_local[k], self.pair_twist_curvature[k]));
         caps.chain(pairs).collect()
     }
 
@@ -539,6 +618,7 @@ impl<'a> MotionValidator<'a> {
     fn set_motion(&mut self, q0: &[f64], q1: &[f64]) {
         let n = self.robot.dof();
         for j in 0..n {
+            self.dq[j] = q1[j] - q0[j];
             self.dq_abs[j] = (q1[j] - q0[j]).abs();
             // |dq_j| over the revolute joints only (the local bound's C).
             self.dq_revolute[j] = if self.revolute[j] {
@@ -591,8 +671,41 @@ impl<'a> MotionValidator<'a> {
             }
             *pc = curvature;
         }
+        // The twist bound's C' (module docs): joints lo..f of a capsule on
+        // frame f (lo = 0) or of a self pair's later capsule (lo its
+        // earlier frame).
+        for c in 0..self.bound.len() {
+            let f = self.robot.capsules[c].frame.min(n);
+            self.twist_curvature[c] = self.twist_curvature_over(c, 0, f);
+        }
+        for k in 0..self.pair_joints.len() {
+            let (lo, hi, c) = self.pair_joints[k];
+            self.pair_twist_curvature[k] = self.twist_curvature_over(c, lo, hi.min(n));
+        }
         self.last_limiting = usize::MAX;
         self.memo_capsules.fill(NO_MEMO);
+    }
+
+    /// C' of the twist bound (module docs) of capsule c moved by joints
+    /// lo..hi relative to frame lo: sum over those joints j of |dq_j| times
+    /// 2 W_j r_cj + sum_{j <= i < hi} r_ci |dq_i| (revolute j) or W_j
+    /// (prismatic j), W_j = sum_{lo <= i < j} |dq_i| over revolute i.
+    fn twist_curvature_over(&self, c: usize, lo: usize, hi: usize) -> f64 {
+        let n = self.robot.dof();
+        let r = &self.reach[c * n..(c + 1) * n];
+        let growth = &self.growth[c * n..(c + 1) * n];
+        let mut w = 0.0;
+        let mut sum = 0.0;
+        for j in lo..hi {
+            let term = if self.revolute[j] {
+                2.0 * w * r[j] + growth[j] + r[j] * self.dq_abs[j]
+            } else {
+                w
+            };
+            sum += self.dq_abs[j] * term;
+            w += self.dq_revolute[j];
+        }
+        sum
     }
 
     /// A of the local bound at the state of the last `update`: rho_cj from
@@ -613,12 +726,24 @@ impl<'a> MotionValidator<'a> {
     /// ([`Self::capsule_local`], [`Self::pair_local_of`]), so a capsule far
     /// from everything costs none.
     fn set_axes(&mut self) {
+        let (mut omega, mut v) = (Vec3::zeros(), Vec3::zeros());
         for (j, joint) in self.robot.joints.iter().enumerate() {
             let pose = &self.poses_w[j + 1];
-            self.axes_w[j] = (
+            let (o, axis) = (
                 pose.translation.vector,
                 pose.rotation * joint.axis.into_inner(),
             );
+            self.axes_w[j] = (o, axis);
+            // Joint j adds dq_j axis x (p - o) (revolute) or dq_j axis
+            // (prismatic) to the velocity of the points of frames > j.
+            let d = self.dq[j];
+            if self.revolute[j] {
+                omega += axis * d;
+                v += o.cross(&axis) * d;
+            } else {
+                v += axis * d;
+            }
+            self.twists_w[j + 1] = (omega, v);
         }
         self.local_ready.fill(false);
         self.pair_local_ready.fill(false);
@@ -652,6 +777,8 @@ impl<'a> MotionValidator<'a> {
             sum += rho * self.dq_abs[j];
         }
         self.local[c] = sum;
+        let (omega, v) = &self.twists_w[cap.frame.min(n)];
+        self.twist_local[c] = twist_speed(omega, v, a, b, cap.radius);
         self.local_ready[c] = true;
     }
 
@@ -665,6 +792,11 @@ impl<'a> MotionValidator<'a> {
         let (lo, hi, c) = self.pair_joints[k];
         self.capsule_local(c);
         self.pair_local[k] = (lo..hi).map(|j| self.rho[c * n + j] * self.dq_abs[j]).sum();
+        // The later capsule's twist relative to the earlier frame.
+        let (w_hi, v_hi) = self.twists_w[hi.min(n)];
+        let (w_lo, v_lo) = self.twists_w[lo.min(n)];
+        let (a, b) = &self.segments_w[c];
+        self.pair_twist_local[k] = twist_speed(&(w_hi - w_lo), &(v_hi - v_lo), a, b, self.radii[c]);
         self.pair_local_ready[k] = true;
     }
 
@@ -676,7 +808,14 @@ impl<'a> MotionValidator<'a> {
         let offset = self.segments_w.len() * n_obs;
         if index < offset {
             let c = index / n_obs;
-            cover_radius(m, self.bound[c], self.local[c], self.curvature[c])
+            cover_radius(
+                m,
+                self.bound[c],
+                self.local[c],
+                self.curvature[c],
+                self.twist_local[c],
+                self.twist_curvature[c],
+            )
         } else {
             let k = index - offset;
             cover_radius(
@@ -684,6 +823,8 @@ impl<'a> MotionValidator<'a> {
                 self.pair_bound[k],
                 self.pair_local[k],
                 self.pair_curvature[k],
+                self.pair_twist_local[k],
+                self.pair_twist_curvature[k],
             )
         }
     }
@@ -749,17 +890,26 @@ impl<'a> MotionValidator<'a> {
     #[inline]
     fn reach_over(&self, k: usize, t: f64) -> f64 {
         let n_caps = self.segments_w.len();
-        let (b, a, c) = if k < n_caps {
-            (self.bound[k], self.local[k], self.curvature[k])
+        if k < n_caps {
+            displacement_over(
+                t,
+                self.bound[k],
+                self.local[k],
+                self.curvature[k],
+                self.twist_local[k],
+                self.twist_curvature[k],
+            )
         } else {
             let p = k - n_caps;
-            (
+            displacement_over(
+                t,
                 self.pair_bound[p],
                 self.pair_local[p],
                 self.pair_curvature[p],
+                self.pair_twist_local[p],
+                self.pair_twist_curvature[p],
             )
-        };
-        (b * t).min(a * t + 0.5 * c * t * t)
+        }
     }
 
     /// Covering radius h in s units at the configuration `q` = q(s) of the
@@ -1307,13 +1457,16 @@ mod tests {
     /// Brute force for the local bound: along random segments from random
     /// states, no sampled point of any capsule (nor of a self pair's later
     /// capsule in the earlier one's frame) moves farther by s than the local
-    /// bound for t = s. Returns the mean of local / global bound at t = 1.
-    fn local_bound_holds(robot: &Robot, seed: u64, segments: usize, max_step: f64) -> f64 {
+    /// bound for t = s, nor farther than the twist bound alone. Returns the
+    /// mean of local / global bound at t = 1 and the fraction of the
+    /// (capsule or pair, s) cases where the twist bound is the least.
+    fn local_bound_holds(robot: &Robot, seed: u64, segments: usize, max_step: f64) -> (f64, f64) {
         let world = World::new(&[]).unwrap();
         let mut v = MotionValidator::new(robot, &world, ValidatorOptions::default());
         let mut rng = Lcg::new(seed);
         let n_caps = robot.capsules.len();
         let (mut ratio_sum, mut ratio_n) = (0.0, 0usize);
+        let (mut twist_least, mut cases) = (0usize, 0usize);
         for _ in 0..segments {
             let q0 = random_q(robot, &mut rng);
             let dq: Vec<f64> = q0
@@ -1349,6 +1502,11 @@ mod tests {
             for k in 1..=100 {
                 let s = k as f64 / 100.0;
                 let bounds = v.local_displacement_bounds(&q0, &dq, s);
+                let twist = v.twist_displacement_bounds(&q0, &dq, s);
+                for (b, t) in bounds.iter().zip(&twist) {
+                    cases += 1;
+                    twist_least += usize::from(t <= b && *b > 0.0);
+                }
                 let q: Vec<f64> = q0.iter().zip(&dq).map(|(a, d)| a + s * d).collect();
                 for c in 0..n_caps {
                     let now = world_points(robot, &q, &pts[c]);
@@ -1359,6 +1517,11 @@ mod tests {
                             "capsule {c} at s = {s}: moved {moved} m > local bound {} m",
                             bounds[c]
                         );
+                        assert!(
+                            moved <= twist[c] + 1e-12,
+                            "capsule {c} at s = {s}: moved {moved} m > twist bound {} m",
+                            twist[c]
+                        );
                     }
                 }
                 for k in 0..robot.self_pairs.len() {
@@ -1366,27 +1529,41 @@ mod tests {
                         let moved = (p - p0).norm();
                         let b = bounds[n_caps + k];
                         assert!(moved <= b + 1e-12, "self pair {k}: {moved} > {b}");
+                        let t = twist[n_caps + k];
+                        assert!(moved <= t + 1e-12, "self pair {k}: {moved} > twist {t}");
                     }
                 }
             }
         }
-        ratio_sum / ratio_n.max(1) as f64
+        (
+            ratio_sum / ratio_n.max(1) as f64,
+            twist_least as f64 / cases.max(1) as f64,
+        )
     }
 
     #[test]
     fn local_displacement_bound_holds_against_brute_force() {
         for name in ["panda", "xarm7"] {
             let robot = builtin(name).unwrap();
-            let small = local_bound_holds(&robot, 21, 30, 0.3);
-            let large = local_bound_holds(&robot, 22, 15, 3.0);
+            let (small, twist_small) = local_bound_holds(&robot, 21, 30, 0.3);
+            let (large, twist_large) = local_bound_holds(&robot, 22, 15, 3.0);
             println!(
-                "{name}: local / global bound at t = 1: {small:.2} (0.3 rad), {large:.2} (3 rad)"
+                "{name}: local / global bound at t = 1: {small:.2} (0.3 rad), {large:.2} (3 rad); \
+                 twist bound the least in {:.0} % and {:.0} % of the cases",
+                100.0 * twist_small,
+                100.0 * twist_large
             );
-            // Tighter than the global bound on short motions.
+            // Tighter than the global bound on short motions, and the
+            // twist bound often the tightest (so it is tested where used).
             assert!(small < 0.9, "{small}");
+            assert!(
+                twist_small > 0.5 && twist_large > 0.05,
+                "{twist_small} {twist_large}"
+            );
         }
         let robot = Robot::from_urdf(PRISMATIC, "base", "l3").unwrap();
-        local_bound_holds(&robot, 23, 40, 1.0);
+        let (_, twist) = local_bound_holds(&robot, 23, 40, 1.0);
+        assert!(twist > 0.05, "{twist}");
     }
 
     const PRISMATIC: &str = r#"<robot name="slide">
