@@ -34,39 +34,33 @@
 //! ratio (d - floor) / B), so far pairs cost only a lower bound.
 //!
 //! # The local bound
-//! The constants r_cj hold for the arm stretched out; at a checked state q
-//! the capsule's actual distance rho_cj(q) from joint j's axis (its axis
-//! endpoints' larger distance from the line plus the radius) is usually far
-//! smaller. rho_cj changes only with the joints that move the capsule
-//! relative to frame j + 1 (where L_j is fixed), at a rate of at most
-//! G_cj = sum_{j < i < f} r_ci |dq_i| per unit s (distance to a line is
-//! 1-Lipschitz). So over [s, s + t] no point of the capsule moves farther
-//! than A t + C t^2 / 2, with A = sum_j |dq_j| min(r_cj, rho_cj(q)) and
-//! C = sum_j |dq_j| G_cj (for a self pair: the joints between its frames
-//! only). A pair with margin m = d - floor is then free for t below the
-//! larger of m / B and the root 2 m / (A + sqrt(A^2 + 2 C m)) of that
-//! quadratic; both hold, so the larger does.
-//!
-//! # The twist bound
-//! The sums above add the joints' contributions in magnitude; the motion
-//! itself adds them as vectors. At a checked state, the frame f of a
-//! capsule moves with the twist (omega_f, v_f) = sum_{j < f} dq_j (axis_j,
-//! o_j x axis_j) (a prismatic joint: (0, dq_j axis_j)), its points p with
+//! The constants r_cj hold for the arm stretched out, and their sum adds
+//! the joints' contributions in magnitude; the motion adds them as
+//! vectors. At a checked state, the frame f of a capsule moves with the
+//! twist (omega_f, v_f) = sum_{j < f} dq_j (axis_j, o_j x axis_j) (a
+//! prismatic joint adds (0, dq_j axis_j)), its points p with
 //! omega_f x p + v_f, so the capsule's largest point speed is exactly
-//! A' = max(|omega_f x a + v_f|, |omega_f x b + v_f|) + |omega_f| radius
+//! A = max(|omega_f x a + v_f|, |omega_f x b + v_f|) + |omega_f| radius
 //! (the speed is convex along the axis a-b). A point's acceleration is
-//! sum_j dq_j d(phi_j)/ds, with phi_j = axis_j x (p - o_j): the axis turns
+//! sum_j dq_j d(phi_j)/ds with phi_j = axis_j x (p - o_j): the axis turns
 //! with the joints before it, at |Omega_j| <= W_j = sum_{i < j} |dq_i|
-//! (revolute i), and p moves relative to it, so (p - o_j taken
-//! perpendicular to the axis, the sum unchanged) |d(phi_j)/ds| <=
-//! 2 W_j r_cj + sum_{j <= i < f} |dq_i| r_ci (a prismatic joint: W_j). So
-//! the speed stays below A' + C' |t| with C' = sum_j |dq_j| times that,
-//! and no point moves farther than A' t + C' t^2 / 2 over [s, s + t]. A
-//! self pair's later capsule moves relative to the earlier frame lo with
-//! the difference of the two frames' twists, and C' sums over lo..f only.
-//! C' is about 3 C, but A' is often far below A (the joints' contributions
-//! partly cancel), and a pair's covering radius is the largest of the three
-//! roots.
+//! (revolute i), and p moves relative to it, so (taking p - o_j
+//! perpendicular to the axis, which leaves the sum unchanged)
+//! |d(phi_j)/ds| <= 2 W_j r_cj + sum_{j <= i < f} |dq_i| r_ci (a prismatic
+//! joint: W_j). The speed thus stays below A + C |t| with C = sum_j |dq_j|
+//! times that, and over [s - t, s + t] no point of the capsule moves
+//! farther than A t + C t^2 / 2. A self pair's later capsule moves
+//! relative to the earlier frame lo with the difference of the two
+//! frames' twists, and C sums over the joints lo..f between them. A pair
+//! with margin m = d - floor is then free for t below the larger of m / B
+//! and the root 2 m / (A + sqrt(A^2 + 2 C m)) of that quadratic; both
+//! hold, so the larger does.
+//!
+//! (An earlier local bound, sum_j |dq_j| times the capsule's distance from
+//! joint j's axis at the state, with its own growth term, never gave the
+//! larger radius once this one existed: on the MotionBenchMaker
+//! development set the evaluation counts were the same without it, and it
+//! was dropped.)
 
 use crate::geometry::{Obstacle, ObstacleId, ObstacleShape, World};
 use crate::math::{Pose, Vec3};
@@ -149,16 +143,12 @@ pub struct MotionValidator<'a> {
     curvature: Vec<f64>,
     /// Scratch: C of the local bound per self pair [m].
     pair_curvature: Vec<f64>,
-    /// Scratch: C' of the twist bound per capsule [m] (module docs).
-    twist_curvature: Vec<f64>,
-    /// Scratch: C' of the twist bound per self pair [m].
-    pair_twist_curvature: Vec<f64>,
-    /// Scratch: A' of the twist bound per capsule at the last checked
-    /// state [m] (made ready with `local`).
-    twist_local: Vec<f64>,
-    /// Scratch: A' of the twist bound per self pair at the last checked
-    /// state [m] (made ready with `pair_local`).
-    pair_twist_local: Vec<f64>,
+    /// Scratch: A of the local bound per capsule at the last checked
+    /// state [m].
+    local: Vec<f64>,
+    /// Scratch: A of the local bound per self pair at the last checked
+    /// state [m].
+    pair_local: Vec<f64>,
     /// Scratch: q1 - q0 per joint (signed).
     dq: Vec<f64>,
     /// Scratch: the twist (angular velocity, linear velocity of the point
@@ -166,18 +156,9 @@ pub struct MotionValidator<'a> {
     /// last checked state, per unit s [rad, m]: frame f's points move with
     /// omega x p + v.
     twists_w: Vec<(Vec3, Vec3)>,
-    /// Scratch: G_cj of the current motion, capsule-major [m].
-    growth: Vec<f64>,
-    /// Scratch: min(r_cj, rho_cj(q)) at the last checked state,
+    /// Scratch: G_cj = sum_{i > j} r_ci |dq_i| of the current motion,
     /// capsule-major [m].
-    rho: Vec<f64>,
-    /// Scratch: A of the local bound per capsule at the last checked state [m].
-    local: Vec<f64>,
-    /// Scratch: A of the local bound per self pair at the last checked state [m].
-    pair_local: Vec<f64>,
-    /// Scratch: each joint's axis line in the world (a point, the unit
-    /// direction) at the last checked state.
-    axes_w: Vec<(Vec3, Vec3)>,
+    growth: Vec<f64>,
     /// The pair that limited the last covering radius (a warm start).
     last_limiting: usize,
     /// Bounding sphere (centre [m], radius [m]) of each obstacle.
@@ -187,12 +168,18 @@ pub struct MotionValidator<'a> {
     /// Boxes of the scene in their own frames, for the separating-axis
     /// lower bound (None for other shapes).
     boxes: Vec<Option<BoxFrame>>,
-    /// Scratch: per capsule, true once `rho` and `local` hold its values
-    /// at the last checked state (they are computed on first use).
+    /// Scratch: per capsule, true once `local` holds its value at the last
+    /// checked state (computed on first use).
     local_ready: Vec<bool>,
     /// Scratch: per self pair, true once `pair_local` holds its value at
     /// the last checked state.
     pair_local_ready: Vec<bool>,
+    /// Scratch: per capsule, true once `growth` and `curvature` hold its
+    /// values for the current motion.
+    motion_ready: Vec<bool>,
+    /// Scratch: per self pair, true once `pair_curvature` holds its value
+    /// for the current motion.
+    pair_motion_ready: Vec<bool>,
     /// Half the axis length plus the radius of each capsule [m] (a
     /// constant of the model: the capsule's bounding sphere about its
     /// axis midpoint).
@@ -352,7 +339,7 @@ impl BoxFrame {
 /// of A t + C t^2 / 2 = m (local bound `a`, growth `c`; module docs).
 /// +inf for a pair that does not move; -inf at or below the floor.
 #[inline]
-fn cover_radius(m: f64, b: f64, a: f64, c: f64, a2: f64, c2: f64) -> f64 {
+fn cover_radius(m: f64, b: f64, a: f64, c: f64) -> f64 {
     if m <= 0.0 {
         return f64::NEG_INFINITY;
     }
@@ -361,26 +348,19 @@ fn cover_radius(m: f64, b: f64, a: f64, c: f64, a2: f64, c2: f64) -> f64 {
     }
     let global = m / b;
     let local = 2.0 * m / (a + (a * a + 2.0 * c * m).sqrt());
-    let twist = 2.0 * m / (a2 + (a2 * a2 + 2.0 * c2 * m).sqrt());
-    // NaN-safe: a non-finite local radius falls back to the global one.
-    let mut h = global;
-    if local.is_finite() && local > h {
-        h = local;
+    if local.is_finite() {
+        global.max(local)
+    } else {
+        global
     }
-    if twist.is_finite() && twist > h {
-        h = twist;
-    }
-    h
 }
 
 /// The displacement bound [m] over t [s units] of a capsule or self pair
-/// with global bound `b`, local bound (a, c) and twist bound (a2, c2)
-/// (module docs): each holds, so the least does.
+/// with global bound `b` and local bound (a, c) (module docs): both hold,
+/// so the lesser does.
 #[inline]
-fn displacement_over(t: f64, b: f64, a: f64, c: f64, a2: f64, c2: f64) -> f64 {
-    (b * t)
-        .min(a * t + 0.5 * c * t * t)
-        .min(a2 * t + 0.5 * c2 * t * t)
+fn displacement_over(t: f64, b: f64, a: f64, c: f64) -> f64 {
+    (b * t).min(a * t + 0.5 * c * t * t)
 }
 
 /// The largest speed [m per unit s] of a point of the capsule with axis
@@ -456,10 +436,6 @@ impl<'a> MotionValidator<'a> {
             reach,
             pair_bound: vec![0.0; pair_joints.len()],
             pair_curvature: vec![0.0; pair_joints.len()],
-            pair_twist_curvature: vec![0.0; pair_joints.len()],
-            pair_twist_local: vec![0.0; pair_joints.len()],
-            twist_curvature: vec![0.0; robot.capsules.len()],
-            twist_local: vec![0.0; robot.capsules.len()],
             dq: vec![0.0; n],
             twists_w: vec![(Vec3::zeros(), Vec3::zeros()); n + 1],
             pair_local: vec![0.0; pair_joints.len()],
@@ -467,9 +443,7 @@ impl<'a> MotionValidator<'a> {
             curvature: vec![0.0; robot.capsules.len()],
             local: vec![0.0; robot.capsules.len()],
             growth: vec![0.0; robot.capsules.len() * n],
-            rho: vec![0.0; robot.capsules.len() * n],
             last_limiting: usize::MAX,
-            axes_w: vec![(Vec3::zeros(), Vec3::zeros()); n],
             candidates: Vec::new(),
             boxes: world.obstacles().iter().map(BoxFrame::of).collect(),
             obstacle_spheres: world.obstacles().iter().map(bounding_sphere).collect(),
@@ -481,6 +455,8 @@ impl<'a> MotionValidator<'a> {
             bound: vec![0.0; robot.capsules.len()],
             local_ready: vec![false; robot.capsules.len()],
             pair_local_ready: vec![false; robot.self_pairs.len()],
+            motion_ready: vec![false; robot.capsules.len()],
+            pair_motion_ready: vec![false; robot.self_pairs.len()],
             sphere_radius: robot
                 .capsules
                 .iter()
@@ -544,21 +520,6 @@ impl<'a> MotionValidator<'a> {
         (0..n_caps + self.pair_bound.len())
             .map(|k| self.reach_over(k, t))
             .collect()
-    }
-
-    /// The twist bounds A' t + C' t^2 / 2 [m] alone (module docs), as
-    /// [`Self::local_displacement_bounds`] lists them.
-    #[cfg(test)]
-    fn twist_displacement_bounds(&mut self, q: &[f64], dq: &[f64], t: f64) -> Vec<f64> {
-        let q1: Vec<f64> = q.iter().zip(dq).map(|(a, d)| a + d).collect();
-        self.set_motion(q, &q1);
-        self.update(q);
-        self.set_local();
-        let f = |a: f64, c: f64| a * t + 0.5 * c * t * t;
-        let caps = (0..self.bound.len()).map(|c| f(self.twist_local[c], self.twist_curvature[c]));
-        let pairs = (0..self.pair_bound.len())
-            .map(|k| f(self.pair_twist_local[k], self.pair_twist_curvature[k]));
-        caps.chain(pairs).collect()
     }
 
     /// Clearance evaluations made so far (each one: forward kinematics and
@@ -647,50 +608,52 @@ impl<'a> MotionValidator<'a> {
             }
             *pb = sum;
         }
-        // Local bound: G_cj = sum_{i > j} r_ci |dq_i| (suffix sums) and
-        // C = sum_j |dq_j| G_cj over the revolute joints (module docs).
-        for c in 0..self.bound.len() {
-            let r = &self.reach[c * n..(c + 1) * n];
-            let growth = &mut self.growth[c * n..(c + 1) * n];
-            let mut suffix = 0.0;
-            for j in (0..n).rev() {
-                growth[j] = suffix;
-                suffix += r[j] * dq[j];
-            }
-            let mut curvature = 0.0;
-            for (d, g) in self.dq_revolute.iter().zip(growth.iter()) {
-                curvature += d * g;
-            }
-            self.curvature[c] = curvature;
-        }
-        for (pc, &(lo, hi, c)) in self.pair_curvature.iter_mut().zip(&self.pair_joints) {
-            let growth = &self.growth[c * n..(c + 1) * n];
-            let mut curvature = 0.0;
-            for (d, g) in self.dq_revolute[lo..hi].iter().zip(&growth[lo..hi]) {
-                curvature += d * g;
-            }
-            *pc = curvature;
-        }
-        // The twist bound's C' (module docs): joints lo..f of a capsule on
-        // frame f (lo = 0) or of a self pair's later capsule (lo its
-        // earlier frame).
-        for c in 0..self.bound.len() {
-            let f = self.robot.capsules[c].frame.min(n);
-            self.twist_curvature[c] = self.twist_curvature_over(c, 0, f);
-        }
-        for k in 0..self.pair_joints.len() {
-            let (lo, hi, c) = self.pair_joints[k];
-            self.pair_twist_curvature[k] = self.twist_curvature_over(c, lo, hi.min(n));
-        }
+        // The curvatures C and C' are computed on first use (most
+        // capsules and pairs of a motion are never near anything).
+        self.motion_ready.fill(false);
+        self.pair_motion_ready.fill(false);
         self.last_limiting = usize::MAX;
         self.memo_capsules.fill(NO_MEMO);
     }
 
-    /// C' of the twist bound (module docs) of capsule c moved by joints
+    /// G_cj and C of capsule c for the current motion, unless already
+    /// computed: G_cj = sum_{i > j} r_ci |dq_i| (suffix sums) and C over
+    /// joints 0..f of the capsule's frame f (module docs).
+    fn capsule_motion(&mut self, c: usize) {
+        if self.motion_ready[c] {
+            return;
+        }
+        let n = self.robot.dof();
+        let r = &self.reach[c * n..(c + 1) * n];
+        let growth = &mut self.growth[c * n..(c + 1) * n];
+        let mut suffix = 0.0;
+        for j in (0..n).rev() {
+            growth[j] = suffix;
+            suffix += r[j] * self.dq_abs[j];
+        }
+        let f = self.robot.capsules[c].frame.min(n);
+        self.curvature[c] = self.curvature_over(c, 0, f);
+        self.motion_ready[c] = true;
+    }
+
+    /// C of self pair k for the current motion (joints lo..hi between its
+    /// frames), unless already computed.
+    fn pair_motion(&mut self, k: usize) {
+        if self.pair_motion_ready[k] {
+            return;
+        }
+        let n = self.robot.dof();
+        let (lo, hi, c) = self.pair_joints[k];
+        self.capsule_motion(c);
+        self.pair_curvature[k] = self.curvature_over(c, lo, hi.min(n));
+        self.pair_motion_ready[k] = true;
+    }
+
+    /// C of the local bound (module docs) of capsule c moved by joints
     /// lo..hi relative to frame lo: sum over those joints j of |dq_j| times
     /// 2 W_j r_cj + sum_{j <= i < hi} r_ci |dq_i| (revolute j) or W_j
     /// (prismatic j), W_j = sum_{lo <= i < j} |dq_i| over revolute i.
-    fn twist_curvature_over(&self, c: usize, lo: usize, hi: usize) -> f64 {
+    fn curvature_over(&self, c: usize, lo: usize, hi: usize) -> f64 {
         let n = self.robot.dof();
         let r = &self.reach[c * n..(c + 1) * n];
         let growth = &self.growth[c * n..(c + 1) * n];
@@ -712,7 +675,7 @@ impl<'a> MotionValidator<'a> {
     /// the world axes of the joints (module docs), per capsule and per self
     /// pair.
     fn set_local(&mut self) {
-        self.set_axes();
+        self.set_twists();
         for c in 0..self.local.len() {
             self.capsule_local(c);
         }
@@ -721,11 +684,11 @@ impl<'a> MotionValidator<'a> {
         }
     }
 
-    /// Each joint's world axis at the state of the last `update`; the local
+    /// Each frame's twist at the state of the last `update`; the local
     /// bounds of that state are then computed on first use
     /// ([`Self::capsule_local`], [`Self::pair_local_of`]), so a capsule far
     /// from everything costs none.
-    fn set_axes(&mut self) {
+    fn set_twists(&mut self) {
         let (mut omega, mut v) = (Vec3::zeros(), Vec3::zeros());
         for (j, joint) in self.robot.joints.iter().enumerate() {
             let pose = &self.poses_w[j + 1];
@@ -733,7 +696,6 @@ impl<'a> MotionValidator<'a> {
                 pose.translation.vector,
                 pose.rotation * joint.axis.into_inner(),
             );
-            self.axes_w[j] = (o, axis);
             // Joint j adds dq_j axis x (p - o) (revolute) or dq_j axis
             // (prismatic) to the velocity of the points of frames > j.
             let d = self.dq[j];
@@ -749,54 +711,35 @@ impl<'a> MotionValidator<'a> {
         self.pair_local_ready.fill(false);
     }
 
-    /// rho_cj and A of capsule c at the state of the last [`Self::set_axes`]
-    /// (module docs), unless already computed.
+    /// A of capsule c at the state of the last [`Self::set_twists`]
+    /// (module docs), and its C for the motion, unless already computed.
     fn capsule_local(&mut self, c: usize) {
         if self.local_ready[c] {
             return;
         }
+        self.capsule_motion(c);
         let n = self.robot.dof();
         let cap = &self.robot.capsules[c];
         let (a, b) = &self.segments_w[c];
-        let mut sum = 0.0;
-        for j in 0..cap.frame.min(n) {
-            let r = self.reach[c * n + j];
-            // The capsule's own joint: r is already its exact distance.
-            let rho = if self.robot.joints[j].kind == JointKind::Revolute
-                && r > 0.0
-                && self.dq_abs[j] > 0.0
-                && j + 1 < cap.frame
-            {
-                let (o, axis) = &self.axes_w[j];
-                let dist = |p: &Vec3| (p - o).cross(axis).norm_squared();
-                (dist(a).max(dist(b)).sqrt() + cap.radius).min(r)
-            } else {
-                r
-            };
-            self.rho[c * n + j] = rho;
-            sum += rho * self.dq_abs[j];
-        }
-        self.local[c] = sum;
         let (omega, v) = &self.twists_w[cap.frame.min(n)];
-        self.twist_local[c] = twist_speed(omega, v, a, b, cap.radius);
+        self.local[c] = twist_speed(omega, v, a, b, cap.radius);
         self.local_ready[c] = true;
     }
 
-    /// A of self pair k at the state of the last [`Self::set_axes`], unless
-    /// already computed.
+    /// A of self pair k at the state of the last [`Self::set_twists`]: the
+    /// later capsule's speed under its twist relative to the earlier
+    /// frame; and its C for the motion, unless already computed.
     fn pair_local_of(&mut self, k: usize) {
         if self.pair_local_ready[k] {
             return;
         }
         let n = self.robot.dof();
         let (lo, hi, c) = self.pair_joints[k];
-        self.capsule_local(c);
-        self.pair_local[k] = (lo..hi).map(|j| self.rho[c * n + j] * self.dq_abs[j]).sum();
-        // The later capsule's twist relative to the earlier frame.
+        self.pair_motion(k);
         let (w_hi, v_hi) = self.twists_w[hi.min(n)];
         let (w_lo, v_lo) = self.twists_w[lo.min(n)];
         let (a, b) = &self.segments_w[c];
-        self.pair_twist_local[k] = twist_speed(&(w_hi - w_lo), &(v_hi - v_lo), a, b, self.radii[c]);
+        self.pair_local[k] = twist_speed(&(w_hi - w_lo), &(v_hi - v_lo), a, b, self.radii[c]);
         self.pair_local_ready[k] = true;
     }
 
@@ -808,14 +751,7 @@ impl<'a> MotionValidator<'a> {
         let offset = self.segments_w.len() * n_obs;
         if index < offset {
             let c = index / n_obs;
-            cover_radius(
-                m,
-                self.bound[c],
-                self.local[c],
-                self.curvature[c],
-                self.twist_local[c],
-                self.twist_curvature[c],
-            )
+            cover_radius(m, self.bound[c], self.local[c], self.curvature[c])
         } else {
             let k = index - offset;
             cover_radius(
@@ -823,8 +759,6 @@ impl<'a> MotionValidator<'a> {
                 self.pair_bound[k],
                 self.pair_local[k],
                 self.pair_curvature[k],
-                self.pair_twist_local[k],
-                self.pair_twist_curvature[k],
             )
         }
     }
@@ -891,14 +825,7 @@ impl<'a> MotionValidator<'a> {
     fn reach_over(&self, k: usize, t: f64) -> f64 {
         let n_caps = self.segments_w.len();
         if k < n_caps {
-            displacement_over(
-                t,
-                self.bound[k],
-                self.local[k],
-                self.curvature[k],
-                self.twist_local[k],
-                self.twist_curvature[k],
-            )
+            displacement_over(t, self.bound[k], self.local[k], self.curvature[k])
         } else {
             let p = k - n_caps;
             displacement_over(
@@ -906,8 +833,6 @@ impl<'a> MotionValidator<'a> {
                 self.pair_bound[p],
                 self.pair_local[p],
                 self.pair_curvature[p],
-                self.pair_twist_local[p],
-                self.pair_twist_curvature[p],
             )
         }
     }
@@ -932,7 +857,7 @@ impl<'a> MotionValidator<'a> {
     /// q is not valid (a pair at or below the floor).
     fn cover(&mut self, q: &[f64], s: f64, cap: f64) -> Option<f64> {
         self.update(q);
-        self.set_axes();
+        self.set_twists();
         self.evaluations += 1;
         let floor = self.options.clearance_m;
         let remember = cap > PROBE_CAP;
@@ -1457,16 +1382,16 @@ mod tests {
     /// Brute force for the local bound: along random segments from random
     /// states, no sampled point of any capsule (nor of a self pair's later
     /// capsule in the earlier one's frame) moves farther by s than the local
-    /// bound for t = s, nor farther than the twist bound alone. Returns the
-    /// mean of local / global bound at t = 1 and the fraction of the
-    /// (capsule or pair, s) cases where the twist bound is the least.
+    /// bound for t = s. Returns the mean of local / global bound at t = 1
+    /// and the fraction of the (capsule or pair, s) cases where the local
+    /// bound is below the global one (where it is what is tested).
     fn local_bound_holds(robot: &Robot, seed: u64, segments: usize, max_step: f64) -> (f64, f64) {
         let world = World::new(&[]).unwrap();
         let mut v = MotionValidator::new(robot, &world, ValidatorOptions::default());
         let mut rng = Lcg::new(seed);
         let n_caps = robot.capsules.len();
         let (mut ratio_sum, mut ratio_n) = (0.0, 0usize);
-        let (mut twist_least, mut cases) = (0usize, 0usize);
+        let (mut local_least, mut cases) = (0usize, 0usize);
         for _ in 0..segments {
             let q0 = random_q(robot, &mut rng);
             let dq: Vec<f64> = q0
@@ -1502,10 +1427,14 @@ mod tests {
             for k in 1..=100 {
                 let s = k as f64 / 100.0;
                 let bounds = v.local_displacement_bounds(&q0, &dq, s);
-                let twist = v.twist_displacement_bounds(&q0, &dq, s);
-                for (b, t) in bounds.iter().zip(&twist) {
+                for (c, b) in bounds.iter().enumerate() {
+                    let global = if c < n_caps {
+                        v.displacement_bound(c, &dq)
+                    } else {
+                        v.self_pair_bound(c - n_caps, &dq)
+                    };
                     cases += 1;
-                    twist_least += usize::from(t <= b && *b > 0.0);
+                    local_least += usize::from(*b < s * global);
                 }
                 let q: Vec<f64> = q0.iter().zip(&dq).map(|(a, d)| a + s * d).collect();
                 for c in 0..n_caps {
@@ -1517,11 +1446,6 @@ mod tests {
                             "capsule {c} at s = {s}: moved {moved} m > local bound {} m",
                             bounds[c]
                         );
-                        assert!(
-                            moved <= twist[c] + 1e-12,
-                            "capsule {c} at s = {s}: moved {moved} m > twist bound {} m",
-                            twist[c]
-                        );
                     }
                 }
                 for k in 0..robot.self_pairs.len() {
@@ -1529,15 +1453,13 @@ mod tests {
                         let moved = (p - p0).norm();
                         let b = bounds[n_caps + k];
                         assert!(moved <= b + 1e-12, "self pair {k}: {moved} > {b}");
-                        let t = twist[n_caps + k];
-                        assert!(moved <= t + 1e-12, "self pair {k}: {moved} > twist {t}");
                     }
                 }
             }
         }
         (
             ratio_sum / ratio_n.max(1) as f64,
-            twist_least as f64 / cases.max(1) as f64,
+            local_least as f64 / cases.max(1) as f64,
         )
     }
 
@@ -1545,25 +1467,25 @@ mod tests {
     fn local_displacement_bound_holds_against_brute_force() {
         for name in ["panda", "xarm7"] {
             let robot = builtin(name).unwrap();
-            let (small, twist_small) = local_bound_holds(&robot, 21, 30, 0.3);
-            let (large, twist_large) = local_bound_holds(&robot, 22, 15, 3.0);
+            let (small, least_small) = local_bound_holds(&robot, 21, 30, 0.3);
+            let (large, least_large) = local_bound_holds(&robot, 22, 15, 3.0);
             println!(
                 "{name}: local / global bound at t = 1: {small:.2} (0.3 rad), {large:.2} (3 rad); \
-                 twist bound the least in {:.0} % and {:.0} % of the cases",
-                100.0 * twist_small,
-                100.0 * twist_large
+                 the local bound below the global one in {:.0} % and {:.0} % of the cases",
+                100.0 * least_small,
+                100.0 * least_large
             );
-            // Tighter than the global bound on short motions, and the
-            // twist bound often the tightest (so it is tested where used).
+            // Tighter than the global bound on short motions (so it is
+            // tested where it is used).
             assert!(small < 0.9, "{small}");
             assert!(
-                twist_small > 0.5 && twist_large > 0.05,
-                "{twist_small} {twist_large}"
+                least_small > 0.5 && least_large > 0.05,
+                "{least_small} {least_large}"
             );
         }
         let robot = Robot::from_urdf(PRISMATIC, "base", "l3").unwrap();
-        let (_, twist) = local_bound_holds(&robot, 23, 40, 1.0);
-        assert!(twist > 0.05, "{twist}");
+        let (_, least) = local_bound_holds(&robot, 23, 40, 1.0);
+        assert!(least > 0.05, "{least}");
     }
 
     const PRISMATIC: &str = r#"<robot name="slide">
