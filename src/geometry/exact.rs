@@ -26,7 +26,7 @@ use nalgebra::{Matrix3, Vector3};
 type V3 = Vector3<f64>;
 
 /// Core distances at or below this [m] count as contact (the `None` path).
-const CONTACT_TOL: f64 = 1e-12;
+pub(crate) const CONTACT_TOL: f64 = 1e-12;
 /// Absolute tolerance on the root of f'(t) (t is dimensionless in [0, 1]).
 const T_TOL: f64 = 1e-15;
 /// Squared length [m^2] below which a segment is treated as a point.

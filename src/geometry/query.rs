@@ -4,9 +4,10 @@
 //! one type for both.
 
 use super::broad_phase::{beats, ProximityCache, LINEAR_SCAN_MAX};
-use super::exact::{closest_points_segment_segment, Proximity};
+use super::exact::{closest_points_segment_segment, distance_capsule_core, Proximity, CONTACT_TOL};
 use super::shape::fallback::proximity_parry;
 use super::shape::mesh::NearList;
+use super::shape::Placed;
 use super::world::{ClosestPair, ObstacleId, World};
 use crate::math::Vec3;
 
@@ -181,6 +182,33 @@ impl World {
                 let collider = &self.colliders[self.handles[id.0]];
                 proximity_parry(a_w, b_w, radius, collider.position(), collider.shape())
             })
+    }
+
+    /// [`World::proximity`]'s distance [m] for a caller that only needs it
+    /// above `floor` [m]: exact where it is above `floor`; where it is not,
+    /// some value at or below `floor`. A link axis touching a primitive's
+    /// core is then answered without the penetration depth (parry's EPA:
+    /// thousands of instructions for a state that is refused anyway).
+    pub fn distance_above(
+        &self,
+        a_w: &Vec3,
+        b_w: &Vec3,
+        radius: f64,
+        id: ObstacleId,
+        floor: f64,
+    ) -> f64 {
+        if let Placed::Core(core, core_radius) = &self.placed[id.0] {
+            if let Some(p) = distance_capsule_core(a_w, b_w, radius, core, *core_radius) {
+                return p.distance;
+            }
+            // The axis is within CONTACT_TOL of the core: the distance is
+            // at most this.
+            let upper = CONTACT_TOL - radius - core_radius;
+            if upper <= floor {
+                return upper;
+            }
+        }
+        self.proximity(a_w, b_w, radius, id).distance
     }
 
     /// [`World::proximity`] for a caller with no use for a distance above
@@ -528,6 +556,63 @@ mod tests {
                 .count();
             assert_eq!(below.len(), want);
         }
+    }
+
+    /// distance_above is exact above the floor and at or below it
+    /// elsewhere, for capsules around, touching and inside a box, a
+    /// cylinder and a sphere (the contact cases skip the EPA query).
+    #[test]
+    fn distance_above_is_exact_above_the_floor() {
+        use crate::geometry::{Obstacle, ObstacleShape};
+        use crate::math::Rot3;
+        let world = World::new(&[
+            Obstacle {
+                name: "box".into(),
+                shape: ObstacleShape::Box {
+                    center: Vec3::new(0.1, 0.0, 0.2),
+                    half_extents: Vec3::new(0.1, 0.2, 0.15),
+                    rotation: Rot3::from_euler_angles(0.3, -0.2, 0.5),
+                },
+            },
+            Obstacle {
+                name: "cylinder".into(),
+                shape: ObstacleShape::Cylinder {
+                    center: Vec3::new(-0.2, 0.1, 0.0),
+                    axis: Vec3::new(0.0, 0.6, 0.8),
+                    radius: 0.08,
+                    height: 0.3,
+                },
+            },
+            Obstacle {
+                name: "ball".into(),
+                shape: ObstacleShape::Sphere {
+                    center: Vec3::new(0.0, -0.3, 0.1),
+                    radius: 0.1,
+                },
+            },
+        ])
+        .unwrap();
+        let mut rng = crate::math::Lcg::new(11);
+        let (mut above, mut contact) = (0, 0);
+        for _ in 0..3000 {
+            let segs = crate::test_support::random_segments(&mut rng, 1, [-0.4; 3], [0.4; 3], 0.3);
+            let (a, b) = segs[0];
+            let r = rng.uniform(0.0, 0.05);
+            let floor = rng.uniform(-0.02, 0.02);
+            for o in 0..world.len() {
+                let id = ObstacleId(o);
+                let exact = world.proximity(&a, &b, r, id).distance;
+                let got = world.distance_above(&a, &b, r, id, floor);
+                if exact > floor {
+                    assert_eq!(got, exact, "obstacle {o}");
+                    above += 1;
+                } else {
+                    assert!(got <= floor, "obstacle {o}: {got} above {floor} ({exact})");
+                    contact += usize::from(got != exact);
+                }
+            }
+        }
+        assert!(above > 1000 && contact > 100, "{above} {contact}");
     }
 
     #[test]

@@ -764,8 +764,10 @@ impl<'a> MotionValidator<'a> {
     }
 
     /// Exact clearance [m] of pair `index` (obstacle pairs first,
-    /// `c * n_obs + o`, then self pairs) at the state of the last `update`,
-    /// with its local bound made ready for [`Self::pair_cover`].
+    /// `c * n_obs + o`, then self pairs) at the state of the last `update`
+    /// where it is above the floor (at or below it: some value at or below
+    /// the floor, [`World::distance_above`]), with its local bound made
+    /// ready for [`Self::pair_cover`].
     fn exact_pair(&mut self, index: usize) -> f64 {
         let n_obs = self.world.len();
         let offset = self.segments_w.len() * n_obs;
@@ -773,9 +775,9 @@ impl<'a> MotionValidator<'a> {
             let (c, o) = (index / n_obs, index % n_obs);
             self.capsule_local(c);
             let (a, b) = &self.segments_w[c];
+            let floor = self.options.clearance_m;
             self.world
-                .proximity(a, b, self.radii[c], ObstacleId(o))
-                .distance
+                .distance_above(a, b, self.radii[c], ObstacleId(o), floor)
         } else {
             self.pair_local_of(index - offset);
             self.self_pair_distance(index - offset)
@@ -797,8 +799,9 @@ impl<'a> MotionValidator<'a> {
         .distance
     }
 
-    /// Exact clearance [m] of candidate pair `index`, or None when its
-    /// finer lower bound already gives a covering radius of at least `h`.
+    /// Exact clearance [m] of candidate pair `index` (as
+    /// [`Self::exact_pair`]), or None when its finer lower bound already
+    /// gives a covering radius of at least `h`.
     fn pair_distance(&self, index: usize, h: f64) -> Option<f64> {
         let n_obs = self.world.len();
         let offset = self.segments_w.len() * n_obs;
@@ -809,11 +812,13 @@ impl<'a> MotionValidator<'a> {
             if self.pair_cover(index, lb - self.options.clearance_m) >= h {
                 return None;
             }
-            Some(
-                self.world
-                    .proximity(a, b, self.radii[c], ObstacleId(o))
-                    .distance,
-            )
+            Some(self.world.distance_above(
+                a,
+                b,
+                self.radii[c],
+                ObstacleId(o),
+                self.options.clearance_m,
+            ))
         } else {
             Some(self.self_pair_distance(index - offset))
         }
@@ -1016,7 +1021,7 @@ impl<'a> MotionValidator<'a> {
                 if cand.lb > floor && ub - cand.lb <= TIGHT * (cand.lb - floor) {
                     cand.lb
                 } else {
-                    self.world.proximity(a, b, r, ObstacleId(o)).distance
+                    self.world.distance_above(a, b, r, ObstacleId(o), floor)
                 }
             } else {
                 match self.pair_distance(cand.index, h) {
