@@ -131,36 +131,21 @@ pub struct MotionValidator<'a> {
     /// Each capsule's axis midpoint in the world [m] (its bounding
     /// sphere's centre, radius `sphere_radius`).
     centers_w: Vec<Vec3>,
-    /// Scratch: B_c of the current motion.
-    bound: Vec<f64>,
     /// Per self pair (i, j), the joints that move the two capsules
     /// relative to each other: frames min..max of the pair, so joints
     /// `lo..hi`, and the capsule on the later frame.
     pair_joints: Vec<(usize, usize, usize)>,
-    /// Scratch: the relative displacement bound of each self pair.
-    pair_bound: Vec<f64>,
-    /// Scratch: C of the local bound per capsule (module docs) [m].
-    curvature: Vec<f64>,
-    /// Scratch: C of the local bound per self pair [m].
-    pair_curvature: Vec<f64>,
     /// Scratch: A of the local bound per capsule at the last checked
     /// state [m].
     local: Vec<f64>,
     /// Scratch: A of the local bound per self pair at the last checked
     /// state [m].
     pair_local: Vec<f64>,
-    /// Scratch: q1 - q0 per joint (signed).
-    dq: Vec<f64>,
     /// Scratch: the twist (angular velocity, linear velocity of the point
     /// at the world origin) of each frame along the current motion at the
     /// last checked state, per unit s [rad, m]: frame f's points move with
     /// omega x p + v.
     twists_w: Vec<(Vec3, Vec3)>,
-    /// Scratch: G_cj = sum_{i > j} r_ci |dq_i| of the current motion,
-    /// capsule-major [m].
-    growth: Vec<f64>,
-    /// The pair that limited the last covering radius (a warm start).
-    last_limiting: usize,
     /// Bounding sphere (centre [m], radius [m]) of each obstacle.
     obstacle_spheres: Vec<(Vec3, f64)>,
     /// Scratch: (ratio lower bound, pair index) of the pairs to evaluate.
@@ -174,29 +159,72 @@ pub struct MotionValidator<'a> {
     /// Scratch: per self pair, true once `pair_local` holds its value at
     /// the last checked state.
     pair_local_ready: Vec<bool>,
-    /// Scratch: per capsule, true once `growth` and `curvature` hold its
-    /// values for the current motion.
-    motion_ready: Vec<bool>,
-    /// Scratch: per self pair, true once `pair_curvature` holds its value
-    /// for the current motion.
-    pair_motion_ready: Vec<bool>,
     /// Half the axis length plus the radius of each capsule [m] (a
     /// constant of the model: the capsule's bounding sphere about its
     /// axis midpoint).
     sphere_radius: Vec<f64>,
-    /// Per capsule: a lower bound of its clearance from every obstacle, and
-    /// the s at which it holds.
-    memo_capsules: Vec<(f64, f64)>,
     /// Scratch: interpolated configuration.
     q: Vec<f64>,
-    /// Scratch: |q1 - q0| per joint.
-    dq_abs: Vec<f64>,
-    /// Scratch: |q1 - q0| per revolute joint, 0 for a prismatic one.
-    dq_revolute: Vec<f64>,
+    /// The terms of the current motion.
+    m: MotionTerms,
+    /// Terms of the other motions of [`Self::check_motions`] (kept while it
+    /// switches between them; a pool, so that no call allocates anew).
+    parked: Vec<MotionTerms>,
     /// True for each revolute joint.
     revolute: Vec<bool>,
     /// Clearance evaluations so far.
     evaluations: u64,
+}
+
+/// The terms of one motion q0 -> q1, set by [`MotionValidator::set_motion`]
+/// (the per-capsule and per-pair ones of the local bound on first use).
+#[derive(Clone, Debug, Default)]
+struct MotionTerms {
+    /// q1 - q0 per joint (signed).
+    dq: Vec<f64>,
+    /// |q1 - q0| per joint.
+    dq_abs: Vec<f64>,
+    /// |q1 - q0| per revolute joint, 0 for a prismatic one.
+    dq_revolute: Vec<f64>,
+    /// B_c per capsule [m].
+    bound: Vec<f64>,
+    /// The relative displacement bound of each self pair [m].
+    pair_bound: Vec<f64>,
+    /// G_cj = sum_{i > j} r_ci |dq_i|, capsule-major [m].
+    growth: Vec<f64>,
+    /// C of the local bound per capsule (module docs) [m].
+    curvature: Vec<f64>,
+    /// C of the local bound per self pair [m].
+    pair_curvature: Vec<f64>,
+    /// Per capsule, true once `growth` and `curvature` hold its values.
+    motion_ready: Vec<bool>,
+    /// Per self pair, true once `pair_curvature` holds its value.
+    pair_motion_ready: Vec<bool>,
+    /// Per capsule: a lower bound of its clearance from every obstacle, and
+    /// the s at which it holds.
+    memo_capsules: Vec<(f64, f64)>,
+    /// The pair that limited the last covering radius (a warm start).
+    last_limiting: usize,
+}
+
+impl MotionTerms {
+    /// Terms sized for `caps` capsules, `pairs` self pairs and `n` joints.
+    fn new(caps: usize, pairs: usize, n: usize) -> Self {
+        Self {
+            dq: vec![0.0; n],
+            dq_abs: vec![0.0; n],
+            dq_revolute: vec![0.0; n],
+            bound: vec![0.0; caps],
+            pair_bound: vec![0.0; pairs],
+            growth: vec![0.0; caps * n],
+            curvature: vec![0.0; caps],
+            pair_curvature: vec![0.0; pairs],
+            motion_ready: vec![false; caps],
+            pair_motion_ready: vec![false; pairs],
+            memo_capsules: vec![NO_MEMO; caps],
+            last_limiting: usize::MAX,
+        }
+    }
 }
 
 /// Largest distance [m] of a capsule of `robot` from joint `j`'s axis for
@@ -434,16 +462,12 @@ impl<'a> MotionValidator<'a> {
             world,
             options,
             reach,
-            pair_bound: vec![0.0; pair_joints.len()],
-            pair_curvature: vec![0.0; pair_joints.len()],
-            dq: vec![0.0; n],
+            m: MotionTerms::new(robot.capsules.len(), pair_joints.len(), n),
+            parked: Vec::new(),
             twists_w: vec![(Vec3::zeros(), Vec3::zeros()); n + 1],
             pair_local: vec![0.0; pair_joints.len()],
             pair_joints,
-            curvature: vec![0.0; robot.capsules.len()],
             local: vec![0.0; robot.capsules.len()],
-            growth: vec![0.0; robot.capsules.len() * n],
-            last_limiting: usize::MAX,
             candidates: Vec::new(),
             boxes: world.obstacles().iter().map(BoxFrame::of).collect(),
             obstacle_spheres: world.obstacles().iter().map(bounding_sphere).collect(),
@@ -452,20 +476,14 @@ impl<'a> MotionValidator<'a> {
             poses_w: vec![Pose::identity(); n + 1],
             segments_w: vec![(Vec3::zeros(), Vec3::zeros()); robot.capsules.len()],
             centers_w: vec![Vec3::zeros(); robot.capsules.len()],
-            bound: vec![0.0; robot.capsules.len()],
             local_ready: vec![false; robot.capsules.len()],
             pair_local_ready: vec![false; robot.self_pairs.len()],
-            motion_ready: vec![false; robot.capsules.len()],
-            pair_motion_ready: vec![false; robot.self_pairs.len()],
             sphere_radius: robot
                 .capsules
                 .iter()
                 .map(|c| 0.5 * (c.b_frame - c.a_frame).norm() + c.radius)
                 .collect(),
-            memo_capsules: vec![NO_MEMO; robot.capsules.len()],
             q: vec![0.0; n],
-            dq_abs: vec![0.0; n],
-            dq_revolute: vec![0.0; n],
             revolute: robot
                 .joints
                 .iter()
@@ -516,8 +534,8 @@ impl<'a> MotionValidator<'a> {
         self.set_motion(q, &q1);
         self.update(q);
         self.set_local();
-        let n_caps = self.bound.len();
-        (0..n_caps + self.pair_bound.len())
+        let n_caps = self.m.bound.len();
+        (0..n_caps + self.m.pair_bound.len())
             .map(|k| self.reach_over(k, t))
             .collect()
     }
@@ -579,17 +597,17 @@ impl<'a> MotionValidator<'a> {
     fn set_motion(&mut self, q0: &[f64], q1: &[f64]) {
         let n = self.robot.dof();
         for j in 0..n {
-            self.dq[j] = q1[j] - q0[j];
-            self.dq_abs[j] = (q1[j] - q0[j]).abs();
+            self.m.dq[j] = q1[j] - q0[j];
+            self.m.dq_abs[j] = (q1[j] - q0[j]).abs();
             // |dq_j| over the revolute joints only (the local bound's C).
-            self.dq_revolute[j] = if self.revolute[j] {
-                self.dq_abs[j]
+            self.m.dq_revolute[j] = if self.revolute[j] {
+                self.m.dq_abs[j]
             } else {
                 0.0
             };
         }
-        let dq = &self.dq_abs;
-        for (c, bound) in self.bound.iter_mut().enumerate() {
+        let dq = &self.m.dq_abs;
+        for (c, bound) in self.m.bound.iter_mut().enumerate() {
             let r = &self.reach[c * n..(c + 1) * n];
             let mut sum = 0.0;
             for j in 0..n {
@@ -600,7 +618,7 @@ impl<'a> MotionValidator<'a> {
         // A self pair's distance only changes with the joints between its
         // frames: in the earlier frame, the earlier capsule is still and the
         // later one moves by at most sum_{lo <= j < hi} r_cj |dq_j|.
-        for (pb, &(lo, hi, c)) in self.pair_bound.iter_mut().zip(&self.pair_joints) {
+        for (pb, &(lo, hi, c)) in self.m.pair_bound.iter_mut().zip(&self.pair_joints) {
             let r = &self.reach[c * n..(c + 1) * n];
             let mut sum = 0.0;
             for j in lo..hi {
@@ -610,43 +628,43 @@ impl<'a> MotionValidator<'a> {
         }
         // The curvatures C and C' are computed on first use (most
         // capsules and pairs of a motion are never near anything).
-        self.motion_ready.fill(false);
-        self.pair_motion_ready.fill(false);
-        self.last_limiting = usize::MAX;
-        self.memo_capsules.fill(NO_MEMO);
+        self.m.motion_ready.fill(false);
+        self.m.pair_motion_ready.fill(false);
+        self.m.last_limiting = usize::MAX;
+        self.m.memo_capsules.fill(NO_MEMO);
     }
 
     /// G_cj and C of capsule c for the current motion, unless already
     /// computed: G_cj = sum_{i > j} r_ci |dq_i| (suffix sums) and C over
     /// joints 0..f of the capsule's frame f (module docs).
     fn capsule_motion(&mut self, c: usize) {
-        if self.motion_ready[c] {
+        if self.m.motion_ready[c] {
             return;
         }
         let n = self.robot.dof();
         let r = &self.reach[c * n..(c + 1) * n];
-        let growth = &mut self.growth[c * n..(c + 1) * n];
+        let growth = &mut self.m.growth[c * n..(c + 1) * n];
         let mut suffix = 0.0;
         for j in (0..n).rev() {
             growth[j] = suffix;
-            suffix += r[j] * self.dq_abs[j];
+            suffix += r[j] * self.m.dq_abs[j];
         }
         let f = self.robot.capsules[c].frame.min(n);
-        self.curvature[c] = self.curvature_over(c, 0, f);
-        self.motion_ready[c] = true;
+        self.m.curvature[c] = self.curvature_over(c, 0, f);
+        self.m.motion_ready[c] = true;
     }
 
     /// C of self pair k for the current motion (joints lo..hi between its
     /// frames), unless already computed.
     fn pair_motion(&mut self, k: usize) {
-        if self.pair_motion_ready[k] {
+        if self.m.pair_motion_ready[k] {
             return;
         }
         let n = self.robot.dof();
         let (lo, hi, c) = self.pair_joints[k];
         self.capsule_motion(c);
-        self.pair_curvature[k] = self.curvature_over(c, lo, hi.min(n));
-        self.pair_motion_ready[k] = true;
+        self.m.pair_curvature[k] = self.curvature_over(c, lo, hi.min(n));
+        self.m.pair_motion_ready[k] = true;
     }
 
     /// C of the local bound (module docs) of capsule c moved by joints
@@ -656,17 +674,17 @@ impl<'a> MotionValidator<'a> {
     fn curvature_over(&self, c: usize, lo: usize, hi: usize) -> f64 {
         let n = self.robot.dof();
         let r = &self.reach[c * n..(c + 1) * n];
-        let growth = &self.growth[c * n..(c + 1) * n];
+        let growth = &self.m.growth[c * n..(c + 1) * n];
         let mut w = 0.0;
         let mut sum = 0.0;
         for j in lo..hi {
             let term = if self.revolute[j] {
-                2.0 * w * r[j] + growth[j] + r[j] * self.dq_abs[j]
+                2.0 * w * r[j] + growth[j] + r[j] * self.m.dq_abs[j]
             } else {
                 w
             };
-            sum += self.dq_abs[j] * term;
-            w += self.dq_revolute[j];
+            sum += self.m.dq_abs[j] * term;
+            w += self.m.dq_revolute[j];
         }
         sum
     }
@@ -698,7 +716,7 @@ impl<'a> MotionValidator<'a> {
             );
             // Joint j adds dq_j axis x (p - o) (revolute) or dq_j axis
             // (prismatic) to the velocity of the points of frames > j.
-            let d = self.dq[j];
+            let d = self.m.dq[j];
             if self.revolute[j] {
                 omega += axis * d;
                 v += o.cross(&axis) * d;
@@ -751,14 +769,14 @@ impl<'a> MotionValidator<'a> {
         let offset = self.segments_w.len() * n_obs;
         if index < offset {
             let c = index / n_obs;
-            cover_radius(m, self.bound[c], self.local[c], self.curvature[c])
+            cover_radius(m, self.m.bound[c], self.local[c], self.m.curvature[c])
         } else {
             let k = index - offset;
             cover_radius(
                 m,
-                self.pair_bound[k],
+                self.m.pair_bound[k],
                 self.pair_local[k],
-                self.pair_curvature[k],
+                self.m.pair_curvature[k],
             )
         }
     }
@@ -830,14 +848,14 @@ impl<'a> MotionValidator<'a> {
     fn reach_over(&self, k: usize, t: f64) -> f64 {
         let n_caps = self.segments_w.len();
         if k < n_caps {
-            displacement_over(t, self.bound[k], self.local[k], self.curvature[k])
+            displacement_over(t, self.m.bound[k], self.local[k], self.m.curvature[k])
         } else {
             let p = k - n_caps;
             displacement_over(
                 t,
-                self.pair_bound[p],
+                self.m.pair_bound[p],
                 self.pair_local[p],
-                self.pair_curvature[p],
+                self.m.pair_curvature[p],
             )
         }
     }
@@ -875,7 +893,7 @@ impl<'a> MotionValidator<'a> {
         // Warm start: the pair that limited the last state, evaluated
         // exactly before any other (its radius bounds h, so the pairs
         // below are culled against h instead of cap).
-        let warm = self.last_limiting;
+        let warm = self.m.last_limiting;
         if remember && warm != usize::MAX {
             let d = self.exact_pair(warm);
             if d <= floor {
@@ -895,9 +913,9 @@ impl<'a> MotionValidator<'a> {
             // Only pairs closer than floor + reach can limit h below cap.
             // The global bound B cap is at least the local one, so a pair
             // it rules out is ruled out without computing the local bound.
-            let b_c = self.bound[c];
+            let b_c = self.m.bound[c];
             let limit_global = floor + b_c * cap;
-            if carried(self.memo_capsules[c], b_c, s) >= limit_global {
+            if carried(self.m.memo_capsules[c], b_c, s) >= limit_global {
                 continue;
             }
             let (a, b) = self.segments_w[c];
@@ -961,13 +979,13 @@ impl<'a> MotionValidator<'a> {
                 }
             }
             if remember {
-                self.memo_capsules[c] = (capsule_lb, s);
+                self.m.memo_capsules[c] = (capsule_lb, s);
             }
         }
         self.obstacle_spheres = spheres;
         let offset = n_caps * n_obs;
         for k in 0..self.self_pairs.len() {
-            let limit_global = floor + self.pair_bound[k] * cap;
+            let limit_global = floor + self.m.pair_bound[k] * cap;
             let (i, j) = self.self_pairs[k];
             // The bounding-sphere bound squared, against the global bound
             // and the model's sphere radii (with a rounding margin): most
@@ -1039,7 +1057,7 @@ impl<'a> MotionValidator<'a> {
                 limiting = cand.index;
             }
         }
-        self.last_limiting = limiting;
+        self.m.last_limiting = limiting;
         self.candidates = candidates;
         valid.then_some(h)
     }
@@ -1093,6 +1111,18 @@ impl<'a> MotionValidator<'a> {
             .saturating_mul(motions.len());
         let mut checks = 0usize;
         let mut current = usize::MAX;
+        // Several motions: each one's terms are set once and parked while
+        // another is checked (their carried bounds and warm starts too).
+        let many = motions.len() > 1;
+        if many {
+            while self.parked.len() < motions.len() {
+                self.parked.push(self.m.clone());
+            }
+            for (k, (q0, q1)) in motions.iter().enumerate() {
+                self.set_motion(q0, q1);
+                std::mem::swap(&mut self.m, &mut self.parked[k]);
+            }
+        }
         while let Some((k, lo, hi)) = queue.pop_front() {
             if hi <= lo {
                 continue;
@@ -1103,7 +1133,14 @@ impl<'a> MotionValidator<'a> {
             }
             let (q0, q1) = motions[k];
             if current != k {
-                self.set_motion(q0, q1);
+                if many {
+                    if current != usize::MAX {
+                        std::mem::swap(&mut self.m, &mut self.parked[current]);
+                    }
+                    std::mem::swap(&mut self.m, &mut self.parked[k]);
+                } else {
+                    self.set_motion(q0, q1);
+                }
                 current = k;
             }
             // Capped at the gap's farther end: a longer radius covers
@@ -1141,12 +1178,12 @@ impl<'a> MotionValidator<'a> {
     /// [`Self::probe_motion`] for the motion already set (keeps the warm
     /// start of the certification).
     fn midpoint_not_refused(&mut self, q0: &[f64], q1: &[f64]) -> bool {
-        let warm = self.last_limiting;
+        let warm = self.m.last_limiting;
         self.lerp(q0, q1, 0.5);
         let q = std::mem::take(&mut self.q);
         let ok = self.cover(&q, 0.5, PROBE_CAP).is_some();
         self.q = q;
-        self.last_limiting = warm;
+        self.m.last_limiting = warm;
         ok
     }
 
@@ -1159,7 +1196,7 @@ impl<'a> MotionValidator<'a> {
     pub fn advance(&mut self, q0: &[f64], q1: &[f64]) -> Option<f64> {
         self.set_motion(q0, q1);
         let stop = self.options.advance_stop_m;
-        let total: f64 = self.bound.iter().cloned().fold(0.0, f64::max);
+        let total: f64 = self.m.bound.iter().cloned().fold(0.0, f64::max);
         let cover0 = self.cover(q0, 0.0, ADVANCE_FIRST_CAP)?;
         if cover0 >= 1.0 {
             return Some(1.0);
@@ -1659,7 +1696,7 @@ mod tests {
                             let d = world.proximity(&a, &b, v.radii[c], ObstacleId(o)).distance;
                             nearest = nearest.min(d);
                         }
-                        let lb = carried(v.memo_capsules[c], v.bound[c], s2);
+                        let lb = carried(v.m.memo_capsules[c], v.m.bound[c], s2);
                         assert!(lb <= nearest, "capsule {c} at {s2}: {lb} > {nearest}");
                         remembered += usize::from(lb.is_finite());
                         checked += 1;
