@@ -595,6 +595,27 @@ impl<'a> MotionValidator<'a> {
 
     /// Set B_c for the motion with per-joint displacement `dq_abs`.
     fn set_motion(&mut self, q0: &[f64], q1: &[f64]) {
+        if q0 == q1 {
+            // No motion (a probe): every bound is zero.
+            let m = &mut self.m;
+            for v in [&mut m.dq, &mut m.dq_abs, &mut m.dq_revolute, &mut m.bound] {
+                v.fill(0.0);
+            }
+            m.pair_bound.fill(0.0);
+        } else {
+            self.set_bounds(q0, q1);
+        }
+        // The curvatures are computed on first use (most capsules and
+        // pairs of a motion are never near anything).
+        self.m.motion_ready.fill(false);
+        self.m.pair_motion_ready.fill(false);
+        self.m.last_limiting = usize::MAX;
+        self.m.memo_capsules.fill(NO_MEMO);
+    }
+
+    /// The joint displacements and the global bounds B of the motion
+    /// q0 -> q1 (module docs).
+    fn set_bounds(&mut self, q0: &[f64], q1: &[f64]) {
         let n = self.robot.dof();
         for j in 0..n {
             self.m.dq[j] = q1[j] - q0[j];
@@ -626,12 +647,6 @@ impl<'a> MotionValidator<'a> {
             }
             *pb = sum;
         }
-        // The curvatures C and C' are computed on first use (most
-        // capsules and pairs of a motion are never near anything).
-        self.m.motion_ready.fill(false);
-        self.m.pair_motion_ready.fill(false);
-        self.m.last_limiting = usize::MAX;
-        self.m.memo_capsules.fill(NO_MEMO);
     }
 
     /// G_cj and C of capsule c for the current motion, unless already
@@ -949,8 +964,14 @@ impl<'a> MotionValidator<'a> {
                     }
                 }
                 if limit.is_nan() {
-                    self.capsule_local(c);
-                    limit = floor + self.reach_over(c, cap);
+                    // A capsule that does not move needs no local bound
+                    // (its pairs' radii are infinite above the floor).
+                    limit = if b_c > 0.0 {
+                        self.capsule_local(c);
+                        floor + self.reach_over(c, cap)
+                    } else {
+                        floor
+                    };
                 }
                 let sphere_lb = d2.sqrt() - half - or - SQUARED_MARGIN;
                 let reach = limit + half + or + SQUARED_MARGIN;
@@ -997,8 +1018,13 @@ impl<'a> MotionValidator<'a> {
                 continue;
             }
             let lb = d2.sqrt() - spheres - SQUARED_MARGIN;
-            self.pair_local_of(k);
-            if lb >= floor + self.reach_over(n_caps + k, cap) {
+            let limit = if self.m.pair_bound[k] > 0.0 {
+                self.pair_local_of(k);
+                floor + self.reach_over(n_caps + k, cap)
+            } else {
+                floor
+            };
+            if lb >= limit {
                 continue;
             }
             let index = offset + k;
