@@ -101,10 +101,16 @@ const ADVANCE_GROWTH: f64 = 2.0;
 /// still grow by [`ADVANCE_GROWTH`] (a shorter radius is always sound).
 const ADVANCE_FIRST_CAP: f64 = 0.3;
 
-/// Covering cap [s units] of [`MotionValidator::probe_state`]: only pairs
-/// within this fraction of the motion's displacement bound of the floor
-/// are evaluated.
-const PROBE_CAP: f64 = 1e-3;
+/// Levels of refusal probes ([`MotionValidator::refused`]) that
+/// [`MotionValidator::check_motions`] makes before it certifies: s = 1/2,
+/// then 1/4 and 3/4, then the odd eighths of every motion. On the
+/// MotionBenchMaker development set (seed 1, `benchmark-moveit --repeat 3`,
+/// three alternating rounds) the median total time was 0.89-0.97 ms with
+/// no probes, 0.69-0.81 ms with one level, 0.58-0.61 ms with two,
+/// 0.57-0.59 ms with three and 0.61-0.68 ms with four; the instructions of
+/// search and simplification (callgrind) 604M, 586M and 599M with two,
+/// three and four.
+const PROBE_LEVELS: u32 = 3;
 
 /// [`MotionValidator::advance`] evaluates its target's covering interval
 /// once it has come this far [s units].
@@ -890,15 +896,13 @@ impl<'a> MotionValidator<'a> {
     /// smallest key goes next, then every pair whose key is still below
     /// the smallest radius found: its clearance is the lower bound when
     /// that is within [`TIGHT`] of an upper bound, else the exact distance
-    /// (after a finer lower bound). With `cap` at most [`PROBE_CAP`] (a
-    /// probe) no bound is remembered and there is no warm start. None when
-    /// q is not valid (a pair at or below the floor).
+    /// (after a finer lower bound). None when q is not valid (a pair at or
+    /// below the floor).
     fn cover(&mut self, q: &[f64], s: f64, cap: f64) -> Option<f64> {
         self.update(q);
         self.set_twists();
         self.evaluations += 1;
         let floor = self.options.clearance_m;
-        let remember = cap > PROBE_CAP;
         let mut candidates = std::mem::take(&mut self.candidates);
         candidates.clear();
         let n_obs = self.world.len();
@@ -909,7 +913,7 @@ impl<'a> MotionValidator<'a> {
         // exactly before any other (its radius bounds h, so the pairs
         // below are culled against h instead of cap).
         let warm = self.m.last_limiting;
-        if remember && warm != usize::MAX {
+        if warm != usize::MAX {
             let d = self.exact_pair(warm);
             if d <= floor {
                 self.candidates = candidates;
@@ -999,9 +1003,7 @@ impl<'a> MotionValidator<'a> {
                     smallest = (key, candidates.len() - 1);
                 }
             }
-            if remember {
-                self.m.memo_capsules[c] = (capsule_lb, s);
-            }
+            self.m.memo_capsules[c] = (capsule_lb, s);
         }
         self.obstacle_spheres = spheres;
         let offset = n_caps * n_obs;
@@ -1050,7 +1052,7 @@ impl<'a> MotionValidator<'a> {
             .chain((0..candidates.len()).filter(|&i| i != first));
         for i in order {
             let cand = candidates[i];
-            if cand.key >= h || cand.index == warm && remember {
+            if cand.key >= h || cand.index == warm {
                 continue;
             }
             let d = if cand.boxed {
@@ -1114,11 +1116,15 @@ impl<'a> MotionValidator<'a> {
 
     /// True when every motion (straight in joint space) is certified free:
     /// covering intervals of checked states meet everywhere on each, both
-    /// ends included. Each uncovered gap is checked at its centre (first
-    /// the whole motion's midpoint), the gaps breadth first and the motions
-    /// level by level (all motions' midpoints, then their gaps' centres,
-    /// ...): a blocked motion, even the last one of a path, is refused
-    /// after a few coarse checks, before the free ones are covered finely.
+    /// ends included. First the motions are probed at s = 1/2, then at 1/4
+    /// and 3/4, ... ([`PROBE_LEVELS`]): a probe ([`Self::refused`]) needs
+    /// no covering radius, so a blocked motion is refused at about half the
+    /// cost of a covering evaluation. Then each uncovered gap is checked at its
+    /// centre (first the whole motion's midpoint), the gaps breadth first
+    /// and the motions level by level (all motions' midpoints, then their
+    /// gaps' centres, ...): a blocked motion, even the last one of a path,
+    /// is refused after a few coarse checks, before the free ones are
+    /// covered finely.
     pub fn check_motions(&mut self, motions: &[(&[f64], &[f64])]) -> bool {
         if motions
             .iter()
@@ -1149,6 +1155,17 @@ impl<'a> MotionValidator<'a> {
                 std::mem::swap(&mut self.m, &mut self.parked[k]);
             }
         }
+        for level in 0..PROBE_LEVELS {
+            let count = 1u32 << level;
+            for &(q0, q1) in motions {
+                for i in 0..count {
+                    let s = f64::from(2 * i + 1) / f64::from(2 * count);
+                    if !self.not_refused_at(q0, q1, s) {
+                        return false;
+                    }
+                }
+            }
+        }
         while let Some((k, lo, hi)) = queue.pop_front() {
             if hi <= lo {
                 continue;
@@ -1158,17 +1175,7 @@ impl<'a> MotionValidator<'a> {
                 return false;
             }
             let (q0, q1) = motions[k];
-            if current != k {
-                if many {
-                    if current != usize::MAX {
-                        std::mem::swap(&mut self.m, &mut self.parked[current]);
-                    }
-                    std::mem::swap(&mut self.m, &mut self.parked[k]);
-                } else {
-                    self.set_motion(q0, q1);
-                }
-                current = k;
-            }
+            self.select_motion(motions, k, &mut current);
             // Capped at the gap's farther end: a longer radius covers
             // nothing more (and s - cap <= lo, cap + s >= hi hold exactly).
             let s = 0.5 * (lo + hi);
@@ -1181,36 +1188,99 @@ impl<'a> MotionValidator<'a> {
         true
     }
 
-    /// False when q is certainly not valid: the pairs near contact
-    /// evaluated (a covering cap of [`PROBE_CAP`] with no motion), a pair
-    /// at or below the floor found. A quick refusal: true proves nothing,
-    /// [`Self::check_motion`] certifies.
-    pub fn probe_state(&mut self, q: &[f64]) -> bool {
-        if !self.robot.within_limits(q) {
-            return false;
+    /// Make motion k of [`Self::check_motions`] the current one (`current`
+    /// is the one set now, `usize::MAX` for none): with several motions
+    /// their terms are swapped in and out of the pool, with one it is set.
+    fn select_motion(&mut self, motions: &[(&[f64], &[f64])], k: usize, current: &mut usize) {
+        if *current == k {
+            return;
         }
-        self.set_motion(q, q);
-        self.cover(q, 0.0, PROBE_CAP).is_some()
+        if motions.len() > 1 {
+            if *current != usize::MAX {
+                std::mem::swap(&mut self.m, &mut self.parked[*current]);
+            }
+            std::mem::swap(&mut self.m, &mut self.parked[k]);
+        } else {
+            let (q0, q1) = motions[k];
+            self.set_motion(q0, q1);
+        }
+        *current = k;
+    }
+
+    /// False when q is certainly not valid ([`Self::refused`]). A quick
+    /// refusal: true proves nothing, [`Self::check_motion`] certifies.
+    pub fn probe_state(&mut self, q: &[f64]) -> bool {
+        self.robot.within_limits(q) && !self.refused(q)
+    }
+
+    /// True when some pair is at or below the floor at q (one evaluation,
+    /// no covering radius): only the pairs whose bounding spheres (and,
+    /// for a box, separating axes) come within the floor get an exact
+    /// distance, and the first one found at or below it ends the search.
+    /// No displacement or local bound is needed, so a refusal probe costs
+    /// about half a covering evaluation.
+    fn refused(&mut self, q: &[f64]) -> bool {
+        self.update(q);
+        self.evaluations += 1;
+        let floor = self.options.clearance_m;
+        for c in 0..self.segments_w.len() {
+            let (a, b) = &self.segments_w[c];
+            let r = self.radii[c];
+            let center = &self.centers_w[c];
+            let half = self.sphere_radius[c] + SQUARED_MARGIN;
+            for (o, &(oc, or)) in self.obstacle_spheres.iter().enumerate() {
+                // As in cover: the squared sphere test, then the box's.
+                let reach = floor + half + or;
+                if reach > 0.0 && (center - oc).norm_squared() >= reach * reach {
+                    continue;
+                }
+                let id = ObstacleId(o);
+                let lb = match &self.boxes[o] {
+                    Some(bx) => {
+                        let reach = floor + half;
+                        if reach > 0.0 && bx.squared_distance(center) >= reach * reach {
+                            continue;
+                        }
+                        bx.gap_segment(a, b) - r - SAT_MARGIN
+                    }
+                    None => self.world.lower_bound(a, b, r, id),
+                };
+                if lb > floor {
+                    continue;
+                }
+                if self.world.distance_above(a, b, r, id, floor) <= floor {
+                    return true;
+                }
+            }
+        }
+        for (k, &(i, j)) in self.self_pairs.iter().enumerate() {
+            let d2 = (self.centers_w[i] - self.centers_w[j]).norm_squared();
+            let reach = floor + self.sphere_radius[i] + self.sphere_radius[j] + SQUARED_MARGIN;
+            if reach > 0.0 && d2 >= reach * reach {
+                continue;
+            }
+            if self.self_pair_distance(k) <= floor {
+                return true;
+            }
+        }
+        false
     }
 
     /// False when the midpoint of q0 -> q1 is certainly not valid (as
     /// [`Self::probe_state`]): the motion is then not free. A quick
     /// refusal: true proves nothing.
     pub fn probe_motion(&mut self, q0: &[f64], q1: &[f64]) -> bool {
-        self.set_motion(q0, q1);
-        self.midpoint_not_refused(q0, q1)
+        self.not_refused_at(q0, q1, 0.5)
     }
 
-    /// [`Self::probe_motion`] for the motion already set (keeps the warm
-    /// start of the certification).
-    fn midpoint_not_refused(&mut self, q0: &[f64], q1: &[f64]) -> bool {
-        let warm = self.m.last_limiting;
-        self.lerp(q0, q1, 0.5);
+    /// False when q(s) of the motion q0 -> q1 is certainly not valid
+    /// ([`Self::refused`]).
+    fn not_refused_at(&mut self, q0: &[f64], q1: &[f64], s: f64) -> bool {
+        self.lerp(q0, q1, s);
         let q = std::mem::take(&mut self.q);
-        let ok = self.cover(&q, 0.5, PROBE_CAP).is_some();
+        let refused = self.refused(&q);
         self.q = q;
-        self.m.last_limiting = warm;
-        ok
+        !refused
     }
 
     /// Conservative advancement from q0 towards q1: the largest s in [0, 1]
@@ -1766,6 +1836,69 @@ mod tests {
         }
         println!("states refused {states_refused}, motions refused {motions_refused}");
         assert!(states_refused > 5 && motions_refused > 5);
+    }
+
+    /// A refusal probe refuses exactly the states whose exact clearance is
+    /// at or below the floor: against a rotated box, a sphere and a
+    /// cylinder (the non-box lower bound) and the self pairs, at floors 0
+    /// and 5 mm.
+    #[test]
+    fn refusal_probes_agree_with_the_exact_clearance() {
+        let robot = builtin("panda").unwrap();
+        let world = World::new(&[
+            Obstacle {
+                name: "wall".into(),
+                shape: ObstacleShape::Box {
+                    center: Vec3::new(0.5, 0.1, 0.4),
+                    half_extents: Vec3::new(0.05, 0.3, 0.4),
+                    rotation: crate::math::Rot3::from_euler_angles(0.2, 0.0, 0.5),
+                },
+            },
+            Obstacle {
+                name: "ball".into(),
+                shape: ObstacleShape::Sphere {
+                    center: Vec3::new(-0.3, 0.4, 0.6),
+                    radius: 0.15,
+                },
+            },
+            Obstacle {
+                name: "post".into(),
+                shape: ObstacleShape::Cylinder {
+                    center: Vec3::new(0.0, -0.5, 0.4),
+                    axis: Vec3::new(0.2, 0.0, 1.0),
+                    radius: 0.08,
+                    height: 0.8,
+                },
+            },
+        ])
+        .unwrap();
+        for floor in [0.0, 0.005] {
+            let options = ValidatorOptions {
+                clearance_m: floor,
+                ..ValidatorOptions::default()
+            };
+            let mut v = MotionValidator::new(&robot, &world, options);
+            let mut rng = Lcg::new(11);
+            let (mut refused, mut free) = (0, 0);
+            for _ in 0..2000 {
+                let q = random_q(&robot, &mut rng);
+                let d = v.clearance(&q);
+                assert_eq!(
+                    v.refused(&q),
+                    d <= floor,
+                    "clearance {d} m, floor {floor} m"
+                );
+                if d <= floor {
+                    refused += 1;
+                } else {
+                    free += 1;
+                }
+            }
+            assert!(
+                refused > 200 && free > 200,
+                "{refused} refused, {free} free"
+            );
+        }
     }
 
     #[test]
