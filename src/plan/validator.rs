@@ -62,6 +62,7 @@
 //! development set the evaluation counts were the same without it, and it
 //! was dropped.)
 
+use crate::geometry::exact::closest_points_segment_segment;
 use crate::geometry::{Obstacle, ObstacleId, ObstacleShape, World};
 use crate::math::{Pose, Vec3};
 use crate::robot::{JointKind, Robot};
@@ -827,15 +828,10 @@ impl<'a> MotionValidator<'a> {
     fn self_pair_distance(&self, k: usize) -> f64 {
         let (i, j) = self.self_pairs[k];
         let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
-        crate::geometry::query::proximity_capsule_capsule(
-            &si.0,
-            &si.1,
-            self.radii[i],
-            &sj.0,
-            &sj.1,
-            self.radii[j],
-        )
-        .distance
+        // proximity_capsule_capsule's distance, without its witnesses and
+        // normal.
+        let (_, _, ci, cj) = closest_points_segment_segment(&si.0, &si.1, &sj.0, &sj.1);
+        (ci - cj).norm() - self.radii[i] - self.radii[j]
     }
 
     /// Exact clearance [m] of candidate pair `index` (as
@@ -1132,6 +1128,18 @@ impl<'a> MotionValidator<'a> {
         {
             return false;
         }
+        // The probes need no motion terms: a refused motion costs none.
+        for level in 0..PROBE_LEVELS {
+            let count = 1u32 << level;
+            for &(q0, q1) in motions {
+                for i in 0..count {
+                    let s = f64::from(2 * i + 1) / f64::from(2 * count);
+                    if !self.not_refused_at(q0, q1, s) {
+                        return false;
+                    }
+                }
+            }
+        }
         // Gaps (motion, lo, hi) of s not yet covered (closed: both ends
         // included), breadth first; a gap's children follow the gaps of
         // its level, so each level's gaps of one motion are consecutive.
@@ -1153,17 +1161,6 @@ impl<'a> MotionValidator<'a> {
             for (k, (q0, q1)) in motions.iter().enumerate() {
                 self.set_motion(q0, q1);
                 std::mem::swap(&mut self.m, &mut self.parked[k]);
-            }
-        }
-        for level in 0..PROBE_LEVELS {
-            let count = 1u32 << level;
-            for &(q0, q1) in motions {
-                for i in 0..count {
-                    let s = f64::from(2 * i + 1) / f64::from(2 * count);
-                    if !self.not_refused_at(q0, q1, s) {
-                        return false;
-                    }
-                }
             }
         }
         while let Some((k, lo, hi)) = queue.pop_front() {
