@@ -14,11 +14,13 @@ use super::validator::MotionValidator;
 use crate::math::Lcg;
 
 /// Smallest length saving [fraction of the path's length] of a random
-/// shortcut worth checking: on the MotionBenchMaker development set (seed
-/// 1), the accepted shortcuts saving less than 0.01 rad (about 0.2 % of a
-/// path) took 52 % of the accepted shortcuts' evaluations for 0.8 % of the
-/// length they saved.
-const MIN_GAIN: f64 = 1e-3;
+/// shortcut worth checking. On the MotionBenchMaker development set, seeds
+/// 1-8 (304 runs), the simplification's median evaluations and the mean
+/// path length after it were 135.5 and 5.079 rad at 0.1 %, 115 and
+/// 5.057 rad at 0.5 %, 104 and 5.051 rad at 1 %, 92 and 5.068 rad at 2 %,
+/// 53 and 5.122 rad at 4 %: below 1 % the small shortcuts take evaluations
+/// (and attempts, and waypoints) without making the paths shorter.
+const MIN_GAIN: f64 = 1e-2;
 
 /// Budget of the simplification.
 #[derive(Clone, Copy, Debug, PartialEq)]
