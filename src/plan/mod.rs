@@ -450,9 +450,11 @@ pub fn solve(
     let total_us = began.elapsed().as_secs_f64() * 1e6;
     profile.simplify = clock.lap(validator.evaluations());
     let evaluations = validator.evaluations();
-    let certified = simplified
+    let segments: Vec<(&[f64], &[f64])> = simplified
         .windows(2)
-        .all(|w| validator.check_motion(&w[0], &w[1]));
+        .map(|w| (w[0].as_slice(), w[1].as_slice()))
+        .collect();
+    let certified = validator.check_motions(&segments);
     profile.certify = clock.lap(validator.evaluations());
     let timed = TimedPath::new(&simplified, &options.timing_limits(robot));
     let samples = timed.duration() / options.sample_dt;

@@ -191,8 +191,6 @@ struct MotionTerms {
     dq: Vec<f64>,
     /// |q1 - q0| per joint.
     dq_abs: Vec<f64>,
-    /// |q1 - q0| per revolute joint, 0 for a prismatic one.
-    dq_revolute: Vec<f64>,
     /// B_c per capsule [m].
     bound: Vec<f64>,
     /// The relative displacement bound of each self pair [m].
@@ -220,7 +218,6 @@ impl MotionTerms {
         Self {
             dq: vec![0.0; n],
             dq_abs: vec![0.0; n],
-            dq_revolute: vec![0.0; n],
             bound: vec![0.0; caps],
             pair_bound: vec![0.0; pairs],
             growth: vec![0.0; caps * n],
@@ -605,7 +602,7 @@ impl<'a> MotionValidator<'a> {
         if q0 == q1 {
             // No motion (a probe): every bound is zero.
             let m = &mut self.m;
-            for v in [&mut m.dq, &mut m.dq_abs, &mut m.dq_revolute, &mut m.bound] {
+            for v in [&mut m.dq, &mut m.dq_abs, &mut m.bound] {
                 v.fill(0.0);
             }
             m.pair_bound.fill(0.0);
@@ -627,12 +624,6 @@ impl<'a> MotionValidator<'a> {
         for j in 0..n {
             self.m.dq[j] = q1[j] - q0[j];
             self.m.dq_abs[j] = (q1[j] - q0[j]).abs();
-            // |dq_j| over the revolute joints only (the local bound's C).
-            self.m.dq_revolute[j] = if self.revolute[j] {
-                self.m.dq_abs[j]
-            } else {
-                0.0
-            };
         }
         let dq = &self.m.dq_abs;
         for (c, bound) in self.m.bound.iter_mut().enumerate() {
@@ -700,13 +691,13 @@ impl<'a> MotionValidator<'a> {
         let mut w = 0.0;
         let mut sum = 0.0;
         for j in lo..hi {
-            let term = if self.revolute[j] {
-                2.0 * w * r[j] + growth[j] + r[j] * self.m.dq_abs[j]
+            let dq = self.m.dq_abs[j];
+            if self.revolute[j] {
+                sum += dq * (2.0 * w * r[j] + growth[j] + r[j] * dq);
+                w += dq;
             } else {
-                w
-            };
-            sum += self.m.dq_abs[j] * term;
-            w += self.m.dq_revolute[j];
+                sum += dq * w;
+            }
         }
         sum
     }
@@ -814,14 +805,21 @@ impl<'a> MotionValidator<'a> {
         if index < offset {
             let (c, o) = (index / n_obs, index % n_obs);
             self.capsule_local(c);
-            let (a, b) = &self.segments_w[c];
-            let floor = self.options.clearance_m;
-            self.world
-                .distance_above(a, b, self.radii[c], ObstacleId(o), floor)
+            self.obstacle_distance(c, o)
         } else {
             self.pair_local_of(index - offset);
             self.self_pair_distance(index - offset)
         }
+    }
+
+    /// Clearance [m] of capsule c from obstacle o at the state of the last
+    /// `update`: exact above the floor, some value at or below it elsewhere
+    /// ([`World::distance_above`]).
+    fn obstacle_distance(&self, c: usize, o: usize) -> f64 {
+        let (a, b) = &self.segments_w[c];
+        let floor = self.options.clearance_m;
+        self.world
+            .distance_above(a, b, self.radii[c], ObstacleId(o), floor)
     }
 
     /// Exact clearance [m] of self pair k at the state of the last `update`.
@@ -847,13 +845,7 @@ impl<'a> MotionValidator<'a> {
             if self.pair_cover(index, lb - self.options.clearance_m) >= h {
                 return None;
             }
-            Some(self.world.distance_above(
-                a,
-                b,
-                self.radii[c],
-                ObstacleId(o),
-                self.options.clearance_m,
-            ))
+            Some(self.obstacle_distance(c, o))
         } else {
             Some(self.self_pair_distance(index - offset))
         }
@@ -1063,7 +1055,7 @@ impl<'a> MotionValidator<'a> {
                 if cand.lb > floor && ub - cand.lb <= TIGHT * (cand.lb - floor) {
                     cand.lb
                 } else {
-                    self.world.distance_above(a, b, r, ObstacleId(o), floor)
+                    self.obstacle_distance(c, o)
                 }
             } else {
                 match self.pair_distance(cand.index, h) {
