@@ -600,7 +600,7 @@ impl<'a> MotionValidator<'a> {
     /// Set B_c for the motion with per-joint displacement `dq_abs`.
     fn set_motion(&mut self, q0: &[f64], q1: &[f64]) {
         if q0 == q1 {
-            // No motion (a probe): every bound is zero.
+            // No motion: every bound is zero.
             let m = &mut self.m;
             for v in [&mut m.dq, &mut m.dq_abs, &mut m.bound] {
                 v.fill(0.0);
@@ -1223,7 +1223,6 @@ impl<'a> MotionValidator<'a> {
                 if reach > 0.0 && (center - oc).norm_squared() >= reach * reach {
                     continue;
                 }
-                let id = ObstacleId(o);
                 let lb = match &self.boxes[o] {
                     Some(bx) => {
                         let reach = floor + half;
@@ -1232,12 +1231,12 @@ impl<'a> MotionValidator<'a> {
                         }
                         bx.gap_segment(a, b) - r - SAT_MARGIN
                     }
-                    None => self.world.lower_bound(a, b, r, id),
+                    None => self.world.lower_bound(a, b, r, ObstacleId(o)),
                 };
                 if lb > floor {
                     continue;
                 }
-                if self.world.distance_above(a, b, r, id, floor) <= floor {
+                if self.obstacle_distance(c, o) <= floor {
                     return true;
                 }
             }
@@ -1253,13 +1252,6 @@ impl<'a> MotionValidator<'a> {
             }
         }
         false
-    }
-
-    /// False when the midpoint of q0 -> q1 is certainly not valid (as
-    /// [`Self::probe_state`]): the motion is then not free. A quick
-    /// refusal: true proves nothing.
-    pub fn probe_motion(&mut self, q0: &[f64], q1: &[f64]) -> bool {
-        self.not_refused_at(q0, q1, 0.5)
     }
 
     /// False when q(s) of the motion q0 -> q1 is certainly not valid
@@ -1816,7 +1808,7 @@ mod tests {
             if !v.is_state_valid(&q0) || !v.is_state_valid(&q1) {
                 continue;
             }
-            if !v.probe_motion(&q0, &q1) {
+            if !v.not_refused_at(&q0, &q1, 0.5) {
                 motions_refused += 1;
                 assert!(!v.check_motion(&q0, &q1), "a certified motion was refused");
                 let mid: Vec<f64> = q0.iter().zip(&q1).map(|(a, b)| 0.5 * (a + b)).collect();
