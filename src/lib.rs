@@ -15,6 +15,7 @@
 //! - [`service`]: the axum HTTP API.
 
 pub mod control;
+pub mod depth;
 pub mod geometry;
 pub mod math;
 pub mod plan;

@@ -130,6 +130,21 @@ enum Command {
         /// (relative paths inside it; none: a spec naming a file is a 422).
         #[arg(long)]
         scene_dir: Option<PathBuf>,
+        /// Most named scenes kept (a PUT past it is a 507).
+        #[arg(long, default_value_t = 256)]
+        retain_scenes: u64,
+        /// Most bytes of named scenes kept, their JSON [bytes] (a PUT past
+        /// it is a 507).
+        #[arg(long, default_value_t = 256 << 20)]
+        retain_scene_bytes: u64,
+        /// Most open client connections; one more is answered 503 and
+        /// closed.
+        #[arg(long, default_value_t = 1024)]
+        max_connections: usize,
+        /// Longest time in-flight requests may take to finish after SIGTERM
+        /// or SIGINT [s]; then the process exits, whatever still runs.
+        #[arg(long, default_value_t = 10.0)]
+        drain_timeout_s: f64,
     },
     /// Run every control mode on one scenario and print a comparison table.
     Compare {
@@ -283,6 +298,7 @@ fn robot_inspect(command: RobotCommand) -> Result<()> {
                 capsules_json: capsules_text.as_deref(),
                 fit: Default::default(),
                 acm: Default::default(),
+                cancel: None,
             };
             std::sync::Arc::new(
                 Robot::load(&desc, &meshes).with_context(|| format!("robot {}", path.display()))?,
@@ -984,6 +1000,10 @@ fn run_cli() -> Result<()> {
             retain_plans,
             retain_bytes,
             scene_dir,
+            retain_scenes,
+            retain_scene_bytes,
+            max_connections,
+            drain_timeout_s,
         } => {
             let filter = || {
                 tracing_subscriber::EnvFilter::try_from_default_env()
@@ -1014,6 +1034,7 @@ fn run_cli() -> Result<()> {
                 ("--body-timeout-s", body_timeout_s),
                 ("--header-timeout-s", header_timeout_s),
                 ("--write-timeout-s", write_timeout_s),
+                ("--drain-timeout-s", drain_timeout_s),
             ] {
                 if !(value.is_finite() && value > 0.0 && value < 1e6) {
                     bail!("{name} must be in (0, 1e6) s");
@@ -1055,6 +1076,18 @@ fn run_cli() -> Result<()> {
                 max_plans: retain_plans,
                 max_bytes: retain_bytes,
             };
+            if retain_scenes == 0 || retain_scene_bytes == 0 {
+                bail!("--retain-scenes and --retain-scene-bytes must be positive");
+            }
+            config.scene_retention = nullpath::store::SceneRetention {
+                max_scenes: retain_scenes,
+                max_bytes: retain_scene_bytes,
+            };
+            if max_connections == 0 {
+                bail!("--max-connections must be positive");
+            }
+            config.max_connections = max_connections;
+            config.drain_timeout = std::time::Duration::from_secs_f64(drain_timeout_s);
             let database_url = database_url
                 .or_else(|| std::env::var("NULLPATH_DATABASE_URL").ok())
                 .filter(|u| !u.is_empty());
@@ -1080,7 +1113,11 @@ fn run_cli() -> Result<()> {
             let runtime = tokio::runtime::Builder::new_multi_thread()
                 .enable_all()
                 .build()?;
-            runtime.block_on(nullpath::service::serve(addr, config))?;
+            let served = runtime.block_on(nullpath::service::serve(addr, config));
+            // Computations still running after the drain timeout are not
+            // waited for: the process ends now (their requests are gone).
+            runtime.shutdown_timeout(std::time::Duration::from_millis(200));
+            served?;
         }
         Command::Compare { scenario, json } => compare(scenario.as_deref(), json)?,
         Command::Retime {

@@ -227,6 +227,9 @@ pub enum PlanError {
         /// The limit.
         limit: usize,
     },
+    /// The plan was cancelled (its request timed out or was dropped).
+    #[error("the plan was cancelled")]
+    Cancelled,
 }
 
 /// Largest number of output samples of a planned motion.
@@ -240,6 +243,7 @@ impl PlanError {
             | PlanError::InCollision { which, .. }
             | PlanError::WrongLength { which, .. } => which,
             PlanError::TooManySamples { .. } => "planner.sample_dt",
+            PlanError::Cancelled => "planner",
         }
     }
 }
@@ -376,12 +380,27 @@ pub fn solve(
     goal: &[f64],
     options: &PlannerOptions,
 ) -> Result<PlanOutcome, PlanError> {
+    solve_with(robot, world, start, goal, options, None)
+}
+
+/// [`solve`] that stops soon after `cancel` is set (search,
+/// simplification, certification and the clearance report all check it),
+/// with [`PlanError::Cancelled`].
+pub fn solve_with(
+    robot: &Robot,
+    world: &World,
+    start: &[f64],
+    goal: &[f64],
+    options: &PlannerOptions,
+    cancel: Option<&std::sync::atomic::AtomicBool>,
+) -> Result<PlanOutcome, PlanError> {
+    let is_cancelled = || cancel.is_some_and(|c| c.load(std::sync::atomic::Ordering::Relaxed));
     let mut profile = PlanProfile::default();
     let mut clock = profile::PhaseClock::start(0);
     check_state(robot, world, start, "start", options.clearance_m)?;
     check_state(robot, world, goal, "goal", options.clearance_m)?;
     profile.check_states = clock.lap(2);
-    let mut validator = MotionValidator::new(robot, world, options.validator());
+    let mut validator = MotionValidator::new(robot, world, options.validator()).with_cancel(cancel);
     profile.validator = clock.lap(validator.evaluations());
     let began = Instant::now();
     let direct = validator.check_motion(start, goal);
@@ -401,6 +420,9 @@ pub fn solve(
     };
     profile.search = clock.lap(validator.evaluations());
     let planning_us = began.elapsed().as_secs_f64() * 1e6;
+    if is_cancelled() {
+        return Err(PlanError::Cancelled);
+    }
     let raw = match search.path {
         Ok(p) => p,
         Err(failure) => {
@@ -455,6 +477,9 @@ pub fn solve(
         .map(|w| (w[0].as_slice(), w[1].as_slice()))
         .collect();
     let certified = validator.check_motions(&segments);
+    if is_cancelled() {
+        return Err(PlanError::Cancelled);
+    }
     profile.certify = clock.lap(validator.evaluations());
     let timed = TimedPath::new(&simplified, &options.timing_limits(robot));
     let samples = timed.duration() / options.sample_dt;
@@ -474,7 +499,8 @@ pub fn solve(
         robot,
         world,
         simplified.iter().chain(states.iter().map(|s| &s.q)),
-    );
+        cancel,
+    )?;
     profile.report = clock.lap(validator.evaluations());
     profile.report.evaluations = (simplified.len() + states.len()) as u64;
     profile.solve_us = profile.check_states.us
@@ -522,11 +548,16 @@ fn closest_over<'q>(
     robot: &Robot,
     world: &World,
     configurations: impl Iterator<Item = &'q Vec<f64>>,
-) -> Option<PlanClearance> {
+    cancel: Option<&std::sync::atomic::AtomicBool>,
+) -> Result<Option<PlanClearance>, PlanError> {
     let mut eval = ClearanceEval::new(robot);
     let mut world_best: Option<crate::geometry::ClosestPair> = None;
     let mut best: Option<crate::geometry::Pair> = None;
-    for q in configurations {
+    for (k, q) in configurations.enumerate() {
+        if k % 1024 == 1023 && cancel.is_some_and(|c| c.load(std::sync::atomic::Ordering::Relaxed))
+        {
+            return Err(PlanError::Cancelled);
+        }
         eval.update(robot, q);
         let found = world.closest_pair_beating(&eval.segments_w, &eval.radii, world_best);
         if let Some(p) = found {
@@ -540,7 +571,7 @@ fn closest_over<'q>(
         }
         best = eval.with_self(best);
     }
-    best.map(|p| {
+    Ok(best.map(|p| {
         let (obstacle, self_collision) = pair_other(robot, world, p.other);
         PlanClearance {
             min_m: p.proximity.distance,
@@ -548,5 +579,5 @@ fn closest_over<'q>(
             obstacle,
             self_collision,
         }
-    })
+    }))
 }

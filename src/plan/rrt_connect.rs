@@ -207,7 +207,7 @@ fn bridge(
     let mut rng = Lcg::new(options.seed ^ BRIDGE_SEED);
     let mut mid = vec![0.0; start.len()];
     for k in 0..options.bridges {
-        if began.elapsed().as_secs_f64() > options.time_limit_s {
+        if began.elapsed().as_secs_f64() > options.time_limit_s || validator.cancelled() {
             return None;
         }
         let spread = (k + 1) as f64 / options.bridges as f64;
@@ -266,7 +266,9 @@ pub fn rrt_connect(
     let mut scratch = Vec::with_capacity(start.len());
     let mut iterations = 0usize;
     loop {
-        if iterations % 16 == 0 && began.elapsed().as_secs_f64() > options.time_limit_s {
+        if iterations % 16 == 0
+            && (began.elapsed().as_secs_f64() > options.time_limit_s || validator.cancelled())
+        {
             return SearchResult {
                 path: Err(SearchFailure::TimeLimit),
                 nodes: trees[0].len() + trees[1].len(),
@@ -384,5 +386,49 @@ mod tests {
         };
         let found = rrt_connect(&start, &goal, &mut v, &options);
         assert_eq!(found.path, Err(SearchFailure::TimeLimit));
+    }
+
+    /// A cancelled validator refuses every motion, and the search, the
+    /// simplification and `solve_with` stop at once with a 30 s time limit.
+    #[test]
+    fn a_cancelled_plan_stops_at_once() {
+        use std::sync::atomic::AtomicBool;
+        let robot = builtin("panda").unwrap();
+        let world = crate::plan::validator::post_world();
+        let cancel = AtomicBool::new(true);
+        let mut start = robot.named_state("ready").unwrap().to_vec();
+        start[0] = -2.0;
+        let mut goal = start.clone();
+        goal[0] = 2.0;
+        let mut v = MotionValidator::new(&robot, &world, ValidatorOptions::default())
+            .with_cancel(Some(&cancel));
+        assert!(v.cancelled());
+        let mut near = start.clone();
+        near[0] += 1e-3;
+        assert!(
+            !v.check_motion(&start, &near),
+            "a cancelled validator refuses"
+        );
+        let options = RrtOptions {
+            time_limit_s: 30.0,
+            ..RrtOptions::default()
+        };
+        let began = std::time::Instant::now();
+        let found = rrt_connect(&start, &goal, &mut v, &options);
+        assert_eq!(found.path, Err(SearchFailure::TimeLimit));
+        let planner = crate::plan::PlannerOptions {
+            time_limit_s: 30.0,
+            ..Default::default()
+        };
+        let out = crate::plan::solve_with(&robot, &world, &start, &goal, &planner, Some(&cancel));
+        assert!(
+            matches!(out, Err(crate::plan::PlanError::Cancelled)),
+            "{out:?}"
+        );
+        assert!(began.elapsed().as_secs_f64() < 1.0, "{:?}", began.elapsed());
+        // Not cancelled: the same problem is solved.
+        let free = AtomicBool::new(false);
+        let out = crate::plan::solve_with(&robot, &world, &start, &goal, &planner, Some(&free));
+        assert!(out.unwrap().solved);
     }
 }

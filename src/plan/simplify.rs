@@ -67,7 +67,11 @@ pub fn simplify(
     options: &SimplifyOptions,
 ) -> Vec<Vec<f64>> {
     let began = Instant::now();
-    let out_of_time = || began.elapsed().as_secs_f64() > options.time_limit_s;
+    let cancel = validator.cancel_flag();
+    let out_of_time = || {
+        began.elapsed().as_secs_f64() > options.time_limit_s
+            || cancel.is_some_and(|c| c.load(std::sync::atomic::Ordering::Relaxed))
+    };
     if path.len() <= 2 {
         return path.to_vec();
     }

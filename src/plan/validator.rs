@@ -128,6 +128,8 @@ pub struct MotionValidator<'a> {
     robot: &'a Robot,
     world: &'a World,
     options: ValidatorOptions,
+    /// Set by another thread to stop: every motion is then refused.
+    cancel: Option<&'a std::sync::atomic::AtomicBool>,
     /// r_cj [m/rad or m/m], capsule-major (`reach[c * n + j]`).
     reach: Vec<f64>,
     /// Self pairs checked (capsule indices).
@@ -465,6 +467,7 @@ impl<'a> MotionValidator<'a> {
             robot,
             world,
             options,
+            cancel: None,
             reach,
             m: MotionTerms::new(robot.capsules.len(), pair_joints.len(), n),
             parked: Vec::new(),
@@ -495,6 +498,26 @@ impl<'a> MotionValidator<'a> {
                 .collect(),
             evaluations: 0,
         }
+    }
+
+    /// This validator, refusing every motion once `cancel` is set (a
+    /// request that timed out or whose client left): the planner's loops
+    /// end soon after, and [`crate::plan::solve_with`] reports it.
+    pub fn with_cancel(mut self, cancel: Option<&'a std::sync::atomic::AtomicBool>) -> Self {
+        self.cancel = cancel;
+        self
+    }
+
+    /// The cancel flag given to [`Self::with_cancel`].
+    pub fn cancel_flag(&self) -> Option<&'a std::sync::atomic::AtomicBool> {
+        self.cancel
+    }
+
+    /// Whether the cancel flag is set.
+    #[inline]
+    pub fn cancelled(&self) -> bool {
+        self.cancel
+            .is_some_and(|c| c.load(std::sync::atomic::Ordering::Relaxed))
     }
 
     /// The robot.
@@ -1114,6 +1137,9 @@ impl<'a> MotionValidator<'a> {
     /// is refused after a few coarse checks, before the free ones are
     /// covered finely.
     pub fn check_motions(&mut self, motions: &[(&[f64], &[f64])]) -> bool {
+        if self.cancelled() {
+            return false;
+        }
         if motions
             .iter()
             .any(|(a, b)| !(self.robot.within_limits(a) && self.robot.within_limits(b)))
@@ -1160,7 +1186,7 @@ impl<'a> MotionValidator<'a> {
                 continue;
             }
             checks += 1;
-            if checks > max_checks {
+            if checks > max_checks || (checks % 64 == 0 && self.cancelled()) {
                 return false;
             }
             let (q0, q1) = motions[k];

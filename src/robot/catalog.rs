@@ -93,8 +93,6 @@ pub fn builtin(name: &str) -> Option<Arc<Robot>> {
 pub trait RobotResolver {
     /// The robot called `name`, if there is one.
     fn named(&self, name: &str) -> Option<Arc<Robot>>;
-    /// Names and ids that would resolve (for error messages).
-    fn known(&self) -> Vec<String>;
     /// The robot built from `source` (an inline robot); a resolver may
     /// keep recent ones so that the same content is built once.
     fn inline(&self, source: &RobotSource) -> Result<Arc<Robot>, super::RobotError> {
@@ -109,9 +107,6 @@ pub struct BuiltIns;
 impl RobotResolver for BuiltIns {
     fn named(&self, name: &str) -> Option<Arc<Robot>> {
         builtin(name)
-    }
-    fn known(&self) -> Vec<String> {
-        BUILTIN_ROBOTS.iter().map(|s| s.to_string()).collect()
     }
 }
 
@@ -174,6 +169,15 @@ impl RobotSource {
 
     /// Build the robot (meshes from the map).
     pub fn build(&self) -> Result<Robot, super::RobotError> {
+        self.build_with(None)
+    }
+
+    /// Build the robot; stops with [`super::RobotError::Cancelled`] soon
+    /// after `cancel` is set.
+    pub fn build_with(
+        &self,
+        cancel: Option<&std::sync::atomic::AtomicBool>,
+    ) -> Result<Robot, super::RobotError> {
         let meshes = MeshMap(self.meshes.clone().into_iter().collect());
         Robot::load(
             &RobotDescription {
@@ -184,6 +188,7 @@ impl RobotSource {
                 capsules_json: self.capsules.as_deref(),
                 fit: Default::default(),
                 acm: Default::default(),
+                cancel,
             },
             &meshes,
         )
@@ -275,6 +280,18 @@ impl RobotResolver for Registry {
         builtin(name).or_else(|| self.get(name))
     }
     fn inline(&self, source: &RobotSource) -> Result<Arc<Robot>, super::RobotError> {
+        self.inline_with(source, None)
+    }
+}
+
+impl Registry {
+    /// [`RobotResolver::inline`] whose build stops soon after `cancel` is
+    /// set (a cancelled build is not cached).
+    pub fn inline_with(
+        &self,
+        source: &RobotSource,
+        cancel: Option<&std::sync::atomic::AtomicBool>,
+    ) -> Result<Arc<Robot>, super::RobotError> {
         let id = source.id();
         if let Some(r) = self.get(&id) {
             return Ok(r);
@@ -289,18 +306,13 @@ impl RobotResolver for Registry {
             }
         }
         // Built outside the lock: other requests go on meanwhile.
-        let robot = Arc::new(source.build()?);
+        let robot = Arc::new(source.build_with(cancel)?);
         let mut cache = self.inline.lock().unwrap_or_else(|e| e.into_inner());
         if cache.len() >= INLINE_CACHE {
             cache.remove(0);
         }
         cache.push((id, robot.clone()));
         Ok(robot)
-    }
-    fn known(&self) -> Vec<String> {
-        let mut k = BuiltIns.known();
-        k.extend(self.list().into_iter().map(|(id, _)| id));
-        k
     }
 }
 
@@ -586,5 +598,77 @@ mod tests {
         assert!(x.named_state("ready").is_some());
         assert!(!x.disabled_pairs.is_empty());
         assert!(builtin("nope").is_none());
+    }
+
+    /// A chain of `n` revolute joints with a box on every link.
+    fn chain(n: usize) -> RobotSource {
+        let mut urdf = String::from(r#"<robot name="chain"><link name="l0"/>"#);
+        for k in 1..=n {
+            urdf += &format!(
+                r#"<link name="l{k}"><collision><geometry><box size="0.05 0.05 0.1"/></geometry></collision></link>
+                <joint name="j{k}" type="revolute"><parent link="l{}"/><child link="l{k}"/><origin xyz="0 0 0.1"/>
+                <axis xyz="0 1 0"/><limit lower="-2" upper="2" velocity="1" effort="1"/></joint>"#,
+                k - 1
+            );
+        }
+        urdf += "</robot>";
+        RobotSource {
+            urdf,
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn a_robot_past_the_joint_cap_is_refused() {
+        assert_eq!(chain(super::super::MAX_JOINTS).build().unwrap().dof(), 32);
+        let e = chain(super::super::MAX_JOINTS + 1).build().unwrap_err();
+        assert!(
+            matches!(
+                e,
+                super::super::RobotError::TooLarge {
+                    count: 33,
+                    limit: 32,
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        assert!(
+            e.to_string().contains("33 movable joints on the chain"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_cancelled_build_stops_and_is_not_cached() {
+        use std::sync::atomic::{AtomicBool, Ordering};
+        let source = chain(12);
+        let cancel = AtomicBool::new(true);
+        let e = source.build_with(Some(&cancel)).unwrap_err();
+        assert!(matches!(e, super::super::RobotError::Cancelled), "{e}");
+        let registry = Registry::new();
+        assert!(registry.inline_with(&source, Some(&cancel)).is_err());
+        // Not cached: the next build (not cancelled) builds it.
+        cancel.store(false, Ordering::Relaxed);
+        let robot = registry.inline_with(&source, Some(&cancel)).unwrap();
+        assert_eq!(robot.dof(), 12);
+    }
+
+    #[test]
+    fn unknown_robot_names_the_built_ins_only() {
+        let registry = Registry::new();
+        let (_, robot) = ("r1".to_string(), chain(2).build().unwrap());
+        registry.insert("rsecret".into(), robot).unwrap();
+        let e = crate::task::resolve_robot(
+            &crate::task::spec::RobotSpec::Named("nosuch".into()),
+            &registry,
+        )
+        .unwrap_err();
+        assert!(
+            e.message.contains("xarm7") && e.message.contains("panda"),
+            "{}",
+            e.message
+        );
+        assert!(!e.message.contains("rsecret"), "{}", e.message);
     }
 }

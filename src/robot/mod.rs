@@ -20,7 +20,7 @@ pub use collision::{FitOptions, LinkFit, MeshFiles, MeshMap, MeshSource, NoMeshe
 pub use kinematics::{Jac6, KinematicsError};
 pub use model::{
     Joint, JointKind, LinkCapsule, Robot, RobotDescription, RobotError, RobotLink,
-    DEFAULT_LINK_RADIUS,
+    DEFAULT_LINK_RADIUS, MAX_JOINTS, MAX_LINKS, MAX_URDF_ELEMENTS,
 };
 pub use srdf::{AcmOptions, DisabledPair};
 

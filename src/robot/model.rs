@@ -105,6 +105,36 @@ pub enum RobotError {
         /// Tip link.
         tip: String,
     },
+    /// The robot is larger than a model may be (see [`MAX_JOINTS`],
+    /// [`MAX_LINKS`], [`MAX_URDF_ELEMENTS`]).
+    #[error("{count} {what}, more than the {limit} a robot may have")]
+    TooLarge {
+        /// What was counted (`movable joints on the chain`, ...).
+        what: &'static str,
+        /// How many the description has.
+        count: usize,
+        /// The most allowed.
+        limit: usize,
+    },
+    /// The build was cancelled (its request timed out or was dropped).
+    #[error("the robot build was cancelled")]
+    Cancelled,
+}
+
+/// Most movable joints on a robot's chain. The cost of a build grows with
+/// the links squared (the disabled-pair sampling evaluates
+/// [`AcmOptions::samples`] poses for every link pair), and a plan's with
+/// the joints.
+pub const MAX_JOINTS: usize = 32;
+/// Most links a robot carries (the chain and everything hanging off it):
+/// at most 64 x 63 / 2 = 2016 pairs for the disabled-pair sampling, about
+/// 0.2 s of sampling per 100 pairs on one core.
+pub const MAX_LINKS: usize = 64;
+/// Most `<link>` plus `<joint>` elements of a URDF document.
+pub const MAX_URDF_ELEMENTS: usize = 1024;
+
+fn cancelled(cancel: Option<&std::sync::atomic::AtomicBool>) -> bool {
+    cancel.is_some_and(|c| c.load(std::sync::atomic::Ordering::Relaxed))
 }
 
 /// How a joint moves.
@@ -188,6 +218,10 @@ pub struct RobotDescription<'a> {
     pub fit: FitOptions,
     /// How disabled pairs are computed without an SRDF.
     pub acm: AcmOptions,
+    /// Set by another thread to stop the build (a request that timed out
+    /// or whose client left): [`Robot::load`] then returns
+    /// [`RobotError::Cancelled`] within one link fit or 256 samples.
+    pub cancel: Option<&'a std::sync::atomic::AtomicBool>,
 }
 
 impl<'a> RobotDescription<'a> {
@@ -201,6 +235,7 @@ impl<'a> RobotDescription<'a> {
             capsules_json: None,
             fit: FitOptions::default(),
             acm: AcmOptions::default(),
+            cancel: None,
         }
     }
 }
@@ -470,6 +505,13 @@ impl Robot {
                 tip: tip_link,
             });
         }
+        if joints.len() > MAX_JOINTS {
+            return Err(RobotError::TooLarge {
+                what: "movable joints on the chain",
+                count: joints.len(),
+                limit: MAX_JOINTS,
+            });
+        }
         // Links hanging off the chain (hand, fingers, camera, ...): carried
         // by their parent's frame; movable joints off the chain are held at
         // 0 (clamped into their limits).
@@ -501,6 +543,13 @@ impl Robot {
                     parent: Some(li),
                 });
                 stack.push(links.len() - 1);
+                if links.len() > MAX_LINKS {
+                    return Err(RobotError::TooLarge {
+                        what: "links on or hanging off the chain",
+                        count: links.len(),
+                        limit: MAX_LINKS,
+                    });
+                }
             }
         }
         let names: Vec<String> = joints.iter().map(|j| j.name.clone()).collect();
@@ -534,6 +583,9 @@ impl Robot {
             None => {
                 let mut capsules = Vec::new();
                 for l in &robot.links {
+                    if cancelled(desc.cancel) {
+                        return Err(RobotError::Cancelled);
+                    }
                     let points = link_points(&model.links[tree.link_index[&l.name]], meshes)?;
                     if points.points.is_empty() {
                         continue;
@@ -586,7 +638,8 @@ impl Robot {
                 }
                 srdf.disabled.clone()
             }
-            None => sample_disabled_pairs(&robot, &desc.acm),
+            None => sample_disabled_pairs(&robot, &desc.acm, desc.cancel)
+                .ok_or(RobotError::Cancelled)?,
         };
         robot.self_pairs = robot.checked_pairs();
         Ok(robot)

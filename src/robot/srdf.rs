@@ -34,7 +34,12 @@ impl Default for AcmOptions {
 /// The disabled pairs of `robot` (its capsules and links as built), sorted:
 /// `Adjacent` (joined by a joint, also through links without capsules),
 /// `Always` and `Never` (in contact in every / no sample).
-pub(crate) fn sample_disabled_pairs(robot: &Robot, options: &AcmOptions) -> Vec<DisabledPair> {
+/// `None` when `cancel` was set before the sampling finished.
+pub(crate) fn sample_disabled_pairs(
+    robot: &Robot,
+    options: &AcmOptions,
+    cancel: Option<&std::sync::atomic::AtomicBool>,
+) -> Option<Vec<DisabledPair>> {
     let links = &robot.links;
     let n = links.len();
     let has_geometry: Vec<bool> = links
@@ -109,7 +114,10 @@ pub(crate) fn sample_disabled_pairs(robot: &Robot, options: &AcmOptions) -> Vec<
     let mut count = vec![0usize; n * n];
     let mut rng = Lcg::new(options.seed);
     let mut q = vec![0.0; robot.dof()];
-    for _ in 0..options.samples {
+    for k in 0..options.samples {
+        if k % 256 == 0 && cancel.is_some_and(|c| c.load(std::sync::atomic::Ordering::Relaxed)) {
+            return None;
+        }
         for (v, j) in q.iter_mut().zip(&robot.joints) {
             let (lo, hi) = if j.lower.is_finite() && j.upper.is_finite() {
                 (j.lower, j.upper)
@@ -147,7 +155,7 @@ pub(crate) fn sample_disabled_pairs(robot: &Robot, options: &AcmOptions) -> Vec<
         }
     }
     out.sort();
-    out
+    Some(out)
 }
 
 /// A link pair left out of the self-collision checks.
@@ -193,6 +201,8 @@ fn attr(attributes: &[xml::attribute::OwnedAttribute], name: &str) -> Option<Str
 /// Parse an SRDF document.
 pub fn parse_srdf(text: &str) -> Result<Srdf, RobotError> {
     let err = |message: String| RobotError::Srdf { message };
+    // Checked first: the XML reader's work per element grows with depth.
+    crate::depth::check_xml(text, crate::depth::MAX_XML_DEPTH).map_err(|e| err(e.to_string()))?;
     let mut out = Srdf::default();
     let mut group: Option<String> = None;
     let mut state: Option<GroupState> = None;

@@ -34,9 +34,23 @@ pub(crate) fn pose_from_urdf(origin: &urdf_rs::Pose) -> Pose {
 
 /// Parse a URDF document and check that it is one tree.
 pub(crate) fn parse_tree(urdf: &str) -> Result<UrdfTree, RobotError> {
+    // urdf-rs recurses per element: a deep document would overflow the stack.
+    crate::depth::check_xml(urdf, crate::depth::MAX_XML_DEPTH).map_err(|e| {
+        RobotError::UrdfParse {
+            message: e.to_string(),
+        }
+    })?;
     let model = urdf_rs::read_from_string(urdf).map_err(|e| RobotError::UrdfParse {
         message: e.to_string(),
     })?;
+    let elements = model.links.len() + model.joints.len();
+    if elements > super::MAX_URDF_ELEMENTS {
+        return Err(RobotError::TooLarge {
+            what: "<link> and <joint> elements",
+            count: elements,
+            limit: super::MAX_URDF_ELEMENTS,
+        });
+    }
     let mut link_index = HashMap::new();
     for (i, l) in model.links.iter().enumerate() {
         if link_index.insert(l.name.clone(), i).is_some() {
@@ -198,5 +212,41 @@ mod tests {
         );
         let e = parse_tree(&dangling).unwrap_err().to_string();
         assert!(e.contains("'zz'"), "{e}");
+    }
+
+    #[test]
+    fn nested_urdf_is_refused_before_parsing() {
+        // 5,000 nested elements overflowed urdf-rs's stack.
+        let deep = two_links(&format!("{}{}", "<x>".repeat(5000), "</x>".repeat(5000)));
+        let e = parse_tree(&deep).unwrap_err();
+        assert!(matches!(e, RobotError::UrdfParse { .. }), "{e}");
+        assert!(e.to_string().contains("nested deeper than 64"), "{e}");
+        // Unknown elements a few levels deep are still fine.
+        let shallow = two_links(&format!("{}{}", "<x>".repeat(50), "</x>".repeat(50)));
+        assert!(parse_tree(&shallow).is_ok());
+    }
+
+    #[test]
+    fn long_chain_urdf_is_refused_by_its_element_count() {
+        let mut urdf = String::from(r#"<robot name="r"><link name="l0"/>"#);
+        for k in 1..=600 {
+            urdf += &format!(
+                r#"<link name="l{k}"/><joint name="j{k}" type="revolute"><parent link="l{}"/><child link="l{k}"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint>"#,
+                k - 1
+            );
+        }
+        urdf += "</robot>";
+        let e = parse_tree(&urdf).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                RobotError::TooLarge {
+                    count: 1201,
+                    limit: super::super::MAX_URDF_ELEMENTS,
+                    ..
+                }
+            ),
+            "{e}"
+        );
     }
 }

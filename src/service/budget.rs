@@ -187,17 +187,48 @@ impl io::Write for CappedWriter<'_> {
     }
 }
 
+/// Bodies and computations at least this large give their freed pages back
+/// to the OS [bytes].
+pub(crate) const RELEASE_BYTES: u64 = 8 << 20;
+
+/// Give the allocator's free pages back to the OS (glibc's `malloc_trim`):
+/// after a large answer is freed, glibc keeps its pages, so a burst of
+/// large answers would leave the process at its peak resident size. Called
+/// only after bodies or computations of [`RELEASE_BYTES`] or more (it walks
+/// the heap: about a millisecond for hundreds of MB).
+pub(crate) fn release_memory() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: malloc_trim only returns free memory to the OS; it has no
+    // preconditions and touches no live allocation.
+    unsafe {
+        libc::malloc_trim(0);
+    }
+}
+
 /// A response body written in frames of 64 KiB that holds its budget
 /// reservation until it is finished or dropped (connection closed).
 pub(crate) struct BudgetedBody {
     rest: Bytes,
     _reservation: Option<Reservation>,
+    /// Its length was at least [`RELEASE_BYTES`]: release memory on drop.
+    large: bool,
+}
+
+impl Drop for BudgetedBody {
+    fn drop(&mut self) {
+        if self.large {
+            // The bytes first, then their pages.
+            self.rest = Bytes::new();
+            release_memory();
+        }
+    }
 }
 
 impl BudgetedBody {
     /// The body `bytes`, holding `reservation`.
     pub(crate) fn new(bytes: Vec<u8>, reservation: Option<Reservation>) -> Self {
         Self {
+            large: bytes.len() as u64 >= RELEASE_BYTES,
             rest: Bytes::from(bytes),
             _reservation: reservation,
         }

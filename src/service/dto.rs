@@ -272,7 +272,11 @@ pub(crate) struct Health {
 /// `GET /v1/robots` response.
 #[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct RobotList {
+    /// Built-in robots first, then registered ones by id.
     pub(crate) robots: Vec<RobotDto>,
+    /// Give it as `cursor` for the next page; absent on the last page.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) next_cursor: Option<String>,
 }
 
 /// An embedded scenario.
@@ -321,7 +325,41 @@ pub(crate) struct SceneInfo {
 /// `GET /v1/scenes` response.
 #[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct SceneList {
+    /// Scenes by name (a listing's `description` is cut to 256 characters;
+    /// `GET /v1/scenes/{name}` has it whole).
     pub(crate) scenes: Vec<SceneInfo>,
+    /// Give it as `cursor` for the next page; absent on the last page.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) next_cursor: Option<String>,
+}
+
+/// `GET /v1/scenes` and `GET /v1/robots` query.
+#[derive(Deserialize, utoipa::IntoParams)]
+#[serde(deny_unknown_fields)]
+#[into_params(parameter_in = Query)]
+pub(crate) struct PageQuery {
+    /// Most entries on the page (1 to 100, default 50).
+    #[param(minimum = 1, maximum = 100)]
+    pub(crate) limit: Option<u32>,
+    /// `next_cursor` of the previous page.
+    pub(crate) cursor: Option<String>,
+}
+
+impl PageQuery {
+    /// The page size, default 50; outside [1, 100] a 400 naming `limit`.
+    pub(crate) fn limit(&self) -> Result<u32, super::ApiError> {
+        let limit = self.limit.unwrap_or(50);
+        if (1..=100).contains(&limit) {
+            Ok(limit)
+        } else {
+            Err(super::ApiError::new(
+                axum::http::StatusCode::BAD_REQUEST,
+                super::ErrorCode::InvalidQuery,
+                "limit must be in [1, 100]",
+            )
+            .field("limit"))
+        }
+    }
 }
 
 /// Where a stored plan's parts are.

@@ -40,6 +40,7 @@ const WAYPOINTS_IN_BOUND: u64 = 256;
 pub(super) async fn plan_goal(
     state: &AppState,
     spec: TaskSpec,
+    robots: &super::robots::Resolver,
     csv: bool,
     geometry: bool,
 ) -> Result<Response, ApiError> {
@@ -49,12 +50,12 @@ pub(super) async fn plan_goal(
             "a goal task answers JSON only (no CSV)".to_string(),
         ));
     }
-    let mut task = GoalTask::from_spec_in(&spec, &state.config.limits, &*state.registry)?;
+    let mut task = GoalTask::from_spec_in(&spec, &state.config.limits, robots)?;
     let (mut bound, mut reservation) =
         reserve_planned(state, &task.robot, &task.world, &mut task.planner, geometry).await?;
     let st = state.clone();
     let (body, reservation) = compute(state, move |cancel| {
-        let run = sim::run_goal(&task)?;
+        let run = sim::run_goal_with(&task, Some(cancel))?;
         let waypoints = run.report.waypoints.len();
         fit_waypoints(
             &st,

@@ -13,12 +13,13 @@ use prometheus_client::metrics::gauge::Gauge;
 use prometheus_client::metrics::histogram::{exponential_buckets, Histogram};
 use prometheus_client::registry::Registry;
 
-/// Labels of a request: its route (the matched pattern, `unmatched` for
-/// none) and method, and the status.
+/// Labels of a request: its route (the router's pattern, `unmatched` for
+/// none), its method (one of [`METHODS`], else `other`) and the status:
+/// every label comes from a fixed set, so the series are bounded.
 #[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
 pub(crate) struct RequestLabels {
     pub(crate) route: String,
-    pub(crate) method: String,
+    pub(crate) method: &'static str,
     pub(crate) status: u16,
 }
 
@@ -26,7 +27,29 @@ pub(crate) struct RequestLabels {
 #[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
 pub(crate) struct RouteLabels {
     pub(crate) route: String,
-    pub(crate) method: String,
+    pub(crate) method: &'static str,
+}
+
+/// The methods counted by name; any other is `other`.
+pub(crate) const METHODS: [&str; 7] = ["GET", "POST", "PUT", "DELETE", "HEAD", "OPTIONS", "PATCH"];
+
+/// A request method as a label: its name when in [`METHODS`], else `other`.
+pub(crate) fn method_label(method: &axum::http::Method) -> &'static str {
+    METHODS
+        .iter()
+        .find(|m| **m == method.as_str())
+        .copied()
+        .unwrap_or("other")
+}
+
+/// A status code as a label: itself when it is a valid HTTP status
+/// (100-599, which hyper guarantees), else 0.
+pub(crate) fn status_label(status: u16) -> u16 {
+    if (100..600).contains(&status) {
+        status
+    } else {
+        0
+    }
 }
 
 /// Why a request was turned away with a 503.
@@ -54,6 +77,7 @@ pub(crate) struct Metrics {
     pub(crate) rejections: Family<RejectionLabels, Counter>,
     pub(crate) budget_used_bytes: Gauge<u64, AtomicU64>,
     pub(crate) store_errors: Family<StoreLabels, Counter>,
+    pub(crate) connections_refused: Counter,
 }
 
 impl Metrics {
@@ -119,8 +143,15 @@ impl Metrics {
             "Store operations that failed (database unreachable or failing), by kind",
             store_errors.clone(),
         );
+        let connections_refused = Counter::default();
+        registry.register(
+            "connections_refused",
+            "Connections answered 503 and closed because --max-connections were open",
+            connections_refused.clone(),
+        );
         Arc::new(Self {
             registry,
+            connections_refused,
             store_errors,
             requests,
             latency,
@@ -137,5 +168,35 @@ impl Metrics {
         // Writing into a String does not fail.
         let _ = prometheus_client::encoding::text::encode(&mut text, &self.registry);
         text
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn methods_outside_the_fixed_set_are_other() {
+        use axum::http::Method;
+        assert_eq!(method_label(&Method::GET), "GET");
+        assert_eq!(method_label(&Method::PATCH), "PATCH");
+        let odd = Method::from_bytes(&[b'X'; 8000]).unwrap();
+        assert_eq!(method_label(&odd), "other");
+        assert_eq!(method_label(&Method::from_bytes(b"get").unwrap()), "other");
+        // 3,000 distinct methods make one series.
+        let m = Metrics::new(1 << 20);
+        for k in 0..3000 {
+            let method = Method::from_bytes(format!("M{k:07}").as_bytes()).unwrap();
+            m.requests
+                .get_or_create(&RequestLabels {
+                    route: "unmatched".into(),
+                    method: method_label(&method),
+                    status: 405,
+                })
+                .inc();
+        }
+        let text = m.encode();
+        assert!(text.contains(r#"method="other""#), "{text}");
+        assert!(text.len() < 10_000, "{} bytes", text.len());
     }
 }

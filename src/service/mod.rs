@@ -69,6 +69,13 @@ pub struct ServiceConfig {
     /// relative paths inside it, no `..`, no symbolic link out). `None`:
     /// a spec naming a file is a 422.
     pub scene_dir: Option<std::path::PathBuf>,
+    /// Which named scenes are kept: a `PUT` past either limit is a 507.
+    pub scene_retention: crate::store::SceneRetention,
+    /// Most open client connections; one more is answered 503 and closed.
+    pub max_connections: usize,
+    /// Longest time in-flight requests may take to finish after SIGTERM or
+    /// SIGINT; then the process ends, cancelling what still runs.
+    pub drain_timeout: Duration,
 }
 
 impl ServiceConfig {
@@ -128,6 +135,9 @@ impl Default for ServiceConfig {
             database_url: None,
             retention: crate::store::Retention::default(),
             scene_dir: None,
+            scene_retention: crate::store::SceneRetention::default(),
+            max_connections: 1024,
+            drain_timeout: Duration::from_secs(10),
         }
     }
 }
@@ -154,7 +164,8 @@ impl AppState {
         let store = match &config.database_url {
             Some(url) => crate::store::Store::open(url, config.retention)?,
             None => crate::store::Store::open("sqlite::memory:", config.retention)?,
-        };
+        }
+        .with_scene_retention(config.scene_retention);
         Ok(Self::with_store(config, store))
     }
 
@@ -181,7 +192,14 @@ impl AppState {
         Self::with_store(config, store)
     }
 
-    fn with_store(config: ServiceConfig, store: crate::store::Store) -> Self {
+    fn with_store(mut config: ServiceConfig, store: crate::store::Store) -> Self {
+        // A planner allowed to search longer than a request may take would
+        // be answered 503 before it could say "no solution in time".
+        config.limits.max_planner_time_s = config
+            .limits
+            .max_planner_time_s
+            .min(config.request_timeout.as_secs_f64());
+        let store = store.with_scene_retention(config.scene_retention);
         let permits = Arc::new(Semaphore::new(config.max_concurrency.max(1)));
         let budget = budget::ResponseBudget::new(config.memory_budget_bytes);
         let metrics = metrics::Metrics::new(budget.total_bytes());
@@ -202,7 +220,8 @@ impl AppState {
             .get_or_create(&metrics::StoreLabels { op })
             .inc();
         match e {
-            crate::store::StoreError::TooLarge { .. } => ApiError::new(
+            crate::store::StoreError::TooLarge { .. }
+            | crate::store::StoreError::ScenesFull { .. } => ApiError::new(
                 axum::http::StatusCode::INSUFFICIENT_STORAGE,
                 ErrorCode::StoreFull,
                 e.to_string(),
@@ -235,6 +254,8 @@ pub async fn serve(addr: SocketAddr, config: ServiceConfig) -> std::io::Result<(
         auth = config.token.is_some(), "nullpath serving");
     let header_timeout = config.header_timeout;
     let write_timeout = config.write_timeout;
+    let drain_timeout = config.drain_timeout;
+    let connections = Arc::new(Semaphore::new(config.max_connections.max(1)));
     let state = AppState::try_new(config)
         .map_err(|e| std::io::Error::new(std::io::ErrorKind::InvalidInput, e.to_string()))?;
     match state.store.ping().await {
@@ -247,7 +268,7 @@ pub async fn serve(addr: SocketAddr, config: ServiceConfig) -> std::io::Result<(
         memory_budget_mb = state.budget.total_bytes() / 1_000_000,
         "memory budget of the requests in flight"
     );
-    let router = app(state);
+    let router = app(state.clone());
     let graceful = hyper_util::server::graceful::GracefulShutdown::new();
     let mut shutdown = std::pin::pin!(shutdown_signal());
     loop {
@@ -263,6 +284,11 @@ pub async fn serve(addr: SocketAddr, config: ServiceConfig) -> std::io::Result<(
             },
             _ = &mut shutdown => break,
         };
+        let Ok(slot) = connections.clone().try_acquire_owned() else {
+            state.metrics.connections_refused.inc();
+            tokio::spawn(refuse_connection(stream));
+            continue;
+        };
         let service = hyper_util::service::TowerToHyperService::new(router.clone());
         let conn = hyper::server::conn::http1::Builder::new()
             .timer(hyper_util::rt::TokioTimer::new())
@@ -273,15 +299,41 @@ pub async fn serve(addr: SocketAddr, config: ServiceConfig) -> std::io::Result<(
             );
         let conn = graceful.watch(conn);
         tokio::spawn(async move {
+            let _slot = slot;
             if let Err(e) = conn.await {
                 tracing::debug!(error = %e, "connection closed with an error");
             }
         });
     }
     drop(listener);
-    graceful.shutdown().await;
+    if tokio::time::timeout(drain_timeout, graceful.shutdown())
+        .await
+        .is_err()
+    {
+        tracing::warn!(
+            drain_timeout_s = drain_timeout.as_secs_f64(),
+            "requests still in flight after the drain timeout: stopping anyway"
+        );
+    }
     tracing::info!("nullpath stopped");
     Ok(())
+}
+
+/// The answer to a connection over `max_connections`: a 503 written at
+/// once (within 1 s), then the connection is closed.
+async fn refuse_connection(mut stream: tokio::net::TcpStream) {
+    use tokio::io::AsyncWriteExt;
+    let body = r#"{"error":{"code":"busy","message":"too many open connections; retry later","field":null}}"#;
+    let head = format!(
+        "HTTP/1.1 503 Service Unavailable\r\ncontent-type: application/json\r\nretry-after: 1\r\nconnection: close\r\ncontent-length: {}\r\n\r\n",
+        body.len()
+    );
+    let write = async {
+        stream.write_all(head.as_bytes()).await?;
+        stream.write_all(body.as_bytes()).await?;
+        stream.shutdown().await
+    };
+    let _ = tokio::time::timeout(Duration::from_secs(1), write).await;
 }
 
 async fn shutdown_signal() {

@@ -47,10 +47,10 @@ pub(super) fn router() -> Router<AppState> {
     Router::new().route("/v1/moveit/plan", post(plan))
 }
 
-/// Planner settings in their valid ranges, else a 422 naming the field.
-pub(super) fn check_options(o: &PlannerOptions) -> Result<(), ApiError> {
-    o.check()
-        .map_err(|e| ApiError::invalid(format!("planner.{}", e.field), e.message.to_string()))
+/// Planner settings in their valid ranges and time limits within the
+/// server's, else a 422 naming the field.
+pub(super) fn check_options(state: &AppState, o: &PlannerOptions) -> Result<(), ApiError> {
+    Ok(state.config.limits.check_planner(o)?)
 }
 
 /// Plan a MoveIt PlanningScene + MotionPlanRequest with certified motions.
@@ -62,13 +62,13 @@ pub(super) async fn plan(
     State(state): State<AppState>,
     JsonBody(body): JsonBody<MoveitPlanRequest>,
 ) -> Result<Response, ApiError> {
-    check_options(&body.planner)?;
+    check_options(&state, &body.planner)?;
     let mut options = body.planner;
     // Phase 1 (a worker): the robot, the scene and the request into a
     // problem; then its answer's bound is reserved (see `goal`).
     let inner = state.clone();
-    let problem = compute(&state, move |_| {
-        let robot = super::robots::resolve(&inner, &body.robot)?;
+    let problem = compute(&state, move |cancel| {
+        let robot = super::robots::resolve(&inner, &body.robot, Some(cancel))?;
         let scene: PlanningScene = parse_value(&body.scene, "scene")?;
         let request: MotionPlanRequest = parse_value(&body.request, "request")?;
         Ok(MoveitProblem::new(&robot, &scene, &request)?)
@@ -79,7 +79,7 @@ pub(super) async fn plan(
     // Phase 2 (a worker): plan, and write the answer under the cap.
     let st = state.clone();
     let (body, reservation) = compute(&state, move |cancel| {
-        let out = problem.solve(&options)?;
+        let out = problem.solve_with(&options, Some(cancel))?;
         let waypoints = out.waypoints.len() + out.raw_waypoints.len();
         let (robot, world) = (&problem.robot, &problem.world);
         fit_waypoints(

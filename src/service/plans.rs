@@ -136,8 +136,8 @@ pub(super) async fn create(
     State(state): State<AppState>,
     JsonBody(spec): JsonBody<TaskSpec>,
 ) -> Result<Response, ApiError> {
-    let spec = prepare(&state, spec).await?;
-    let task = Task::from_spec_in(&spec, &state.config.limits, &*state.registry)?;
+    let (spec, robots) = prepare(&state, spec).await?;
+    let task = Task::from_spec_in(&spec, &state.config.limits, &robots)?;
     let bounds = [
         SizeBound::of(&task, OutputFormat::Json),
         SizeBound::of(&task, OutputFormat::Csv),

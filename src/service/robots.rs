@@ -3,6 +3,7 @@
 //! self-collision pair listing of `/v1/clearance`. Every `robot` of a
 //! request goes through [`resolve`] (one resolver, one 404 `unknown_robot`).
 
+use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
 use axum::extract::State;
@@ -11,14 +12,15 @@ use axum::routing::{get, post};
 use axum::{Json, Router};
 
 use super::dto::{
-    ErrorBody, FrameDto, KinematicsRequest, KinematicsResponse, PairDto, RobotDto, RobotList,
+    ErrorBody, FrameDto, KinematicsRequest, KinematicsResponse, PageQuery, PairDto, RobotDto,
+    RobotList,
 };
-use super::routes::{compute, ApiPath, JsonBody};
+use super::routes::{compute, ApiPath, ApiQuery, JsonBody};
 use super::{ApiError, AppState};
 use crate::control::ClearanceEval;
 use crate::geometry::query::self_pair;
 use crate::math::Pose;
-use crate::robot::{self, Robot};
+use crate::robot::{self, Robot, RobotResolver};
 use crate::service::ErrorCode;
 use crate::task::spec::{InlineRobotSpec, RobotSpec};
 
@@ -31,24 +33,73 @@ pub(super) fn router() -> Router<AppState> {
 }
 
 /// THE resolver of a request's `robot`: a built-in name, a registered id
-/// or an inline robot (built here: call it on the blocking pool).
-pub(super) fn resolve(state: &AppState, spec: &RobotSpec) -> Result<Arc<Robot>, ApiError> {
-    Ok(crate::task::resolve_robot(spec, &*state.registry)?)
+/// or an inline robot (built here, stopping soon after `cancel` is set:
+/// call it on the blocking pool).
+pub(super) fn resolve(
+    state: &AppState,
+    spec: &RobotSpec,
+    cancel: Option<&AtomicBool>,
+) -> Result<Arc<Robot>, ApiError> {
+    match spec {
+        RobotSpec::Inline(inline) => {
+            let source = crate::task::robot_source(inline, "robot")?;
+            Ok(state
+                .registry
+                .inline_with(&source, cancel)
+                .map_err(|e| crate::task::robot_error(e, &source, "robot"))?)
+        }
+        named => Ok(crate::task::resolve_robot(named, &*state.registry)?),
+    }
 }
 
-/// Bring the in-memory registry up to date with the store for a request's
-/// named robot: a robot registered through another replica is built here
-/// (once), one deleted through another is forgotten. Built-in names and
-/// inline robots need no store. With the store down, a robot this replica
-/// holds is used as it is (logged); one it does not hold is a 503.
-pub(super) async fn sync(state: &AppState, spec: &RobotSpec) -> Result<(), ApiError> {
-    let RobotSpec::Named(id) = spec else {
-        return Ok(());
-    };
-    if robot::builtin(id).is_some() {
-        return Ok(());
+/// A request's robots for validation on the async runtime: the registry,
+/// and the request's inline robot already built on a worker by [`sync`]
+/// (validation itself never builds a robot).
+pub(super) struct Resolver {
+    registry: Arc<robot::Registry>,
+    built: Option<(String, Arc<Robot>)>,
+}
+
+impl RobotResolver for Resolver {
+    fn named(&self, name: &str) -> Option<Arc<Robot>> {
+        self.registry.named(name)
     }
-    sync_id(state, id).await
+    fn inline(&self, source: &robot::RobotSource) -> Result<Arc<Robot>, robot::RobotError> {
+        match &self.built {
+            Some((id, robot)) if *id == source.id() => Ok(robot.clone()),
+            _ => self.registry.inline(source),
+        }
+    }
+}
+
+/// Make a request's robot ready: a named one brought up to date with the
+/// store (see [`sync_id`]), an inline one built on a worker within the
+/// request's time limit and cancelled with it.
+pub(super) async fn sync(state: &AppState, spec: &RobotSpec) -> Result<Resolver, ApiError> {
+    let mut resolver = Resolver {
+        registry: state.registry.clone(),
+        built: None,
+    };
+    match spec {
+        RobotSpec::Named(id) if robot::builtin(id).is_none() => sync_id(state, id).await?,
+        RobotSpec::Named(_) => {}
+        RobotSpec::Inline(inline) => {
+            let inline = inline.clone();
+            let inner = state.clone();
+            resolver.built = Some(
+                compute(state, move |cancel| {
+                    let source = crate::task::robot_source(&inline, "robot")?;
+                    let robot = inner
+                        .registry
+                        .inline_with(&source, Some(cancel))
+                        .map_err(|e| crate::task::robot_error(e, &source, "robot"))?;
+                    Ok((source.id(), robot))
+                })
+                .await?,
+            );
+        }
+    }
+    Ok(resolver)
 }
 
 async fn sync_id(state: &AppState, id: &str) -> Result<(), ApiError> {
@@ -63,8 +114,8 @@ async fn sync_id(state: &AppState, id: &str) -> Result<(), ApiError> {
             })?;
             let registry = state.registry.clone();
             let id = id.to_string();
-            compute(state, move |_| {
-                let (_, robot) = crate::task::build_inline(&spec, "")?;
+            compute(state, move |cancel| {
+                let (_, robot) = crate::task::build_inline_with(&spec, "", Some(cancel))?;
                 // Over capacity here the robot is still served from the
                 // store next time; the registry only caches.
                 let _ = registry.insert(id, robot);
@@ -104,25 +155,57 @@ fn describe(state: &AppState, id: &str) -> Option<RobotDto> {
     state.registry.get(id).map(|r| RobotDto::new(id, false, &r))
 }
 
-/// The built-in and registered robots.
-#[utoipa::path(get, path = "/v1/robots", responses((status = 200, body = RobotList), (status = 503, body = ErrorBody)))]
-pub(super) async fn list(State(state): State<AppState>) -> Result<Json<RobotList>, ApiError> {
-    let mut robots: Vec<RobotDto> = robot::BUILTIN_ROBOTS
+/// The built-in robots, then the registered ones by id, a page at a time.
+#[utoipa::path(get, path = "/v1/robots", params(PageQuery), responses((status = 200, body = RobotList),
+    (status = 400, body = ErrorBody), (status = 503, body = ErrorBody)))]
+pub(super) async fn list(
+    State(state): State<AppState>,
+    ApiQuery(query): ApiQuery<PageQuery>,
+) -> Result<Json<RobotList>, ApiError> {
+    let limit = query.limit()? as usize;
+    let mut ids: Vec<String> = robot::BUILTIN_ROBOTS
         .iter()
-        .filter_map(|n| describe(&state, n))
+        .map(|n| n.to_string())
         .collect();
-    let ids = state
+    let mut stored = state
         .store
         .robot_ids()
         .await
         .map_err(|e| state.store_error("robots", &e))?;
-    for id in ids {
-        sync_id(&state, &id).await?;
-        if let Some(d) = describe(&state, &id) {
+    stored.sort();
+    ids.extend(stored);
+    let start = match &query.cursor {
+        None => 0,
+        Some(c) => ids
+            .iter()
+            .position(|id| id == c)
+            .map(|i| i + 1)
+            .ok_or_else(|| {
+                ApiError::new(
+                    StatusCode::BAD_REQUEST,
+                    ErrorCode::InvalidQuery,
+                    "cursor must be a next_cursor of a previous page",
+                )
+                .field("cursor")
+            })?,
+    };
+    let page = &ids[start..(start + limit).min(ids.len())];
+    let mut robots = Vec::with_capacity(page.len());
+    for id in page {
+        if robot::builtin(id).is_none() {
+            sync_id(&state, id).await?;
+        }
+        if let Some(d) = describe(&state, id) {
             robots.push(d);
         }
     }
-    Ok(Json(RobotList { robots }))
+    let next_cursor = (start + limit < ids.len())
+        .then(|| page.last().cloned())
+        .flatten();
+    Ok(Json(RobotList {
+        robots,
+        next_cursor,
+    }))
 }
 
 /// One robot by built-in name or registered id: joints, limits, links and
@@ -155,8 +238,8 @@ pub(super) async fn register(
 ) -> Result<(StatusCode, Json<RobotDto>), ApiError> {
     let registry = state.registry.clone();
     let text = serde_json::to_string(&spec).map_err(|_| ApiError::internal())?;
-    let (id, robot) = compute(&state, move |_| {
-        let (id, robot) = crate::task::build_inline(&spec, "")?;
+    let (id, robot) = compute(&state, move |cancel| {
+        let (id, robot) = crate::task::build_inline_with(&spec, "", Some(cancel))?;
         Ok((id, robot))
     })
     .await?;
@@ -234,10 +317,9 @@ pub(super) async fn kinematics(
     State(state): State<AppState>,
     JsonBody(req): JsonBody<KinematicsRequest>,
 ) -> Result<Json<KinematicsResponse>, ApiError> {
-    sync(&state, &req.robot).await?;
-    let inner = state.clone();
+    let robots = sync(&state, &req.robot).await?;
     let resp = compute(&state, move |_| {
-        let robot = resolve(&inner, &req.robot)?;
+        let robot = crate::task::resolve_robot(&req.robot, &robots)?;
         crate::task::check_joint_values(&req.q, &robot, "q", false)?;
         let poses = robot
             .forward_kinematics(&req.q)

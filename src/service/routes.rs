@@ -46,6 +46,7 @@ pub(super) fn router(state: AppState) -> Router {
         .route_layer(middleware::from_fn(tag_route))
         .layer(axum::extract::DefaultBodyLimit::max(body_limit))
         .layer(middleware::from_fn_with_state(state.clone(), require_token))
+        .layer(middleware::from_fn_with_state(state.clone(), set_deadline))
         // gzip or zstd by Accept-Encoding (bodies under 32 bytes and images
         // are sent as they are).
         .layer(
@@ -90,8 +91,10 @@ async fn require_token(State(state): State<AppState>, req: Request, next: Next) 
         .headers()
         .get(header::AUTHORIZATION)
         .and_then(|v| v.to_str().ok())
-        .and_then(|v| v.trim().split_once(' '))
-        .and_then(|(scheme, t)| scheme.eq_ignore_ascii_case("bearer").then(|| t.trim()));
+        // Exactly `Bearer <token>`: one space, nothing around the token
+        // (the scheme is case-insensitive, RFC 9110 section 11.1).
+        .and_then(|v| v.split_once(' '))
+        .and_then(|(scheme, t)| scheme.eq_ignore_ascii_case("bearer").then_some(t));
     if presented.is_some_and(|t| token.matches(t.as_bytes())) {
         return next.run(req).await;
     }
@@ -106,6 +109,18 @@ async fn require_token(State(state): State<AppState>, req: Request, next: Next) 
         axum::http::HeaderValue::from_static("Bearer"),
     );
     resp
+}
+
+tokio::task_local! {
+    /// The deadline of the request being served: its arrival plus the
+    /// request time limit. Every computation of the request (a robot build,
+    /// then the run) shares it.
+    static DEADLINE: tokio::time::Instant;
+}
+
+async fn set_deadline(State(state): State<AppState>, req: Request, next: Next) -> Response {
+    let deadline = tokio::time::Instant::now() + state.config.request_timeout;
+    DEADLINE.scope(deadline, next.run(req)).await
 }
 
 /// The matched route's pattern, carried out on the response for the
@@ -138,20 +153,30 @@ async fn log_request(State(state): State<AppState>, req: Request, next: Next) ->
         .map_or("unmatched", |t| t.0.as_str())
         .to_string();
     let m = &state.metrics;
+    let method_label = super::metrics::method_label(&method);
     m.requests
         .get_or_create(&super::metrics::RequestLabels {
             route: route.clone(),
-            method: method.to_string(),
-            status,
+            method: method_label,
+            status: super::metrics::status_label(status),
         })
         .inc();
     m.latency
         .get_or_create(&super::metrics::RouteLabels {
             route,
-            method: method.to_string(),
+            method: method_label,
         })
         .observe(elapsed);
     let latency_ms = elapsed * 1e3;
+    // The method and path as the client sent them, cut to 256 bytes.
+    let cut = |s: &str| -> String {
+        let mut end = s.len().min(256);
+        while !s.is_char_boundary(end) {
+            end -= 1;
+        }
+        s[..end].to_string()
+    };
+    let (method, path) = (cut(method.as_str()), cut(&path));
     tracing::info!(%method, %path, status, latency_ms = format!("{latency_ms:.3}"), "request");
     resp
 }
@@ -228,6 +253,9 @@ impl<T: DeserializeOwned> FromRequest<AppState> for JsonBody<T> {
         let bytes = encoding.decode(bytes, limit)?;
         let text = std::str::from_utf8(&bytes)
             .map_err(|_| ApiError::malformed("the body is not UTF-8"))?;
+        // Before any parser: serde recurses per level.
+        crate::depth::check_json(text, crate::depth::MAX_JSON_DEPTH)
+            .map_err(|e| ApiError::invalid("request", format!("the request body is {e}")))?;
         Ok(JsonBody(task::parse_json(text)?))
     }
 }
@@ -385,12 +413,15 @@ impl Drop for CancelOnDrop {
 }
 
 /// Run `work` on the blocking pool behind the concurrency permits, within
-/// the request time limit.
+/// the request's time limit (counted from its arrival: a request's
+/// computations share it).
 pub(super) async fn compute<T: Send + 'static>(
     state: &AppState,
     work: impl FnOnce(&AtomicBool) -> Result<T, ApiError> + Send + 'static,
 ) -> Result<T, ApiError> {
-    let deadline = tokio::time::Instant::now() + state.config.request_timeout;
+    let deadline = DEADLINE
+        .try_with(|d| *d)
+        .unwrap_or_else(|_| tokio::time::Instant::now() + state.config.request_timeout);
     let queue_deadline = deadline.min(tokio::time::Instant::now() + state.config.queue_timeout);
     let m = &state.metrics;
     m.queue_depth.inc();
@@ -537,9 +568,9 @@ pub(super) async fn plan(
 ) -> Result<Response, ApiError> {
     let csv = wants_csv(&headers);
     let geometry = super::view::wants_geometry(query.include.as_deref())?;
-    let spec = prepare(&state, spec).await?;
+    let (spec, robots) = prepare(&state, spec).await?;
     if spec.goal.is_some() {
-        return super::goal::plan_goal(&state, spec, csv, geometry).await;
+        return super::goal::plan_goal(&state, spec, &robots, csv, geometry).await;
     }
     let format = if csv {
         OutputFormat::Csv
@@ -549,7 +580,7 @@ pub(super) async fn plan(
         OutputFormat::Json
     };
     // Validation before a worker is awaited: a bad spec is answered at once.
-    let task = Task::from_spec_in(&spec, &state.config.limits, &*state.registry)?;
+    let task = Task::from_spec_in(&spec, &state.config.limits, &robots)?;
     let (bound, mut reservation) = reserve(&state, &task, format).await?;
     let st = state.clone();
     let body = compute(&state, move |cancel| {
@@ -568,14 +599,19 @@ pub(super) async fn plan(
 }
 
 /// A task spec as validation takes it: a named scene filled in from the
-/// store, a registered robot brought up to date with it.
-pub(super) async fn prepare(state: &AppState, mut spec: TaskSpec) -> Result<TaskSpec, ApiError> {
+/// store, a registered robot brought up to date with it, an inline robot
+/// built (on a worker, cancelled with the request): validation then needs
+/// no worker.
+pub(super) async fn prepare(
+    state: &AppState,
+    mut spec: TaskSpec,
+) -> Result<(TaskSpec, super::robots::Resolver), ApiError> {
     super::scenes::fill_scene(state, &mut spec).await?;
     // Obstacle files, read inside --scene-dir only (a stored scene's were
     // read when it was stored).
     task::inline_files(&mut spec, &state.config.file_access())?;
-    super::robots::sync(state, &spec.robot).await?;
-    Ok(spec)
+    let robots = super::robots::sync(state, &spec.robot).await?;
+    Ok((spec, robots))
 }
 
 /// A run's answer in `format`, within the response cap and the cancel flag.
@@ -692,8 +728,8 @@ pub(super) async fn plot(
     let figure: crate::plot::Figure = figure
         .parse()
         .map_err(|e: crate::plot::PlotError| ApiError::not_found(e.to_string()))?;
-    let spec = prepare(&state, spec).await?;
-    let task = Task::from_spec_in(&spec, &state.config.limits, &*state.registry)?;
+    let (spec, robots) = prepare(&state, spec).await?;
+    let task = Task::from_spec_in(&spec, &state.config.limits, &robots)?;
     let (_, mut reservation) = reserve(&state, &task, OutputFormat::Plot).await?;
     let st = state.clone();
     let svg = compute(&state, move |cancel| {
@@ -723,17 +759,39 @@ pub(super) async fn plot(
 pub(super) async fn clearance(
     State(state): State<AppState>,
     JsonBody(mut req): JsonBody<ClearanceRequest>,
-) -> Result<Json<ClearanceResponse>, ApiError> {
+) -> Result<Response, ApiError> {
     let limits = state.config.limits;
-    super::robots::sync(&state, &req.robot).await?;
-    let mut robot = (*super::robots::resolve(&state, &req.robot)?).clone();
+    let robots = super::robots::sync(&state, &req.robot).await?;
+    let mut robot = (*task::resolve_robot(&req.robot, &robots)?).clone();
     task::check_joint_values(&req.q, &robot, "q", false)?;
     if let Some(r) = req.link_radius {
         robot.set_link_radius(task::link_radius(r, "link_radius")?);
     }
     task::inline_obstacle_files(&mut req.obstacles, &state.config.file_access())?;
     let world = task::world_from_specs(&req.obstacles, &limits)?;
-    let resp = compute(&state, move |_| {
+    // Its answer and working memory, reserved before a worker is awaited.
+    let bound = clearance_bytes(&robot, &world);
+    if bound > state.config.max_response_bytes || !state.budget.fits(bound) {
+        return Err(ApiError::invalid(
+            "obstacles",
+            format!(
+                "{} obstacles x {} link capsules could take up to {} MB to answer, over the service's limits ({} MB a response, {} MB for all requests in flight): send fewer obstacles",
+                world.len(),
+                robot.capsules.len(),
+                bound / 1_000_000,
+                state.config.max_response_bytes / 1_000_000,
+                state.budget.total_bytes() / 1_000_000,
+            ),
+        ));
+    }
+    let deadline = tokio::time::Instant::now() + state.config.queue_timeout;
+    let mut reservation = state
+        .budget
+        .reserve(bound, deadline)
+        .await
+        .ok_or_else(|| budget_spent(&state))?;
+    let st = state.clone();
+    let body = compute(&state, move |cancel| {
         let mut eval = ClearanceEval::new(&robot);
         eval.update(&robot, &req.q);
         let mut pairs = Vec::new();
@@ -807,7 +865,7 @@ pub(super) async fn clearance(
                 ties.len()
             )
         });
-        Ok(ClearanceResponse {
+        let resp = ClearanceResponse {
             min_m: closest.map(|c| c.proximity.distance),
             closest: closest.map(|c| crate::sim::pair_name(&robot, &world, c.capsule, c.other)),
             pairs,
@@ -819,10 +877,48 @@ pub(super) async fn clearance(
             tie_tolerance_m: TIE_TOLERANCE_M,
             ties,
             note,
-        })
+        };
+        let cap = st.config.max_response_bytes as usize;
+        let mut w = CappedWriter::new(cap, 0, cancel);
+        let written = serde_json::to_writer(&mut w, &resp).map_err(std::io::Error::from);
+        let body = finish_capped(w, written, ApiError::internal);
+        drop((resp, all, candidates, eval, ctrl));
+        if bound >= super::budget::RELEASE_BYTES {
+            super::budget::release_memory();
+        }
+        body
     })
     .await?;
-    Ok(Json(resp))
+    reservation.shrink_to(body.len() as u64);
+    Ok((
+        [(header::CONTENT_TYPE, "application/json")],
+        axum::body::Body::new(BudgetedBody::new(body, Some(reservation))),
+    )
+        .into_response())
+}
+
+/// An upper bound [bytes] of a `/v1/clearance` answer and the memory it
+/// is made in: per pair its JSON (about 360 bytes and its names, escaped
+/// at most 6x), its records (about 350 bytes), and a tied pair's gradient
+/// (n numbers).
+fn clearance_bytes(robot: &crate::robot::Robot, world: &crate::geometry::World) -> u64 {
+    let n = robot.dof() as u64;
+    let per_pair = 1100 + 50 * n;
+    let (capsules, obstacles) = (robot.capsules.len() as u64, world.len() as u64);
+    let link_names: u64 = robot.capsules.iter().map(|c| c.link.len() as u64).sum();
+    let longest_link = robot
+        .capsules
+        .iter()
+        .map(|c| c.link.len() as u64)
+        .max()
+        .unwrap_or(0);
+    let obstacle_names: u64 = (0..world.len())
+        .map(|o| world.name(ObstacleId(o)).len() as u64)
+        .sum();
+    let self_pairs = robot.self_pairs.len() as u64;
+    4096 + capsules * obstacles * per_pair
+        + 16 * (obstacles * link_names + capsules * obstacle_names)
+        + self_pairs * (per_pair + 32 * longest_link)
 }
 
 /// Distance [m] within which `/v1/clearance` reports a pair as tied.

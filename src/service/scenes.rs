@@ -8,8 +8,8 @@ use axum::http::StatusCode;
 use axum::routing::get;
 use axum::{Json, Router};
 
-use super::dto::{ErrorBody, SceneInfo, SceneList};
-use super::routes::{ApiPath, JsonBody};
+use super::dto::{ErrorBody, PageQuery, SceneInfo, SceneList};
+use super::routes::{ApiPath, ApiQuery, JsonBody};
 use super::{ApiError, AppState};
 use crate::service::ErrorCode;
 use crate::task::scene::{check_scene, check_scene_name};
@@ -32,6 +32,29 @@ fn unknown(name: &str) -> ApiError {
 
 fn name_error(e: crate::task::SpecError) -> ApiError {
     ApiError::new(StatusCode::BAD_REQUEST, ErrorCode::InvalidPath, e.message).field("name")
+}
+
+/// Longest description in a listing [characters].
+const LISTED_DESCRIPTION: usize = 256;
+
+/// What a listing shows of a scene, stored with it: the description cut to
+/// [`LISTED_DESCRIPTION`] characters and the obstacle count.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct Summary {
+    description: Option<String>,
+    obstacles: usize,
+}
+
+impl Summary {
+    fn of(scene: &SceneSpec) -> Self {
+        Self {
+            description: scene
+                .description
+                .as_ref()
+                .map(|d| d.chars().take(LISTED_DESCRIPTION).collect()),
+            obstacles: scene.obstacles.len(),
+        }
+    }
 }
 
 fn info(name: &str, scene: &SceneSpec, updated_ms: i64) -> SceneInfo {
@@ -74,20 +97,50 @@ pub(super) async fn fill_scene(state: &AppState, spec: &mut TaskSpec) -> Result<
     Ok(())
 }
 
-/// Every stored scene.
-#[utoipa::path(get, path = "/v1/scenes", responses((status = 200, body = SceneList),
-    (status = 503, body = ErrorBody, description = "store unavailable")))]
-pub(super) async fn list(State(state): State<AppState>) -> Result<Json<SceneList>, ApiError> {
-    let rows = state
+/// Stored scenes by name, a page at a time (summaries only).
+#[utoipa::path(get, path = "/v1/scenes", params(PageQuery), responses((status = 200, body = SceneList),
+    (status = 400, body = ErrorBody), (status = 503, body = ErrorBody, description = "store unavailable")))]
+pub(super) async fn list(
+    State(state): State<AppState>,
+    ApiQuery(query): ApiQuery<PageQuery>,
+) -> Result<Json<SceneList>, ApiError> {
+    let limit = query.limit()?;
+    if let Some(c) = &query.cursor {
+        check_scene_name(c).map_err(|_| {
+            ApiError::new(
+                StatusCode::BAD_REQUEST,
+                ErrorCode::InvalidQuery,
+                "cursor must be a next_cursor of a previous page",
+            )
+            .field("cursor")
+        })?;
+    }
+    let (rows, next_cursor) = state
         .store
-        .scenes()
+        .list_scenes(limit, query.cursor.as_deref())
         .await
         .map_err(|e| state.store_error("scenes", &e))?;
-    let scenes = rows
-        .iter()
-        .map(|r| parse_stored(&r.spec).map(|s| info(&r.name, &s, r.updated_ms)))
-        .collect::<Result<_, _>>()?;
-    Ok(Json(SceneList { scenes }))
+    let mut scenes = Vec::with_capacity(rows.len());
+    for r in rows {
+        let summary = match r.summary.as_deref().map(serde_json::from_str::<Summary>) {
+            Some(Ok(s)) => s,
+            // Stored before summaries were: read the scene itself.
+            _ => match load(&state, &r.name).await? {
+                Some(scene) => Summary::of(&scene),
+                None => continue,
+            },
+        };
+        scenes.push(SceneInfo {
+            name: r.name,
+            description: summary.description,
+            obstacles: summary.obstacles,
+            updated_ms: r.updated_ms,
+        });
+    }
+    Ok(Json(SceneList {
+        scenes,
+        next_cursor,
+    }))
 }
 
 /// One stored scene (its obstacles, as PUT).
@@ -122,9 +175,10 @@ pub(super) async fn put(
     crate::task::inline_obstacle_files(&mut scene.obstacles, &state.config.file_access())?;
     check_scene(&scene, &state.config.limits, "")?;
     let text = serde_json::to_string(&scene).map_err(|_| ApiError::internal())?;
+    let summary = serde_json::to_string(&Summary::of(&scene)).map_err(|_| ApiError::internal())?;
     let created = state
         .store
-        .put_scene(&name, &text)
+        .put_scene(&name, &text, &summary)
         .await
         .map_err(|e| state.store_error("scenes", &e))?;
     let updated_ms = state

@@ -18,7 +18,7 @@ use serde::Serialize;
 
 pub use csv::{samples_to_csv, write_csv};
 pub use gradcheck::{gradcheck, GradcheckOptions, GradcheckOutcome, GradcheckReport};
-pub use planned::{run_goal, PlannedReport, PlannedRun};
+pub use planned::{run_goal, run_goal_with, PlannedReport, PlannedRun};
 pub use report::{
     BelowMargin, ClearanceReport, JointReport, LimitViolation, LinkMin, OrientationTracking,
     PairName, Report, Sample, SmoothnessReport, StartReport, TimingReport, TrackingReport,

@@ -126,6 +126,14 @@ impl PlannedRun {
 /// report. Errors name the field (a start or goal in collision, an
 /// unreachable goal); no solution in time is a run with `solved: false`.
 pub fn run_goal(task: &GoalTask) -> Result<PlannedRun, SpecError> {
-    let (goal_q, out) = task.solve()?;
+    run_goal_with(task, None)
+}
+
+/// [`run_goal`], stopping soon after `cancel` is set.
+pub fn run_goal_with(
+    task: &GoalTask,
+    cancel: Option<&std::sync::atomic::AtomicBool>,
+) -> Result<PlannedRun, SpecError> {
+    let (goal_q, out) = task.solve_with(cancel)?;
     Ok(PlannedRun::new(task, goal_q, out))
 }

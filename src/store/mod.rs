@@ -40,6 +40,16 @@ pub enum StoreError {
         /// Which value.
         what: &'static str,
     },
+    /// A scene that would pass the scenes' retention limits.
+    #[error("the store holds {held} {what} of scenes already, and this scene would pass its limit of {limit}; delete scenes first")]
+    ScenesFull {
+        /// `scenes` or `bytes`.
+        what: &'static str,
+        /// How many it holds now (other scenes than this one).
+        held: u64,
+        /// The limit.
+        limit: u64,
+    },
     /// A plan larger than the whole retention budget.
     #[error(
         "the plan takes {bytes} bytes stored, over the store's retention limit of {limit} bytes"
@@ -125,17 +135,42 @@ impl Default for Retention {
 
 /// The versioned schema of a backend (the files of `migrations/<backend>/`).
 fn migrator(backend: Backend) -> Migrator {
-    let sql: &'static str = match backend {
-        Backend::Sqlite => include_str!("../../migrations/sqlite/0001_init.sql"),
-        Backend::Postgres => include_str!("../../migrations/postgres/0001_init.sql"),
+    let sql: [(&'static str, &'static str); 2] = match backend {
+        Backend::Sqlite => [
+            (
+                "init",
+                include_str!("../../migrations/sqlite/0001_init.sql"),
+            ),
+            (
+                "scene_summary",
+                include_str!("../../migrations/sqlite/0002_scene_summary.sql"),
+            ),
+        ],
+        Backend::Postgres => [
+            (
+                "init",
+                include_str!("../../migrations/postgres/0001_init.sql"),
+            ),
+            (
+                "scene_summary",
+                include_str!("../../migrations/postgres/0002_scene_summary.sql"),
+            ),
+        ],
     };
-    Migrator::with_migrations(vec![Migration::new(
-        1,
-        Cow::Borrowed("init"),
-        MigrationType::Simple,
-        sql.into_sql_str(),
-        false,
-    )])
+    Migrator::with_migrations(
+        sql.into_iter()
+            .zip(1..)
+            .map(|((name, sql), version)| {
+                Migration::new(
+                    version,
+                    Cow::Borrowed(name),
+                    MigrationType::Simple,
+                    sql.into_sql_str(),
+                    false,
+                )
+            })
+            .collect(),
+    )
 }
 
 /// A URL with its password replaced by `***` (for messages and logs).
@@ -213,6 +248,39 @@ pub enum PlanBlob {
     View,
 }
 
+/// Which named scenes are kept: at most `max_scenes`, of at most
+/// `max_bytes` in all (their JSON). Unlike plans, scenes are never dropped
+/// to make room: a `PUT` past a limit is refused.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SceneRetention {
+    /// Most scenes.
+    pub max_scenes: u64,
+    /// Most bytes of scene JSON in all [bytes].
+    pub max_bytes: u64,
+}
+
+impl Default for SceneRetention {
+    /// 256 scenes and 256 MiB.
+    fn default() -> Self {
+        Self {
+            max_scenes: 256,
+            max_bytes: 256 << 20,
+        }
+    }
+}
+
+/// A named scene in a listing: its name, summary JSON (`None` for scenes
+/// stored before summaries were) and time.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SceneListing {
+    /// Its name.
+    pub name: String,
+    /// The summary written with it.
+    pub summary: Option<String>,
+    /// When it was last written [ms since the Unix epoch].
+    pub updated_ms: i64,
+}
+
 /// A named scene's row.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SceneRow {
@@ -241,6 +309,7 @@ pub struct Store {
     pool: AnyPool,
     backend: Backend,
     retention: Retention,
+    scene_retention: SceneRetention,
     migrated: tokio::sync::OnceCell<()>,
 }
 
@@ -278,8 +347,15 @@ impl Store {
             pool,
             backend,
             retention,
+            scene_retention: SceneRetention::default(),
             migrated: tokio::sync::OnceCell::new(),
         })
+    }
+
+    /// This store, keeping scenes within `limits`.
+    pub fn with_scene_retention(mut self, limits: SceneRetention) -> Self {
+        self.scene_retention = limits;
+        self
     }
 
     /// An empty in-memory SQLite store (tests, and services run without a
@@ -369,21 +445,54 @@ impl Store {
 
     // ---- scenes -------------------------------------------------------
 
-    /// Create or replace a scene; true when it was created.
-    pub async fn put_scene(&self, name: &str, spec: &str) -> Result<bool, StoreError> {
+    /// Create or replace a scene with its listing `summary`; true when it
+    /// was created. Refused ([`StoreError::ScenesFull`]) when the scenes
+    /// would pass their retention limits (checked against the other
+    /// scenes; replicas writing at once may pass them by their writes).
+    pub async fn put_scene(
+        &self,
+        name: &str,
+        spec: &str,
+        summary: &str,
+    ) -> Result<bool, StoreError> {
         let pool = self.ready().await?;
         let existed = sqlx::query("SELECT 1 FROM scenes WHERE name = $1")
             .bind(name)
             .fetch_optional(pool)
             .await?
             .is_some();
+        let others = sqlx::query(
+            "SELECT COUNT(*), COALESCE(SUM(LENGTH(spec)), 0) FROM scenes WHERE name <> $1",
+        )
+        .bind(name)
+        .fetch_one(pool)
+        .await?;
+        let count = to_u64(others.try_get::<i64, _>(0)?);
+        let bytes = to_u64(others.try_get::<i64, _>(1)?);
+        let limits = self.scene_retention;
+        if count + 1 > limits.max_scenes {
+            return Err(StoreError::ScenesFull {
+                what: "scenes",
+                held: count,
+                limit: limits.max_scenes,
+            });
+        }
+        if bytes + spec.len() as u64 > limits.max_bytes {
+            return Err(StoreError::ScenesFull {
+                what: "bytes",
+                held: bytes,
+                limit: limits.max_bytes,
+            });
+        }
         sqlx::query(
-            "INSERT INTO scenes (name, spec, updated_ms) VALUES ($1, $2, $3) \
-             ON CONFLICT (name) DO UPDATE SET spec = excluded.spec, updated_ms = excluded.updated_ms",
+            "INSERT INTO scenes (name, spec, updated_ms, summary) VALUES ($1, $2, $3, $4) \
+             ON CONFLICT (name) DO UPDATE SET spec = excluded.spec, \
+             updated_ms = excluded.updated_ms, summary = excluded.summary",
         )
         .bind(name)
         .bind(spec)
         .bind(now_ms())
+        .bind(summary)
         .execute(pool)
         .await?;
         Ok(!existed)
@@ -399,13 +508,40 @@ impl Store {
         row.map(|r| scene_row(&r)).transpose()
     }
 
-    /// Every scene, by name.
-    pub async fn scenes(&self) -> Result<Vec<SceneRow>, StoreError> {
+    /// Scenes by name: at most `limit` after `cursor` (the last name of
+    /// the previous page), and the cursor of the next page. Reads the
+    /// summaries, not the scenes.
+    pub async fn list_scenes(
+        &self,
+        limit: u32,
+        cursor: Option<&str>,
+    ) -> Result<(Vec<SceneListing>, Option<String>), StoreError> {
         let pool = self.ready().await?;
-        let rows = sqlx::query("SELECT name, spec, updated_ms FROM scenes ORDER BY name")
-            .fetch_all(pool)
-            .await?;
-        rows.iter().map(scene_row).collect()
+        let take = i64::from(limit) + 1;
+        let rows = sqlx::query(
+            "SELECT name, summary, updated_ms FROM scenes WHERE name > $1 ORDER BY name LIMIT $2",
+        )
+        .bind(cursor.unwrap_or(""))
+        .bind(take)
+        .fetch_all(pool)
+        .await?;
+        let mut scenes = rows
+            .iter()
+            .map(|r| {
+                Ok(SceneListing {
+                    name: r.try_get(0)?,
+                    summary: r.try_get(1)?,
+                    updated_ms: r.try_get(2)?,
+                })
+            })
+            .collect::<Result<Vec<_>, StoreError>>()?;
+        let next = if scenes.len() > limit as usize {
+            scenes.truncate(limit as usize);
+            scenes.last().map(|s| s.name.clone())
+        } else {
+            None
+        };
+        Ok((scenes, next))
     }
 
     /// Delete a scene; false when it was not there.
@@ -716,6 +852,54 @@ mod tests {
     }
 
     #[tokio::test]
+    async fn scenes_are_paged_by_name_and_kept_within_their_limits() {
+        let store = Store::memory().with_scene_retention(SceneRetention {
+            max_scenes: 3,
+            max_bytes: 100,
+        });
+        for name in ["c", "a", "b"] {
+            assert!(store
+                .put_scene(name, "{}", "{\"obstacles\":0}")
+                .await
+                .unwrap());
+        }
+        // A fourth scene passes the count; replacing one does not.
+        let e = store.put_scene("d", "{}", "{}").await.unwrap_err();
+        assert!(
+            matches!(
+                e,
+                StoreError::ScenesFull {
+                    what: "scenes",
+                    held: 3,
+                    limit: 3
+                }
+            ),
+            "{e}"
+        );
+        assert!(!store.put_scene("a", "{}", "{}").await.unwrap());
+        // Bytes: 2 + 2 held by the others, 97 more pass 100.
+        let big = format!("\"{}\"", "x".repeat(95));
+        let e = store.put_scene("a", &big, "{}").await.unwrap_err();
+        assert!(
+            matches!(
+                e,
+                StoreError::ScenesFull {
+                    what: "bytes",
+                    held: 4,
+                    limit: 100
+                }
+            ),
+            "{e}"
+        );
+        let (page, next) = store.list_scenes(2, None).await.unwrap();
+        let names: Vec<&str> = page.iter().map(|s| s.name.as_str()).collect();
+        assert_eq!((names, next.as_deref()), (vec!["a", "b"], Some("b")));
+        assert_eq!(page[1].summary.as_deref(), Some("{\"obstacles\":0}"));
+        let (page, next) = store.list_scenes(2, Some("b")).await.unwrap();
+        assert_eq!((page.len(), page[0].name.as_str(), next), (1, "c", None));
+    }
+
+    #[tokio::test]
     async fn robots_and_scenes_round_trip() {
         let store = Store::memory();
         store.put_robot("r1", "{\"urdf\":1}").await.unwrap();
@@ -728,13 +912,13 @@ mod tests {
         assert!(store.delete_robot("r1").await.unwrap());
         assert!(store.get_robot("r1").await.unwrap().is_none());
 
-        assert!(store.put_scene("cell", "{\"a\":1}").await.unwrap());
-        assert!(!store.put_scene("cell", "{\"a\":2}").await.unwrap());
+        assert!(store.put_scene("cell", "{\"a\":1}", "{}").await.unwrap());
+        assert!(!store.put_scene("cell", "{\"a\":2}", "{}").await.unwrap());
         assert_eq!(
             store.get_scene("cell").await.unwrap().unwrap().spec,
             "{\"a\":2}"
         );
-        assert_eq!(store.scenes().await.unwrap().len(), 1);
+        assert_eq!(store.list_scenes(10, None).await.unwrap().0.len(), 1);
         assert!(store.delete_scene("cell").await.unwrap());
         assert!(!store.delete_scene("cell").await.unwrap());
     }

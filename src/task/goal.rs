@@ -212,9 +212,7 @@ impl GoalTask {
         };
         let goal = goal_target(goal, &robot)?;
         let planner = spec.planner.unwrap_or_default();
-        planner
-            .check()
-            .map_err(|e| SpecError::invalid(format!("planner.{}", e.field), e.message))?;
+        limits.check_planner(&planner)?;
         let world = match &spec.scene {
             None => world_from_specs(&spec.obstacles, limits)?,
             Some(scene) => {
@@ -242,6 +240,15 @@ impl GoalTask {
     /// IK solution of the workspace goal (seeded at the start, then at
     /// random configurations from the planner's seed).
     pub fn goal_configuration(&self) -> Result<Vec<f64>, SpecError> {
+        self.goal_configuration_with(None)
+    }
+
+    /// [`Self::goal_configuration`], whose IK stops refining soon after
+    /// `cancel` is set.
+    pub fn goal_configuration_with(
+        &self,
+        cancel: Option<&std::sync::atomic::AtomicBool>,
+    ) -> Result<Vec<f64>, SpecError> {
         match &self.goal {
             GoalTarget::Joints(q) => Ok(q.clone()),
             GoalTarget::Workspace(goal) => {
@@ -252,7 +259,8 @@ impl GoalTask {
                         clearance_m: self.planner.clearance_m,
                         ..plan::ValidatorOptions::default()
                     },
-                );
+                )
+                .with_cancel(cancel);
                 let ik = GoalIkOptions {
                     seed: self.planner.seed,
                     ..GoalIkOptions::default()
@@ -273,9 +281,24 @@ impl GoalTask {
     /// unreachable goal is an error naming the field; no solution within
     /// the time limit is an outcome (`solved: false`).
     pub fn solve(&self) -> Result<(Vec<f64>, PlanOutcome), SpecError> {
-        let goal = self.goal_configuration()?;
-        let out = plan::solve(&self.robot, &self.world, &self.start, &goal, &self.planner)
-            .map_err(|e| state_error(e, &self.robot))?;
+        self.solve_with(None)
+    }
+
+    /// [`Self::solve`], stopping soon after `cancel` is set.
+    pub fn solve_with(
+        &self,
+        cancel: Option<&std::sync::atomic::AtomicBool>,
+    ) -> Result<(Vec<f64>, PlanOutcome), SpecError> {
+        let goal = self.goal_configuration_with(cancel)?;
+        let out = plan::solve_with(
+            &self.robot,
+            &self.world,
+            &self.start,
+            &goal,
+            &self.planner,
+            cancel,
+        )
+        .map_err(|e| state_error(e, &self.robot))?;
         Ok((goal, out))
     }
 

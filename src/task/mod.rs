@@ -16,7 +16,7 @@ pub mod tool;
 mod validate;
 
 pub use goal::{GoalSpec, GoalTask};
-pub use robot::{build_inline, resolve_robot, robot_error, robot_source};
+pub use robot::{build_inline, build_inline_with, resolve_robot, robot_error, robot_source};
 pub use scene::{SceneRef, SceneSpec};
 pub use shapes::{inline_files, inline_obstacle_files, FileAccess};
 pub use spec::{parse_json, TaskSpec};

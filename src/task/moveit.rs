@@ -236,6 +236,10 @@ pub fn parse_yaml<T: serde::de::DeserializeOwned>(
     text: &str,
     prefix: &str,
 ) -> Result<T, SpecError> {
+    // Checked first: the YAML parser's time grows faster than the size of
+    // a deeply nested document, and serde recurses per level.
+    crate::depth::check_yaml(text, crate::depth::MAX_YAML_DEPTH)
+        .map_err(|e| SpecError::invalid(prefix, format!("YAML {e}")))?;
     let de = serde_norway::Deserializer::from_str(text);
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
@@ -792,8 +796,17 @@ impl MoveitProblem {
     /// model) is an error naming `request.start_state` or
     /// `request.goal_constraints[0]`; running out of time is an outcome.
     pub fn solve(&self, options: &PlannerOptions) -> Result<PlanOutcome, SpecError> {
+        self.solve_with(options, None)
+    }
+
+    /// [`Self::solve`], stopping soon after `cancel` is set.
+    pub fn solve_with(
+        &self,
+        options: &PlannerOptions,
+        cancel: Option<&std::sync::atomic::AtomicBool>,
+    ) -> Result<PlanOutcome, SpecError> {
         let goal = self.goal_configuration(options)?;
-        self.solve_to(&goal, options)
+        self.solve_to_with(&goal, options, cancel)
     }
 
     /// Plan from the start to the goal configuration `goal` [rad] (that of
@@ -803,14 +816,26 @@ impl MoveitProblem {
         goal: &[f64],
         options: &PlannerOptions,
     ) -> Result<PlanOutcome, SpecError> {
-        plan::solve(&self.robot, &self.world, &self.start, goal, options).map_err(|e| {
-            let field = match e.which() {
-                "start" => "request.start_state.joint_state",
-                "goal" => "request.goal_constraints[0]",
-                other => other,
-            };
-            SpecError::invalid(field, e.to_string())
-        })
+        self.solve_to_with(goal, options, None)
+    }
+
+    /// [`Self::solve_to`], stopping soon after `cancel` is set.
+    pub fn solve_to_with(
+        &self,
+        goal: &[f64],
+        options: &PlannerOptions,
+        cancel: Option<&std::sync::atomic::AtomicBool>,
+    ) -> Result<PlanOutcome, SpecError> {
+        plan::solve_with(&self.robot, &self.world, &self.start, goal, options, cancel).map_err(
+            |e| {
+                let field = match e.which() {
+                    "start" => "request.start_state.joint_state",
+                    "goal" => "request.goal_constraints[0]",
+                    other => other,
+                };
+                SpecError::invalid(field, e.to_string())
+            },
+        )
     }
 }
 

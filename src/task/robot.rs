@@ -65,9 +65,18 @@ pub fn robot_error(e: RobotError, source: &RobotSource, prefix: &str) -> SpecErr
 
 /// Build an inline robot; returns its content id too.
 pub fn build_inline(inline: &InlineRobotSpec, prefix: &str) -> Result<(String, Robot), SpecError> {
+    build_inline_with(inline, prefix, None)
+}
+
+/// [`build_inline`], stopping soon after `cancel` is set.
+pub fn build_inline_with(
+    inline: &InlineRobotSpec,
+    prefix: &str,
+    cancel: Option<&std::sync::atomic::AtomicBool>,
+) -> Result<(String, Robot), SpecError> {
     let source = robot_source(inline, prefix)?;
     let robot = source
-        .build()
+        .build_with(cancel)
         .map_err(|e| robot_error(e, &source, prefix))?;
     Ok((source.id(), robot))
 }
@@ -83,8 +92,8 @@ pub fn resolve_robot(
         RobotSpec::Named(name) => robots.named(name).ok_or_else(|| SpecError {
             field: "robot".into(),
             message: format!(
-                "unknown robot '{name}' (known: {})",
-                robots.known().join(", ")
+                "unknown robot '{name}': not a built-in ({}) nor a registered robot's id",
+                crate::robot::BUILTIN_ROBOTS.join(", ")
             ),
             kind: SpecErrorKind::NotFound,
         }),

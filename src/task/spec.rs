@@ -863,6 +863,8 @@ impl TaskSpec {
 pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, super::SpecError> {
     use super::validate::SpecErrorKind;
     use serde_json::error::Category;
+    crate::depth::check_json(text, crate::depth::MAX_JSON_DEPTH)
+        .map_err(|e| super::SpecError::invalid("", format!("the JSON document is {e}")))?;
     let de = &mut serde_json::Deserializer::from_str(text);
     // Every body is an object: not an array of its fields (`strict`).
     let value: Result<T, _> =

@@ -62,6 +62,10 @@ pub struct Limits {
     pub max_samples: u64,
     /// Largest number of obstacles.
     pub max_obstacles: usize,
+    /// Largest planner time limit, of the search and of the simplification
+    /// each [s] (at most 60; the service lowers it to its compute time
+    /// limit, so that a search ends before its request does).
+    pub max_planner_time_s: f64,
 }
 
 impl Default for Limits {
@@ -71,7 +75,30 @@ impl Default for Limits {
             max_dt: 0.1,
             max_samples: 1_000_000,
             max_obstacles: 10_000,
+            max_planner_time_s: 60.0,
         }
+    }
+}
+
+impl Limits {
+    /// The planner settings within their ranges and the time limits within
+    /// [`Limits::max_planner_time_s`]; errors name `planner.<setting>`.
+    pub fn check_planner(&self, o: &crate::plan::PlannerOptions) -> Result<(), SpecError> {
+        o.check()
+            .map_err(|e| SpecError::invalid(format!("planner.{}", e.field), e.message))?;
+        let most = self.max_planner_time_s;
+        for (field, value) in [
+            ("planner.time_limit_s", o.time_limit_s),
+            ("planner.simplify_time_limit_s", o.simplify_time_limit_s),
+        ] {
+            if value > most {
+                return Err(SpecError::invalid(
+                    field,
+                    format!("{value} s is over this server's compute time limit of {most} s"),
+                ));
+            }
+        }
+        Ok(())
     }
 }
 

@@ -52,23 +52,25 @@ impl PlannerArgs {
             o.seed = s;
         }
         if let Some(t) = self.time_limit {
-            anyhow::ensure!(
-                t.is_finite() && t > 0.0 && t <= 3600.0,
-                "--time-limit must be in (0, 3600] [s]"
-            );
             o.time_limit_s = t;
         }
         if let Some(r) = self.range {
-            anyhow::ensure!(r.is_finite() && r > 0.0, "--range must be > 0 [rad]");
             o.range = r;
         }
         if let Some(g) = self.goal_bias {
-            anyhow::ensure!((0.0..=1.0).contains(&g), "--goal-bias must be in [0, 1]");
             o.goal_bias = g;
         }
         if let Some(a) = self.simplify_attempts {
             o.simplify_attempts = a;
         }
+        // The library's ranges, as the service checks them.
+        o.check().map_err(|e| {
+            let flag = match e.field {
+                "time_limit_s" => "--time-limit".to_string(),
+                other => format!("--{}", other.replace('_', "-")),
+            };
+            anyhow::anyhow!("{flag}: {}", e.message)
+        })?;
         Ok(o)
     }
 }

@@ -48,6 +48,10 @@ pub const MAX_TRIANGLES: usize = 2_000_000;
 /// Smallest triangle area [m^2] relative to its longest edge squared
 /// (below: degenerate, refused).
 const MIN_SHAPE_RATIO: f64 = 1e-12;
+/// Smallest triangle height [m] (twice its area over its longest edge;
+/// below: a sliver, refused as degenerate): 1 nm, far below any modelled
+/// surface detail and far above rounding at the coordinates' +-1e6 m.
+pub const MIN_TRIANGLE_HEIGHT_M: f64 = 1e-9;
 /// Margin [m] of the lower bounds against rounding.
 const LB_MARGIN: f64 = 1e-12;
 /// Most triangles in a BVH leaf.
@@ -383,9 +387,31 @@ pub(crate) fn support_lower_bound(s0: &Vec3, s1: &Vec3, tri: &[Vec3; 3]) -> f64 
     dist - support - LB_MARGIN - 1e-14 * scale
 }
 
+/// `triangles` without the repeats of an earlier one (the same indices in
+/// the same cyclic order: a face and its reverse are both kept).
+fn without_repeats(mut triangles: Vec<[u32; 3]>) -> Vec<[u32; 3]> {
+    let mut seen = std::collections::HashSet::with_capacity(triangles.len());
+    triangles.retain(|&[a, b, c]| {
+        let key = if a <= b && a <= c {
+            [a, b, c]
+        } else if b <= c {
+            [b, c, a]
+        } else {
+            [c, a, b]
+        };
+        seen.insert(key)
+    });
+    triangles
+}
+
 impl TriMesh {
     /// A checked mesh: at least one triangle, finite vertices within
-    /// +-1e6 m, indices in range, no degenerate (zero-area) triangle.
+    /// +-1e6 m, indices in range, no degenerate triangle (its area below
+    /// 1e-12 of its longest edge squared, or its height below
+    /// [`MIN_TRIANGLE_HEIGHT_M`]). A triangle that repeats an earlier one
+    /// (the same vertex indices in the same cyclic order, so the same
+    /// oriented face) is dropped: it adds no surface, and thousands of
+    /// copies would only cost time.
     ///
     /// # Errors
     /// [`MeshError`] naming the offending vertex or triangle.
@@ -420,7 +446,15 @@ impl TriMesh {
             if area2.is_nan() || area2 <= MIN_SHAPE_RATIO * longest {
                 return bad("triangles", k, "degenerate triangle (no area)");
             }
+            if area2 < MIN_TRIANGLE_HEIGHT_M * longest.sqrt() {
+                return bad(
+                    "triangles",
+                    k,
+                    "degenerate triangle (a sliver: its height is below 1e-9 m)",
+                );
+            }
         }
+        triangles = without_repeats(triangles);
         let (edges, closed) = edge_runs(&triangles);
         let flipped = closed && signed_volume(&vertices, &triangles) < 0.0;
         if flipped {
@@ -1511,6 +1545,28 @@ pub(crate) mod tests {
     }
 
     #[test]
+    fn slivers_are_degenerate_and_repeated_triangles_are_dropped() {
+        // A 10 m triangle 1e-10 m high: its area passes the shape ratio
+        // (1e-11 of its longest edge squared), its height is below
+        // MIN_TRIANGLE_HEIGHT_M.
+        let sliver = vec![Vec3::zeros(), Vec3::x() * 10.0, Vec3::new(5.0, 1e-10, 0.0)];
+        let e = TriMesh::new(sliver, vec![[0, 1, 2]]).unwrap_err();
+        assert_eq!((e.field, e.element), ("triangles", 0));
+        assert!(e.reason.contains("sliver"), "{}", e.reason);
+        // A 10 nm high one is kept.
+        let thin = vec![Vec3::zeros(), Vec3::x(), Vec3::new(0.5, 1e-8, 0.0)];
+        assert!(TriMesh::new(thin, vec![[0, 1, 2]]).is_ok());
+        // 50,000 copies of one face (in any rotation) are one; its reverse
+        // is another face.
+        let v = vec![Vec3::zeros(), Vec3::x(), Vec3::y()];
+        let mut t = vec![[0, 1, 2]; 50_000];
+        t.push([2, 0, 1]);
+        t.push([1, 0, 2]);
+        let mesh = TriMesh::new(v, t).unwrap();
+        assert_eq!(mesh.triangles(), &[[0, 1, 2], [1, 0, 2]]);
+    }
+
+    #[test]
     fn bad_meshes_name_the_element() {
         let v = vec![Vec3::zeros(), Vec3::x(), Vec3::y(), Vec3::z()];
         let err = |v: Vec<Vec3>, t: Vec<[u32; 3]>| TriMesh::new(v, t).unwrap_err();
@@ -1580,7 +1636,8 @@ pub(crate) mod tests {
         ];
         for (k, (v, t)) in cases.into_iter().enumerate() {
             let mesh = TriMesh::new(v, t.clone()).unwrap();
-            assert_eq!(mesh.is_closed(), directed(&t), "case {k}");
+            // Repeated faces are dropped first (the doubled box is the box).
+            assert_eq!(mesh.is_closed(), directed(&without_repeats(t)), "case {k}");
         }
         let (v, t) = (good.vertices.clone(), good.triangles.clone());
         let right = TriMesh::new(v.clone(), t.clone()).unwrap();

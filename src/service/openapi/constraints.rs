@@ -235,8 +235,16 @@ fn rules(limits: &Limits) -> Vec<Rule> {
         // The planner.
         rule("PlannerOptions", "range", open_low(0.0, 100.0)),
         rule("PlannerOptions", "goal_bias", closed(0.0, 1.0)),
-        rule("PlannerOptions", "time_limit_s", open_low(0.0, 60.0)),
-        rule("PlannerOptions", "simplify_time_limit_s", closed(0.0, 60.0)),
+        rule(
+            "PlannerOptions",
+            "time_limit_s",
+            open_low(0.0, limits.max_planner_time_s),
+        ),
+        rule(
+            "PlannerOptions",
+            "simplify_time_limit_s",
+            closed(0.0, limits.max_planner_time_s),
+        ),
         rule(
             "PlannerOptions",
             "simplify_attempts",
