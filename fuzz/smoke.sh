@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzz smoke run (the last step of .ci/run): installs cargo-fuzz when it is
 # missing (`cargo install cargo-fuzz --locked`, about 1.5 min), builds the
-# `plan` and `shapes` targets (a sanitizer build of the crate: several
+# `plan`, `shapes` and `documents` targets (a sanitizer build of the crate: several
 # minutes the first time) and fuzzes each for SECONDS (default 25) starting
 # from its committed corpus. New inputs go to a temporary directory, so
 # fuzz/corpus/* stays as committed; a crash is saved under
@@ -21,7 +21,7 @@ trap 'rm -rf "$tmp"' EXIT
 export RUSTC_BOOTSTRAP=1
 
 passed=0
-for target in plan shapes; do
+for target in plan shapes documents; do
     cargo fuzz build "$target"
     out="$tmp/$target"
     mkdir -p "$out"

@@ -2,7 +2,7 @@
 //! and name the offending field; kinematic invariants; clearance symmetric
 //! in translation and exact for capsule-capsule; the time law periodic and
 //! C2. Also the replay of the committed fuzz corpora (`fuzz/corpus/plan`,
-//! `fuzz/corpus/shapes`).
+//! `fuzz/corpus/shapes`, `fuzz/corpus/documents`).
 //!
 //! Seeds are fixed (set `PROPTEST_RNG_SEED` / `PROPTEST_CASES` to explore);
 //! the whole suite takes a few seconds in release.
@@ -18,6 +18,8 @@ use nullpath::robot::{self, Robot};
 use nullpath::task::{self, SpecError, Task, TaskSpec};
 use nullpath::trajectory::QuinticPeriodic;
 
+#[path = "../../fuzz/common/documents.rs"]
+mod fuzz_documents;
 #[path = "../../fuzz/common/plan.rs"]
 mod fuzz_plan;
 #[path = "../../fuzz/common/shapes.rs"]
@@ -728,4 +730,26 @@ proptest! {
         prop_assert_eq!(&reference.1, &permuted.1);
         prop_assert!(reference.0 == permuted.0, "samples differ");
     }
+}
+
+/// The committed document seeds (`fuzz/corpus/documents`): the real URDF,
+/// SRDF, scene and request are read, the deep ones refused for their depth.
+#[test]
+fn fuzz_documents_corpus_replays_without_panic() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/corpus/documents");
+    let mut outcomes = std::collections::BTreeMap::new();
+    for entry in std::fs::read_dir(&dir).expect("fuzz/corpus/documents exists") {
+        let path = entry.unwrap().path();
+        let data = std::fs::read(&path).unwrap();
+        let outcome = std::panic::catch_unwind(|| fuzz_documents::documents(&data))
+            .unwrap_or_else(|_| panic!("{} panicked", path.display()));
+        let name = path.file_name().unwrap().to_string_lossy().to_string();
+        if name.starts_with("seed-deep-") {
+            assert_eq!(outcome, fuzz_documents::Outcome::TooDeep, "{name}");
+        } else if name.starts_with("seed-") {
+            assert_eq!(outcome, fuzz_documents::Outcome::Read, "{name}");
+        }
+        *outcomes.entry(outcome).or_insert(0) += 1;
+    }
+    println!("documents corpus: {outcomes:?}");
 }
