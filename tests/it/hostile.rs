@@ -523,3 +523,135 @@ async fn unclear_errors_validation_does_not_wait_for_a_worker() {
     );
     busy.abort();
 }
+
+// --- round two: nested documents, long chains, clearance memory ------------
+
+/// A URDF of 5,000 nested elements overflowed the stack of the worker and
+/// killed the process; the same with an SRDF, a scene and a JSON body:
+/// each is a 422 naming its document, at once.
+#[tokio::test]
+async fn nested_documents_are_422_naming_the_document() {
+    let deep_urdf = format!(
+        r#"<robot name="r"><link name="a"/>{}{}</robot>"#,
+        "<x>".repeat(5000),
+        "</x>".repeat(5000)
+    );
+    let robot = json!({"urdf": deep_urdf, "base_link": "a", "tip_link": "a"});
+    let (s, b) = post_json(state(), "/v1/kinematics", &json!({"robot": robot, "q": []})).await;
+    assert_invalid(s, &b, "robot.urdf");
+    assert!(
+        b["error"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("nested deeper than 64"),
+        "{b}"
+    );
+    let (s, b) = post_json(state(), "/v1/robots", &robot).await;
+    assert_invalid(s, &b, "urdf");
+    let panda = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/robots/panda/panda.urdf"),
+    )
+    .unwrap();
+    let srdf = format!(
+        r#"<robot name="panda">{}{}</robot>"#,
+        "<a>".repeat(1000),
+        "</a>".repeat(1000)
+    );
+    let robot =
+        json!({"urdf": panda, "srdf": srdf, "base_link": "panda_link0", "tip_link": "panda_link8"});
+    let (s, b) = post_json(state(), "/v1/robots", &robot).await;
+    assert_invalid(s, &b, "srdf");
+    let scene = format!("{}{}", "[".repeat(10_000), "]".repeat(10_000));
+    let (s, b) = post_json(
+        state(),
+        "/v1/moveit/plan",
+        &json!({"robot": "panda", "scene": scene, "request": "{}"}),
+    )
+    .await;
+    assert_invalid(s, &b, "scene");
+    let body = format!("{}{}", "[".repeat(100_000), "]".repeat(100_000));
+    let (s, b) = post(state(), "/v1/plan", &[], body.into_bytes()).await;
+    assert_invalid(s, &b, "request");
+}
+
+/// A 3,000-joint inline chain built with no end in sight: past the joint
+/// cap it is a 422 on `robot.urdf`, without a build.
+#[tokio::test]
+async fn a_chain_past_the_joint_cap_is_422() {
+    let mut urdf = String::from(r#"<robot name="c"><link name="l0"/>"#);
+    for k in 1..=40 {
+        urdf += &format!(
+            r#"<link name="l{k}"/><joint name="j{k}" type="revolute"><parent link="l{}"/><child link="l{k}"/><origin xyz="0 0 0.05"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint>"#,
+            k - 1
+        );
+    }
+    urdf += "</robot>";
+    let robot = json!({"urdf": urdf, "base_link": "l0", "tip_link": "l40"});
+    let began = Instant::now();
+    let (s, b) = post_json(
+        state(),
+        "/v1/kinematics",
+        &json!({"robot": robot, "q": vec![0.0; 40]}),
+    )
+    .await;
+    assert_invalid(s, &b, "robot.urdf");
+    assert!(
+        b["error"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("40 movable joints"),
+        "{b}"
+    );
+    assert!(
+        began.elapsed() < Duration::from_secs(2),
+        "{:?}",
+        began.elapsed()
+    );
+}
+
+/// A clearance answer larger than the service's response cap is refused
+/// before any work, naming `obstacles`; one within it is answered, and its
+/// memory is back in the budget once the body is read.
+#[tokio::test]
+async fn clearance_answers_are_bounded_by_the_response_cap() {
+    let obstacles: Vec<Value> = (0..2000)
+        .map(|i| json!({"shape": "sphere", "center": [1.0 + 0.01 * f64::from(i), 0.0, 0.5], "radius": 0.001}))
+        .collect();
+    let q = json!([
+        0,
+        0.7,
+        0,
+        std::f64::consts::FRAC_PI_2,
+        0,
+        0.8707963267948966,
+        0
+    ]);
+    let small = AppState::new(ServiceConfig {
+        max_response_bytes: 1 << 20,
+        ..Default::default()
+    });
+    let (s, b) = post_json(
+        small,
+        "/v1/clearance",
+        &json!({"robot": "xarm7", "q": q, "obstacles": obstacles}),
+    )
+    .await;
+    assert_invalid(s, &b, "obstacles");
+    let (s, b) = post_json(
+        state(),
+        "/v1/clearance",
+        &json!({"robot": "xarm7", "q": q, "obstacles": obstacles}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{b}");
+    let world_pairs = b["pairs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|p| p.get("self_collision").is_none())
+        .count();
+    assert!(
+        world_pairs >= 2000 && world_pairs % 2000 == 0,
+        "{world_pairs}: every link x obstacle pair"
+    );
+}
