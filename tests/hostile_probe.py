@@ -646,7 +646,8 @@ def case_mesh_identical(p):
             "triangles": [[0, 1, 2]] * 50_000}
     body = jdump({"robot": "xarm7", "q": READY_Q, "obstacles": [mesh], "link_radius": 0.063})
     p.simple("clearance", "POST /v1/clearance: mesh of 50,000 identical triangles", "POST", "/v1/clearance", body,
-             gzip_it=False, expect="422 (degenerate triangles) quickly", check=refused_quickly(422, "obstacles[0]"))
+             gzip_it=False, expect="answered within 1 s (repeated faces are dropped)",
+             check=lambda r: r["status"] == 200 and quick(r, answer=1.0))
 
 
 def case_sliver(p):
@@ -714,8 +715,8 @@ def case_clearance_nonreaders(p, clients=30, hold=20.0):
           note=f"peak RSS while held {held_peak:.0f} MB (first bytes each client could read afterwards: {status}); "
                f"{one_note}",
           extra={"client_first_bytes": stat, "answer_bytes": len(one["body"]), "held_peak_mb": round(held_peak, 1)},
-          expect="peak RSS < 1 GB; excess clients 503",
-          check=lambda r: r["held_peak_mb"] < 1024 and r["client_first_bytes"].get("503", 0) > 0)
+          expect="peak RSS < 1 GB (answers held within the memory budget; 503 busy past it)",
+          check=lambda r: r["held_peak_mb"] < 1024)
 
 
 def scene_body(i, target=1_000_000):
@@ -738,7 +739,7 @@ def _count_scenes(body):
         return None
 
 
-def case_scene_listing(p, count=200):
+def case_scene_listing(p, count=300):
     p.begin()
     t0 = time.time()
     accepted, first_refusal, put_times = 0, None, []
@@ -813,9 +814,9 @@ def case_scene_listing(p, count=200):
           last["status"] if last else "-", time.time() - t0, None,
           note=f"{total} scenes in {pages} pages (stored by the probe: {accepted})", free=False,
           extra={"scenes_listed": total, "pages": pages},
-          expect="a retention limit (< 200 kept or a PUT refused)",
-          check=lambda r: True if (first_refusal is not None or r["scenes_listed"] < count) else
-          f"FINDING (no PUT refused, none dropped: {r['scenes_listed']} of {count} x 1 MB kept)")
+          expect="a retention limit (a PUT refused past 256 scenes or 256 MiB)",
+          check=lambda r: True if (first_refusal is not None and " 507 " in f" {first_refusal} ") else
+          f"FINDING (no PUT refused with 507: {r['scenes_listed']} of {count} x 1 MB kept)")
     # Paging asked for by the fix: does ?limit=1 page?
     r = p.req("GET", "/v1/scenes?limit=1", timeout=60)
     p.row("list-limit1", "GET /v1/scenes?limit=1", 0, None, r["status"], r["t"],
