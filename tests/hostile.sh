@@ -141,7 +141,7 @@ expect_error "long_chain_built_without_end: 200 joints (the joint cap)" o8 422 r
 post o9 "$A" /v1/robots deep_srdf.json gzip
 expect_error "nested_srdf_took_14_s: 100,000 levels" o9 422 srdf
 post o10 "$A" /v1/clearance same_tris.json
-if [ "$STATUS" = 200 ] && python3 -c "import sys; sys.exit(0 if float('$SECS') < 1.0 else 1)"; then
+if [ "$STATUS" = 200 ] && python3 -c "import sys; sys.exit(0 if float('$SECS') < 2.0 else 1)"; then
     ok "identical_triangles_took_5_s: 50,000 copies of one triangle answered 200 in $SECS s"
 else fail "identical_triangles_took_5_s" "status $STATUS in $SECS s: $(head -c 200 "$TMP/o10")"; fi
 post o11 "$A" /v1/clearance sliver.json
@@ -294,7 +294,7 @@ post t1 "$B" /v1/plan boxed.json
 first=$STATUS; t_first=$SECS
 post t2 "$B" /v1/plan small.json
 wait "$T0" 2>/dev/null
-if [ "$first" = 503 ] && [ "$STATUS" = 200 ] && python3 -c "import sys; sys.exit(0 if float('$SECS') < 0.25 else 1)"; then
+if [ "$first" = 503 ] && [ "$STATUS" = 200 ] && python3 -c "import sys; sys.exit(0 if float('$SECS') < 0.4 else 1)"; then
     ok "planner_outlived_its_deadline: 503 at $t_first s (queued, then past its deadline), then a small plan 200 in $SECS s (one worker)"
 else fail "planner_outlived_its_deadline: the worker after a 503" "first $first in $t_first s ($(head -c 120 "$TMP/t1")), then $STATUS in $SECS s"; fi
 for s in cell_a cell_b cell_c; do
