@@ -14,6 +14,7 @@
 //! - [`plot`]: figures of a run (SVG and PNG).
 //! - [`service`]: the axum HTTP API.
 
+pub mod collision;
 pub mod control;
 pub mod depth;
 pub mod geometry;

@@ -319,6 +319,10 @@ fn robot_inspect(command: RobotCommand) -> Result<()> {
                 "link": c.link, "frame": c.frame, "from_frame": [c.a_frame.x, c.a_frame.y, c.a_frame.z],
                 "to_frame": [c.b_frame.x, c.b_frame.y, c.b_frame.z], "radius": c.radius})).collect::<Vec<_>>(),
             "fits": r.fits,
+            "solids": r.solids.iter().map(|s| serde_json::json!({
+                "link": s.link, "kind": s.solid.kind(), "vertices": s.solid.vertices(),
+                "convex": s.solid.is_convex(),
+                "hull_deviation_m": s.solid.hull_deviation_m()})).collect::<Vec<_>>(),
             "disabled_pairs": r.disabled_pairs,
             "self_pairs": r.self_pairs.len(),
             "named_states": r.named_states,
@@ -350,7 +354,7 @@ fn robot_inspect(command: RobotCommand) -> Result<()> {
         )?;
     }
     outln!(
-        "links ({}), capsules in the link's chain frame [m]:",
+        "links ({}), their real solids (URDF <collision>) and bounding capsules in the link's chain frame [m]:",
         r.links.len()
     )?;
     for l in &r.links {
@@ -365,6 +369,25 @@ fn robot_inspect(command: RobotCommand) -> Result<()> {
             )
         });
         outln!("  {:20} frame {}{}", l.name, l.frame, fit_text)?;
+        for s in r.solids.iter().filter(|s| s.link == l.name) {
+            let hull = s.solid.hull_deviation_m().map_or(String::new(), |d| {
+                format!(", its convex hull up to {:.3} mm off it", d * 1e3)
+            });
+            outln!(
+                "      solid {:?}{}, {}{hull}",
+                s.solid.kind(),
+                if s.solid.vertices() > 0 {
+                    format!(" of {} vertices", s.solid.vertices())
+                } else {
+                    String::new()
+                },
+                if s.solid.is_convex() {
+                    "convex"
+                } else {
+                    "not convex"
+                },
+            )?;
+        }
         for c in caps {
             outln!(
                 "      capsule ({:+.4}, {:+.4}, {:+.4}) - ({:+.4}, {:+.4}, {:+.4}), r = {:.4}",

@@ -11,6 +11,7 @@ pub mod hull;
 mod motion;
 pub mod query;
 pub mod shape;
+pub mod solid;
 mod world;
 
 pub use broad_phase::{BroadPhase, ProximityCache};

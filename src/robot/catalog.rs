@@ -531,6 +531,77 @@ mod tests {
         assert!(*separated.last().unwrap() <= 0.040);
     }
 
+    /// The Panda's real solids (its collision meshes: convex polyhedra
+    /// where the mesh is convex, triangles otherwise) against Coal 3.0 on
+    /// the same meshes: every link's distance to its nearest obstacle, at
+    /// the oracle's 100 configurations in two MotionBenchMaker scenes.
+    #[test]
+    fn panda_solid_clearance_equals_coal_on_the_meshes() {
+        let data = json(&crate::test_support::reference_path(
+            "panda_mesh_clearance.json",
+        ));
+        let robot = builtin("panda").unwrap();
+        for s in &robot.solids {
+            println!(
+                "{:18} {:?} {} vertices, hull {:.2e} m off the mesh",
+                s.link,
+                s.solid.kind(),
+                s.solid.vertices(),
+                s.solid.hull_deviation_m().unwrap_or(f64::NAN)
+            );
+        }
+        assert_eq!(robot.solids.len(), 11, "one mesh per link and finger");
+        let worlds: HashMap<&str, World> = [
+            (
+                "table_pick_panda/scene0001.yaml",
+                "table_pick_scene0001.obstacles.json",
+            ),
+            ("box_panda/scene0001.yaml", "box_scene0001.obstacles.json"),
+        ]
+        .into_iter()
+        .map(|(k, f)| (k, World::new(&mbm_obstacles(f)).unwrap()))
+        .collect();
+        // Per link: the largest |ours - Coal| over separated cases, and the
+        // largest excess of ours over Coal anywhere.
+        let mut diff: std::collections::BTreeMap<String, (f64, f64)> = Default::default();
+        let mut cases = 0;
+        for case in data["cases"].as_array().unwrap() {
+            let world = &worlds[case["scene"].as_str().unwrap()];
+            let q = qvec(&case["q"]);
+            let ours = crate::collision::link_distances(&robot, world, &q).unwrap();
+            for (link, v) in case["per_link"].as_object().unwrap() {
+                let coal = v["distance"].as_f64().unwrap();
+                let d = ours
+                    .iter()
+                    .find(|d| &d.link == link)
+                    .unwrap()
+                    .proximity
+                    .distance;
+                let e = diff.entry(link.clone()).or_insert((0.0, f64::NEG_INFINITY));
+                if coal > 0.0 {
+                    e.0 = e.0.max((d - coal).abs());
+                }
+                e.1 = e.1.max(d - coal);
+                cases += 1;
+            }
+        }
+        for (link, (sep, above)) in &diff {
+            let kind = robot
+                .solids
+                .iter()
+                .find(|s| &s.link == link)
+                .unwrap()
+                .solid
+                .kind();
+            println!("{link:18} {kind:?}: separated |diff| <= {sep:.1e} m, above Coal by <= {above:.1e} m");
+        }
+        println!("{cases} link cases");
+        for (link, (sep, above)) in &diff {
+            assert!(*sep <= 1e-6, "{link}: {sep} m from Coal");
+            assert!(*above <= 1e-6, "{link}: {above} m above Coal");
+        }
+    }
+
     #[test]
     fn a_capsule_file_overrides_the_fitted_capsules() {
         let capsules = r#"{"default_radius": 0.05, "capsules": [

@@ -234,6 +234,8 @@ pub(crate) struct LinkGeometry {
     pub(crate) points: Vec<Vec3>,
     /// Edges (indices into `points`).
     pub(crate) edges: Vec<(u32, u32)>,
+    /// Every `<collision>` element as its real solid (link frame).
+    pub(crate) solids: Vec<crate::geometry::solid::Solid>,
 }
 
 fn triangle_edges(tris: impl Iterator<Item = [u32; 3]>, offset: u32, out: &mut Vec<(u32, u32)>) {
@@ -336,8 +338,14 @@ pub(crate) fn link_points(
         link: link.name.clone(),
         message: what.to_string(),
     };
+    use crate::geometry::solid::Solid;
     for col in &link.collision {
         let pose = pose_from_urdf(&col.origin);
+        if !(pose.translation.vector.iter().all(|x| x.is_finite())
+            && pose.rotation.matrix().iter().all(|x| x.is_finite()))
+        {
+            return Err(bad("the collision origin must be finite"));
+        }
         let mut local: Vec<Vec3> = Vec::new();
         let mut tris: Vec<[u32; 3]> = Vec::new();
         match &col.geometry {
@@ -351,6 +359,8 @@ pub(crate) fn link_points(
                     let sz = if i & 4 == 0 { -0.5 } else { 0.5 };
                     local.push(Vec3::new(sx * size[0], sy * size[1], sz * size[2]));
                 }
+                out.solids
+                    .push(Solid::cuboid(&Vec3::new(size[0], size[1], size[2]), pose));
             }
             urdf_rs::Geometry::Cylinder { radius, length } => {
                 if !(finite_positive(*radius) && finite_positive(*length)) {
@@ -364,12 +374,14 @@ pub(crate) fn link_points(
                         local.push(Vec3::new(rc * ph.cos(), rc * ph.sin(), z));
                     }
                 }
+                out.solids.push(Solid::cylinder(*radius, *length, pose));
             }
             urdf_rs::Geometry::Sphere { radius } => {
                 if !finite_positive(*radius) {
                     return Err(bad("sphere radius must be finite and > 0"));
                 }
                 local.extend(unit_sphere_cover().iter().map(|p| p * *radius));
+                out.solids.push(Solid::sphere(*radius, pose));
             }
             urdf_rs::Geometry::Capsule { radius, length } => {
                 if !(finite_positive(*radius) && length.is_finite() && *length >= 0.0) {
@@ -382,6 +394,7 @@ pub(crate) fn link_points(
                             .map(|p| p * *radius + Vec3::new(0.0, 0.0, z)),
                     );
                 }
+                out.solids.push(Solid::capsule(*radius, *length, pose));
             }
             urdf_rs::Geometry::Mesh { filename, scale } => {
                 let mesh_err = |reason: String| RobotError::Mesh {
@@ -397,6 +410,8 @@ pub(crate) fn link_points(
                     return Err(mesh_err("scale must be finite and non-zero".into()));
                 }
                 local.extend(vertices.iter().map(|v| v.component_mul(&s)));
+                out.solids
+                    .push(Solid::mesh(&local, &tris, pose).map_err(|e| mesh_err(e.to_string()))?);
             }
         }
         if tris.is_empty() {
@@ -818,6 +833,49 @@ mod tests {
             // Below 1 for the arm: two separate parts, whose hull fills the gap.
             assert!(ratio > 0.5 && ratio < 4.0, "{f:?}");
         }
+    }
+
+    /// Every collision element becomes its real solid, in the link frame;
+    /// an origin that is not finite is refused naming the link.
+    #[test]
+    fn collision_elements_become_solids_and_a_nan_origin_is_refused() {
+        use crate::geometry::solid::SolidKind;
+        let urdf = |origin: &str| {
+            format!(
+                r#"<robot name="p"><link name="a"/><link name="b">
+                <collision><origin xyz="{origin}"/><geometry><box size="0.1 0.2 0.3"/></geometry></collision>
+                <collision><geometry><cylinder radius="0.05" length="0.4"/></geometry></collision>
+                <collision><geometry><sphere radius="0.07"/></geometry></collision></link>
+                <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+                <limit lower="-1" upper="1" velocity="1" effort="1"/></joint></robot>"#
+            )
+        };
+        let text = urdf("0 0 0.5");
+        let robot = Robot::load(&RobotDescription::new(&text, "a", "b"), &NoMeshes).unwrap();
+        let kinds: Vec<SolidKind> = robot.solids.iter().map(|s| s.solid.kind()).collect();
+        assert_eq!(
+            kinds,
+            [SolidKind::Box, SolidKind::Cylinder, SolidKind::Sphere]
+        );
+        assert!(robot
+            .solids
+            .iter()
+            .all(|s| s.link == "b" && s.solid.is_convex()));
+        assert_eq!(
+            robot.solids[0]
+                .solid
+                .pose_owner_solid()
+                .translation
+                .vector
+                .z,
+            0.5
+        );
+        let text = urdf("0 NaN 0.5");
+        let e = Robot::load(&RobotDescription::new(&text, "a", "b"), &NoMeshes).unwrap_err();
+        assert!(
+            matches!(&e, RobotError::Collision { link, .. } if link == "b"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -19,7 +19,7 @@ pub use catalog::{
 pub use collision::{FitOptions, LinkFit, MeshFiles, MeshMap, MeshSource, NoMeshes};
 pub use kinematics::{Jac6, KinematicsError};
 pub use model::{
-    Joint, JointKind, LinkCapsule, Robot, RobotDescription, RobotError, RobotLink,
+    Joint, JointKind, LinkCapsule, LinkSolid, Robot, RobotDescription, RobotError, RobotLink,
     DEFAULT_LINK_RADIUS, MAX_JOINTS, MAX_LINKS, MAX_URDF_ELEMENTS,
 };
 pub use srdf::{AcmOptions, DisabledPair};

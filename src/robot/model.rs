@@ -269,6 +269,25 @@ pub struct Robot {
     pub named_states: Vec<(String, Vec<f64>)>,
     /// Fit figures of the capsules fitted to collision geometry.
     pub fits: Vec<LinkFit>,
+    /// Every link's real collision solids (its URDF `<collision>`
+    /// elements), empty for a robot without collision geometry. The
+    /// capsules bound them; these are the shapes themselves.
+    pub solids: Vec<LinkSolid>,
+}
+
+/// One real collision solid of a link.
+#[derive(Clone, Debug)]
+pub struct LinkSolid {
+    /// The link.
+    pub link: String,
+    /// Index into `Robot::links`.
+    pub link_index: usize,
+    /// The kinematic frame carrying it (index into the FK frames).
+    pub frame: usize,
+    /// The link's pose in that frame.
+    pub pose_frame_link: Pose,
+    /// The solid, its pose in the link's frame.
+    pub solid: crate::geometry::solid::Solid,
 }
 
 /// Capsule file format (see assets/robots/xarm7.capsules.json).
@@ -572,6 +591,7 @@ impl Robot {
             self_pairs: Vec::new(),
             named_states: Vec::new(),
             fits: Vec::new(),
+            solids: Vec::new(),
         };
         let link_frames: HashMap<String, (usize, Pose)> = robot
             .links
@@ -582,11 +602,19 @@ impl Robot {
             Some(text) => parse_capsules(text, &link_frames)?,
             None => {
                 let mut capsules = Vec::new();
-                for l in &robot.links {
+                let mut solids = Vec::new();
+                for (link_index, l) in robot.links.iter().enumerate() {
                     if cancelled(desc.cancel) {
                         return Err(RobotError::Cancelled);
                     }
-                    let points = link_points(&model.links[tree.link_index[&l.name]], meshes)?;
+                    let mut points = link_points(&model.links[tree.link_index[&l.name]], meshes)?;
+                    solids.extend(points.solids.drain(..).map(|solid| LinkSolid {
+                        link: l.name.clone(),
+                        link_index,
+                        frame: l.frame,
+                        pose_frame_link: l.pose_frame_link,
+                        solid,
+                    }));
                     if points.points.is_empty() {
                         continue;
                     }
@@ -602,6 +630,7 @@ impl Robot {
                     }
                     robot.fits.push(fit);
                 }
+                robot.solids = solids;
                 if capsules.is_empty() {
                     robot.default_capsules(DEFAULT_LINK_RADIUS)
                 } else {
