@@ -232,6 +232,27 @@ impl Solid {
         self.proximity_to_shape(pose_w_owner, &other_pose, other.shape.as_ref())
     }
 
+    /// Whether the solid and another one overlap or touch (parry's
+    /// intersection test: cheaper than the distance; for two meshes kept as
+    /// triangles, whether their surfaces meet). A pair parry does not
+    /// support counts as overlapping.
+    pub fn intersects_solid(
+        &self,
+        pose_w_owner: &Pose,
+        other: &Solid,
+        pose_w_other_owner: &Pose,
+    ) -> bool {
+        let a = pose_w_owner * self.pose_owner_solid;
+        let b = pose_w_other_owner * other.pose_owner_solid;
+        parry3d_f64::query::intersection_test(
+            &pose_to_glam(&a.rotation, &a.translation.vector),
+            self.shape.as_ref(),
+            &pose_to_glam(&b.rotation, &b.translation.vector),
+            other.shape.as_ref(),
+        )
+        .map_or(true, |i| i.intersecting)
+    }
+
     fn proximity_to_shape(
         &self,
         pose_w_owner: &Pose,
