@@ -452,13 +452,9 @@ mod tests {
         assert!(worst <= 0.0, "a vertex is outside by {worst} m");
     }
 
-    #[test]
-    fn panda_capsule_clearance_is_below_the_mesh_clearance() {
-        let data = json(&crate::test_support::reference_path(
-            "panda_mesh_clearance.json",
-        ));
-        let robot = builtin("panda").unwrap();
-        let worlds: HashMap<&str, World> = [
+    /// The scenes of panda_mesh_clearance.json, by its scene names.
+    fn mesh_oracle_worlds() -> HashMap<&'static str, World> {
+        [
             (
                 "table_pick_panda/scene0001.yaml",
                 "table_pick_scene0001.obstacles.json",
@@ -467,7 +463,16 @@ mod tests {
         ]
         .into_iter()
         .map(|(k, f)| (k, World::new(&mbm_obstacles(f)).unwrap()))
-        .collect();
+        .collect()
+    }
+
+    #[test]
+    fn panda_capsule_clearance_is_below_the_mesh_clearance() {
+        let data = json(&crate::test_support::reference_path(
+            "panda_mesh_clearance.json",
+        ));
+        let robot = builtin("panda").unwrap();
+        let worlds = mesh_oracle_worlds();
         let mut gaps = Vec::new();
         let mut separated = Vec::new();
         let mut per_link: std::collections::BTreeMap<String, f64> = Default::default();
@@ -551,16 +556,7 @@ mod tests {
             );
         }
         assert_eq!(robot.solids.len(), 11, "one mesh per link and finger");
-        let worlds: HashMap<&str, World> = [
-            (
-                "table_pick_panda/scene0001.yaml",
-                "table_pick_scene0001.obstacles.json",
-            ),
-            ("box_panda/scene0001.yaml", "box_scene0001.obstacles.json"),
-        ]
-        .into_iter()
-        .map(|(k, f)| (k, World::new(&mbm_obstacles(f)).unwrap()))
-        .collect();
+        let worlds = mesh_oracle_worlds();
         // Per link: the largest |ours - Coal| over separated cases, and the
         // largest excess of ours over Coal anywhere.
         let mut diff: std::collections::BTreeMap<String, (f64, f64)> = Default::default();
