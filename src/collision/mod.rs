@@ -4,6 +4,59 @@
 //! The capsules stay the bounds the planner certifies with; this is the
 //! answer they bound.
 
+pub mod exact;
+
+pub use exact::SolidDistances;
+
+/// Which geometry the planner certifies with (the task spec's
+/// `planner.collision_model`, `--collision-model` on the CLI).
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    Default,
+    PartialEq,
+    Eq,
+    serde::Serialize,
+    serde::Deserialize,
+    utoipa::ToSchema,
+)]
+#[serde(rename_all = "snake_case")]
+pub enum CollisionModel {
+    /// The links' real solids (their URDF `<collision>` elements), the
+    /// capsules only as bounds; a robot without solids (a capsule file,
+    /// as the xArm 7 study's) has its capsules.
+    #[default]
+    Exact,
+    /// The links' bounding capsules alone (conservative: they contain the
+    /// solids), kept for comparison.
+    Capsules,
+}
+
+impl CollisionModel {
+    /// Its name in the spec and on the CLI.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Exact => "exact",
+            Self::Capsules => "capsules",
+        }
+    }
+}
+
+impl std::str::FromStr for CollisionModel {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "exact" => Ok(Self::Exact),
+            "capsules" => Ok(Self::Capsules),
+            other => Err(format!(
+                "unknown collision model '{other}' (exact or capsules)"
+            )),
+        }
+    }
+}
+
 use crate::geometry::solid::SolidProximity;
 use crate::geometry::{ObstacleId, World};
 use crate::robot::{KinematicsError, Robot};

@@ -5,7 +5,7 @@
 //! limit, self pairs) with provable pruning through the broad phase.
 
 pub mod broad_phase;
-mod convert;
+pub(crate) mod convert;
 pub mod exact;
 pub mod hull;
 mod motion;

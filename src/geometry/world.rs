@@ -270,6 +270,15 @@ impl World {
         self.broad.refit(&self.placed);
     }
 
+    /// Obstacle `id`'s parry shape and its pose at the current time.
+    pub(crate) fn collider_shape(
+        &self,
+        id: ObstacleId,
+    ) -> (&dyn parry3d_f64::shape::Shape, &parry3d_f64::math::Pose) {
+        let c = &self.colliders[self.handles[id.0]];
+        (c.shape(), c.position())
+    }
+
     /// The obstacles, validated (cylinder axes normalised).
     pub fn obstacles(&self) -> &[Obstacle] {
         &self.obstacles

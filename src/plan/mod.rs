@@ -16,6 +16,7 @@ use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
 
+use crate::collision::{CollisionModel, SolidDistances};
 use crate::control::ClearanceEval;
 use crate::geometry::{Counterpart, World};
 use crate::robot::Robot;
@@ -50,6 +51,10 @@ pub struct PlannerOptions {
     /// Clearance floor [m]: states must exceed it and certified motions
     /// keep every pair above it.
     pub clearance_m: f64,
+    /// The geometry the motions are certified on: `exact` (the links' real
+    /// collision shapes, bounded by capsules) or `capsules` (the bounding
+    /// capsules alone, for comparison).
+    pub collision_model: CollisionModel,
     /// Acceleration limit of every joint for the timing [rad/s^2].
     pub acceleration_limit: f64,
     /// Velocity limit for joints whose model gives none [rad/s].
@@ -76,6 +81,7 @@ impl Default for PlannerOptions {
             simplify_attempts: simplify.shortcut_attempts,
             simplify_time_limit_s: simplify.time_limit_s,
             clearance_m: 0.0,
+            collision_model: CollisionModel::Exact,
             acceleration_limit: 5.0,
             default_velocity_limit: 1.0,
             sample_dt: 0.01,
@@ -149,6 +155,7 @@ impl PlannerOptions {
     fn validator(&self) -> ValidatorOptions {
         ValidatorOptions {
             clearance_m: self.clearance_m,
+            collision_model: self.collision_model,
             ..ValidatorOptions::default()
         }
     }
@@ -326,8 +333,9 @@ pub fn check_state(
     world: &World,
     q: &[f64],
     which: &'static str,
-    clearance_m: f64,
+    options: &ValidatorOptions,
 ) -> Result<(), PlanError> {
+    let clearance_m = options.clearance_m;
     if q.len() != robot.dof() {
         return Err(PlanError::WrongLength {
             which,
@@ -348,8 +356,13 @@ pub fn check_state(
     }
     let mut eval = ClearanceEval::new(robot);
     eval.update(robot, q);
-    if let Some(p) = eval.closest(world, None) {
-        if p.proximity.distance <= clearance_m {
+    // On the links' solids where the robot has them; the verdict is the
+    // validator's (the solids' distance less its error bound), so that a
+    // state accepted here is one the validator can leave.
+    let mut exact = SolidDistances::for_model(robot, world, options.collision_model);
+    let closest = eval.closest_real(robot, world, exact.as_mut());
+    if let Some(p) = closest {
+        if MotionValidator::new(robot, world, *options).clearance(q) <= clearance_m {
             let (other, self_collision) = pair_other(robot, world, p.other);
             return Err(PlanError::InCollision {
                 which,
@@ -397,8 +410,8 @@ pub fn solve_with(
     let is_cancelled = || cancel.is_some_and(|c| c.load(std::sync::atomic::Ordering::Relaxed));
     let mut profile = PlanProfile::default();
     let mut clock = profile::PhaseClock::start(0);
-    check_state(robot, world, start, "start", options.clearance_m)?;
-    check_state(robot, world, goal, "goal", options.clearance_m)?;
+    check_state(robot, world, start, "start", &options.validator())?;
+    check_state(robot, world, goal, "goal", &options.validator())?;
     profile.check_states = clock.lap(2);
     let mut validator = MotionValidator::new(robot, world, options.validator()).with_cancel(cancel);
     profile.validator = clock.lap(validator.evaluations());
@@ -499,6 +512,7 @@ pub fn solve_with(
         robot,
         world,
         simplified.iter().chain(states.iter().map(|s| &s.q)),
+        options.collision_model,
         cancel,
     )?;
     profile.report = clock.lap(validator.evaluations());
@@ -548,17 +562,31 @@ fn closest_over<'q>(
     robot: &Robot,
     world: &World,
     configurations: impl Iterator<Item = &'q Vec<f64>>,
+    model: CollisionModel,
     cancel: Option<&std::sync::atomic::AtomicBool>,
 ) -> Result<Option<PlanClearance>, PlanError> {
     let mut eval = ClearanceEval::new(robot);
     let mut world_best: Option<crate::geometry::ClosestPair> = None;
     let mut best: Option<crate::geometry::Pair> = None;
+    let mut exact = SolidDistances::for_model(robot, world, model);
     for (k, q) in configurations.enumerate() {
         if k % 1024 == 1023 && cancel.is_some_and(|c| c.load(std::sync::atomic::Ordering::Relaxed))
         {
             return Err(PlanError::Cancelled);
         }
         eval.update(robot, q);
+        // On the links' solids where the robot has them: the closest so
+        // far prunes each state's pairs by their capsules' lower bounds.
+        if let Some(exact) = &mut exact {
+            exact.next_state();
+            let below = best.map_or(f64::INFINITY, |b| b.proximity.distance);
+            if let Some((p, _)) =
+                exact.closest(robot, world, &eval.poses_w, &eval.segments_w, below)
+            {
+                best = Some(p);
+            }
+            continue;
+        }
         let found = world.closest_pair_beating(&eval.segments_w, &eval.radii, world_best);
         if let Some(p) = found {
             let below = world_best.map_or(f64::INFINITY, |w| w.proximity.distance);

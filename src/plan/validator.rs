@@ -62,6 +62,7 @@
 //! development set the evaluation counts were the same without it, and it
 //! was dropped.)
 
+use crate::collision::{CollisionModel, SolidDistances};
 use crate::geometry::exact::closest_points_segment_segment;
 use crate::geometry::{Obstacle, ObstacleId, ObstacleShape, World};
 use crate::math::{Pose, Vec3};
@@ -79,6 +80,9 @@ pub struct ValidatorOptions {
     /// [`MotionValidator::advance`] stops when the clearance margin above
     /// the floor drops below this [m].
     pub advance_stop_m: f64,
+    /// The geometry certified: the links' solids (capsules as bounds) or
+    /// the capsules alone.
+    pub collision_model: CollisionModel,
 }
 
 impl Default for ValidatorOptions {
@@ -87,6 +91,7 @@ impl Default for ValidatorOptions {
             clearance_m: 0.0,
             max_checks_per_motion: 20_000,
             advance_stop_m: 1e-3,
+            collision_model: CollisionModel::Exact,
         }
     }
 }
@@ -116,6 +121,18 @@ const PROBE_LEVELS: u32 = 3;
 /// [`MotionValidator::advance`] evaluates its target's covering interval
 /// once it has come this far [s units].
 const TARGET_COVER_FROM: f64 = 0.5;
+
+/// A pair whose capsule clearance is less than this [m] above the floor
+/// gets its distance on the links' real solids (where the robot has them):
+/// the capsules' clearance is a lower bound of it (every solid lies inside
+/// its link's capsules), the solids' a larger one, at the cost of a parry
+/// query on the real shapes. Farther pairs keep the capsules' answer. On
+/// the 140 MotionBenchMaker development problems (one run each), the
+/// median total time was 1.10 ms refining only pairs the capsules put at
+/// or below the floor, 0.98 ms at 2 mm, 1.02 ms at 5 mm, 2.04 ms at 1 cm,
+/// 2.1 ms at 2 cm and 2.6 ms at 4 cm; 137 to 138 of 140 solved each time.
+/// 5 mm gave the lowest means (cage 57 ms against 82 ms at 0 and 2 mm).
+const REFINE_BELOW_M: f64 = 0.005;
 
 /// Shrink factor of a covering radius, so that covered motions keep the
 /// clearance strictly above the floor.
@@ -183,6 +200,10 @@ pub struct MotionValidator<'a> {
     revolute: Vec<bool>,
     /// Clearance evaluations so far.
     evaluations: u64,
+    /// The links' real solids, where the robot has them: a pair whose
+    /// capsule clearance is within [`REFINE_BELOW_M`] of the floor gets its
+    /// solids' distance (a larger lower bound) instead.
+    exact: Option<SolidDistances>,
 }
 
 /// The terms of one motion q0 -> q1, set by [`MotionValidator::set_motion`]
@@ -497,6 +518,7 @@ impl<'a> MotionValidator<'a> {
                 .map(|j| j.kind == JointKind::Revolute)
                 .collect(),
             evaluations: 0,
+            exact: SolidDistances::for_model(robot, world, options.collision_model),
         }
     }
 
@@ -575,6 +597,9 @@ impl<'a> MotionValidator<'a> {
 
     fn update(&mut self, q: &[f64]) {
         self.robot.forward_kinematics_into(q, &mut self.poses_w);
+        if let Some(e) = &mut self.exact {
+            e.next_state();
+        }
         for ((seg, center), cap) in self
             .segments_w
             .iter_mut()
@@ -588,30 +613,79 @@ impl<'a> MotionValidator<'a> {
         }
     }
 
-    /// Exact smallest clearance [m] at q over the link-obstacle and checked
-    /// link-link pairs (+inf without any pair).
+    /// Smallest clearance [m] at q over the link-obstacle and checked
+    /// link-link pairs (+inf without any pair), as the validator certifies
+    /// with: on the links' solids where the robot has them (their distance
+    /// less its error bound; 0 where they touch), else the capsules' exact
+    /// signed distance.
     pub fn clearance(&mut self, q: &[f64]) -> f64 {
         self.update(q);
         self.evaluations += 1;
         let mut best = f64::INFINITY;
-        for (c, (a, b)) in self.segments_w.iter().enumerate() {
+        for c in 0..self.segments_w.len() {
+            let (a, b) = self.segments_w[c];
             let r = self.radii[c];
             for o in 0..self.world.len() {
                 let id = ObstacleId(o);
-                if self.world.lower_bound(a, b, r, id) >= best {
+                if self.world.lower_bound(&a, &b, r, id) >= best {
                     continue;
                 }
-                best = best.min(self.world.proximity(a, b, r, id).distance);
+                let d = self.world.proximity(&a, &b, r, id).distance;
+                best = best.min(self.refined_obstacle(c, o, d, f64::INFINITY));
             }
         }
-        for (k, &(i, j)) in self.self_pairs.iter().enumerate() {
+        for k in 0..self.self_pairs.len() {
+            let (i, j) = self.self_pairs[k];
             let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
             if lower_bound_capsules(si, self.radii[i], sj, self.radii[j]) >= best {
                 continue;
             }
-            best = best.min(self.self_pair_distance(k));
+            let d = self.capsule_pair_distance(k);
+            best = best.min(self.refined_pair(k, d, f64::INFINITY));
         }
         best
+    }
+
+    /// Capsule c's clearance `d` [m] from obstacle o (exact above the
+    /// floor) refined on the link's solids when it is below
+    /// `floor + refine` and the robot has solids: the larger lower bound.
+    #[inline]
+    fn refined_obstacle(&mut self, c: usize, o: usize, d: f64, refine: f64) -> f64 {
+        let floor = self.options.clearance_m;
+        let Some(e) = &mut self.exact else {
+            return d;
+        };
+        if d >= floor + refine {
+            return d;
+        }
+        let link = e.link_of_capsule(c);
+        let s = e.obstacle_lower(self.robot, self.world, &self.poses_w, link, o);
+        if d > floor {
+            d.max(s)
+        } else {
+            s
+        }
+    }
+
+    /// Self pair k's capsule clearance `d` [m] refined on the two links'
+    /// solids, as [`Self::refined_obstacle`].
+    #[inline]
+    fn refined_pair(&mut self, k: usize, d: f64, refine: f64) -> f64 {
+        let floor = self.options.clearance_m;
+        let Some(e) = &mut self.exact else {
+            return d;
+        };
+        if d >= floor + refine {
+            return d;
+        }
+        let (i, j) = self.self_pairs[k];
+        let (la, lb) = (e.link_of_capsule(i), e.link_of_capsule(j));
+        let s = e.pair_lower(self.robot, &self.poses_w, la, lb);
+        if d > floor {
+            d.max(s)
+        } else {
+            s
+        }
     }
 
     /// True when q is within the joint limits and its clearance exceeds the
@@ -838,15 +912,26 @@ impl<'a> MotionValidator<'a> {
     /// Clearance [m] of capsule c from obstacle o at the state of the last
     /// `update`: exact above the floor, some value at or below it elsewhere
     /// ([`World::distance_above`]).
-    fn obstacle_distance(&self, c: usize, o: usize) -> f64 {
+    fn obstacle_distance(&mut self, c: usize, o: usize) -> f64 {
         let (a, b) = &self.segments_w[c];
         let floor = self.options.clearance_m;
-        self.world
-            .distance_above(a, b, self.radii[c], ObstacleId(o), floor)
+        let d = self
+            .world
+            .distance_above(a, b, self.radii[c], ObstacleId(o), floor);
+        self.refined_obstacle(c, o, d, REFINE_BELOW_M)
     }
 
-    /// Exact clearance [m] of self pair k at the state of the last `update`.
-    fn self_pair_distance(&self, k: usize) -> f64 {
+    /// Clearance [m] of self pair k at the state of the last `update`: the
+    /// capsules' exact distance, refined on the solids as
+    /// [`Self::obstacle_distance`].
+    fn self_pair_distance(&mut self, k: usize) -> f64 {
+        let d = self.capsule_pair_distance(k);
+        self.refined_pair(k, d, REFINE_BELOW_M)
+    }
+
+    /// Exact clearance [m] of self pair k's capsules at the state of the
+    /// last `update`.
+    fn capsule_pair_distance(&self, k: usize) -> f64 {
         let (i, j) = self.self_pairs[k];
         let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
         // proximity_capsule_capsule's distance, without its witnesses and
@@ -858,7 +943,7 @@ impl<'a> MotionValidator<'a> {
     /// Exact clearance [m] of candidate pair `index` (as
     /// [`Self::exact_pair`]), or None when its finer lower bound already
     /// gives a covering radius of at least `h`.
-    fn pair_distance(&self, index: usize, h: f64) -> Option<f64> {
+    fn pair_distance(&mut self, index: usize, h: f64) -> Option<f64> {
         let n_obs = self.world.len();
         let offset = self.segments_w.len() * n_obs;
         if index < offset {
@@ -871,6 +956,17 @@ impl<'a> MotionValidator<'a> {
             Some(self.obstacle_distance(c, o))
         } else {
             Some(self.self_pair_distance(index - offset))
+        }
+    }
+
+    /// How far above the floor [m] a capsule clearance is refined on the
+    /// solids (0 without solids).
+    #[inline]
+    fn refine_gap(&self) -> f64 {
+        if self.exact.is_some() {
+            REFINE_BELOW_M
+        } else {
+            0.0
         }
     }
 
@@ -1075,7 +1171,8 @@ impl<'a> MotionValidator<'a> {
                 let ub = self.boxes[o]
                     .as_ref()
                     .map_or(f64::INFINITY, |bx| bx.upper_segment(a, b) - r);
-                if cand.lb > floor && ub - cand.lb <= TIGHT * (cand.lb - floor) {
+                if cand.lb > floor + self.refine_gap() && ub - cand.lb <= TIGHT * (cand.lb - floor)
+                {
                     cand.lb
                 } else {
                     self.obstacle_distance(c, o)
@@ -1239,11 +1336,14 @@ impl<'a> MotionValidator<'a> {
         self.evaluations += 1;
         let floor = self.options.clearance_m;
         for c in 0..self.segments_w.len() {
-            let (a, b) = &self.segments_w[c];
+            let (a, b) = self.segments_w[c];
+            let (a, b) = (&a, &b);
             let r = self.radii[c];
-            let center = &self.centers_w[c];
+            let center = self.centers_w[c];
+            let center = &center;
             let half = self.sphere_radius[c] + SQUARED_MARGIN;
-            for (o, &(oc, or)) in self.obstacle_spheres.iter().enumerate() {
+            for o in 0..self.obstacle_spheres.len() {
+                let (oc, or) = self.obstacle_spheres[o];
                 // As in cover: the squared sphere test, then the box's.
                 let reach = floor + half + or;
                 if reach > 0.0 && (center - oc).norm_squared() >= reach * reach {
@@ -1267,7 +1367,8 @@ impl<'a> MotionValidator<'a> {
                 }
             }
         }
-        for (k, &(i, j)) in self.self_pairs.iter().enumerate() {
+        for k in 0..self.self_pairs.len() {
+            let (i, j) = self.self_pairs[k];
             let d2 = (self.centers_w[i] - self.centers_w[j]).norm_squared();
             let reach = floor + self.sphere_radius[i] + self.sphere_radius[j] + SQUARED_MARGIN;
             if reach > 0.0 && d2 >= reach * reach {

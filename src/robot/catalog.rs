@@ -598,6 +598,42 @@ mod tests {
         }
     }
 
+    /// The lower bounds the certificate uses on the Panda's solids (each
+    /// mesh's convex hull, less the error bound) against Coal on the
+    /// meshes: never above Coal's distance, and how far below it they are
+    /// (the hulls' slack) per link.
+    #[test]
+    fn panda_certificate_bounds_are_below_coal_on_the_meshes() {
+        let data = json(&crate::test_support::reference_path(
+            "panda_mesh_clearance.json",
+        ));
+        let robot = builtin("panda").unwrap();
+        let worlds = mesh_oracle_worlds();
+        let mut slack: std::collections::BTreeMap<String, (f64, f64)> = Default::default();
+        for case in data["cases"].as_array().unwrap() {
+            let world = &worlds[case["scene"].as_str().unwrap()];
+            let q = qvec(&case["q"]);
+            let frames = robot.forward_kinematics(&q).unwrap();
+            let mut exact = crate::collision::SolidDistances::new(&robot, world).unwrap();
+            for (link, v) in case["per_link"].as_object().unwrap() {
+                let coal = v["distance"].as_f64().unwrap().max(0.0);
+                let l = robot.links.iter().position(|x| &x.name == link).unwrap();
+                let lower = (0..world.len())
+                    .map(|o| exact.obstacle_lower(&robot, world, &frames, l, o))
+                    .fold(f64::INFINITY, f64::min);
+                let e = slack
+                    .entry(link.clone())
+                    .or_insert((0.0, f64::NEG_INFINITY));
+                e.0 = e.0.max(coal - lower);
+                e.1 = e.1.max(lower - coal);
+            }
+        }
+        for (link, (below, above)) in &slack {
+            println!("{link:18} bound <= {below:.1e} m below Coal, above it by <= {above:.1e} m");
+            assert!(*above <= 0.0, "{link}: the bound is {above} m above Coal");
+        }
+    }
+
     #[test]
     fn a_capsule_file_overrides_the_fitted_capsules() {
         let capsules = r#"{"default_radius": 0.05, "capsules": [

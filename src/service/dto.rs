@@ -73,6 +73,27 @@ pub(crate) struct RobotDto {
     pub(crate) fits: Vec<LinkFit>,
     /// Named configurations (SRDF group states) [rad or m].
     pub(crate) named_states: BTreeMap<String, Vec<f64>>,
+    /// The real collision solids (URDF `<collision>` elements), per link:
+    /// what `planner.collision_model: "exact"` certifies with. Empty when
+    /// the robot's geometry is its capsules (a capsule file, as the xArm
+    /// 7's), where both models are the capsules.
+    pub(crate) solids: Vec<SolidDto>,
+    /// The values `planner.collision_model` takes, the default first.
+    pub(crate) collision_models: Vec<crate::collision::CollisionModel>,
+}
+
+/// One collision solid of a link.
+#[derive(Serialize, utoipa::ToSchema)]
+pub(crate) struct SolidDto {
+    pub(crate) link: String,
+    pub(crate) kind: crate::geometry::solid::SolidKind,
+    /// Vertices of its mesh (8 for a box, 0 for a round primitive).
+    pub(crate) vertices: usize,
+    /// Whether it is convex (a mesh: its hull within
+    /// 1e-6 m of its surface).
+    pub(crate) convex: bool,
+    /// A mesh's largest hull-to-surface distance [m].
+    pub(crate) hull_deviation_m: Option<f64>,
 }
 
 fn lim(x: f64) -> Option<f64> {
@@ -120,6 +141,21 @@ impl RobotDto {
                     radius_m: c.radius,
                 })
                 .collect(),
+            solids: r
+                .solids
+                .iter()
+                .map(|s| SolidDto {
+                    link: s.link.clone(),
+                    kind: s.solid.kind(),
+                    vertices: s.solid.vertices(),
+                    convex: s.solid.is_convex(),
+                    hull_deviation_m: s.solid.hull_deviation_m(),
+                })
+                .collect(),
+            collision_models: vec![
+                crate::collision::CollisionModel::Exact,
+                crate::collision::CollisionModel::Capsules,
+            ],
             links: r
                 .links
                 .iter()

@@ -71,6 +71,7 @@ pub(super) async fn plan_goal(
                 super::view::write_planned_with_geometry(
                     &task.robot,
                     &task.world,
+                    task.planner.collision_model,
                     &run.samples,
                     &run.report,
                     w,

@@ -192,19 +192,22 @@ struct PlannedGeometrySamples<'a> {
     robot: &'a Robot,
     world: &'a World,
     samples: &'a [PlanSample],
+    model: crate::collision::CollisionModel,
 }
 
 impl Serialize for PlannedGeometrySamples<'_> {
     fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let (robot, world) = (self.robot, self.world);
         let mut eval = ClearanceEval::new(robot);
+        // The planner's geometry: the links' solids where the robot has them.
+        let mut exact = crate::collision::SolidDistances::for_model(robot, world, self.model);
         serializer.collect_seq(self.samples.iter().map(|s| {
             eval.update(robot, &s.q);
             let tip = eval
                 .poses_w
                 .last()
                 .map_or([0.0; 3], |pose| v3(&pose.translation.vector));
-            let pair = eval.closest(world, None);
+            let pair = eval.closest_real(robot, world, exact.as_mut());
             PlannedGeometrySample {
                 sample: s,
                 p: tip,
@@ -232,6 +235,7 @@ struct PlannedGeometryDoc<'a, R: Serialize> {
 pub(super) fn write_planned_with_geometry<R: Serialize>(
     robot: &Robot,
     world: &World,
+    model: crate::collision::CollisionModel,
     samples: &[PlanSample],
     report: &R,
     w: &mut impl std::io::Write,
@@ -243,6 +247,7 @@ pub(super) fn write_planned_with_geometry<R: Serialize>(
                 robot,
                 world,
                 samples,
+                model,
             },
             report,
         },

@@ -1,12 +1,14 @@
 //! Acceptance of the planner on the MotionBenchMaker development set
-//! (tests/fixtures/mbm): every problem whose start and goal are valid for
-//! the capsule model is solved with a certified path, and every returned
+//! (tests/fixtures/mbm, seven families, 20 problems each, every start and
+//! goal free for the Panda's meshes): every problem is accepted, solved
+//! with a certified path on the exact collision model, and every returned
 //! path is free for the Panda's real collision meshes, checked by an
 //! independent mesh checker: parry intersection tests of each link's OBJ
 //! mesh (placed from the URDF's collision origins) against the scene's
-//! primitives built here from the YAML (quaternions through glam), at
-//! states sampled along every segment with joint steps of at most
-//! 0.005 rad. Link-obstacle pairs only (self pairs are not mesh-checked).
+//! primitives built here from the YAML (quaternions through glam), and of
+//! the meshes of every link pair the SRDF leaves checked, at states sampled
+//! along every segment with joint steps of at most 0.005 rad. (A mesh test
+//! sees surfaces meet: a shape wholly inside another is not seen.)
 
 use std::path::Path;
 
@@ -128,8 +130,25 @@ fn to_gpose(p: &nullpath::math::Pose) -> GPose {
     GPose::from_parts(GVec::new(t.x, t.y, t.z), GRot::from_mat3(&mat).normalize())
 }
 
+/// The seven MotionBenchMaker Panda families of the development set.
+const FAMILIES: [&str; 7] = [
+    "bookshelf_small_panda",
+    "bookshelf_tall_panda",
+    "bookshelf_thin_panda",
+    "box_panda",
+    "cage_panda",
+    "table_pick_panda",
+    "table_under_pick_panda",
+];
+
+/// The index of link `name`'s mesh in `meshes` (the Panda has one per
+/// link with geometry).
+fn mesh_of(meshes: &[(String, GPose, SharedShape)], name: &str) -> Option<usize> {
+    meshes.iter().position(|(n, _, _)| n == name)
+}
+
 #[test]
-fn every_valid_development_problem_is_solved_and_mesh_free() {
+fn every_development_problem_is_accepted_solved_and_mesh_free() {
     let robot = nullpath::robot::builtin("panda").unwrap();
     let meshes = panda_meshes();
     assert_eq!(meshes.len(), 11, "the Panda's 11 collision meshes");
@@ -137,18 +156,30 @@ fn every_valid_development_problem_is_solved_and_mesh_free() {
         time_limit_s: 10.0,
         ..PlannerOptions::default()
     };
-    let (mut valid, mut solved, mut states) = (0, 0, 0usize);
+    let (mut total, mut solved, mut states) = (0, 0, 0usize);
     let mut unsolved = Vec::new();
-    for family in ["table_pick_panda", "box_panda"] {
-        for problem in problems_in(&mbm(family)).unwrap() {
-            let record = run_problem(&robot, &problem, &options);
-            if !record.valid {
-                // Only a capsule-model collision makes a problem invalid here.
-                let why = record.invalid.unwrap();
-                assert!(why.contains("in collision"), "{}: {why}", problem.name);
-                continue;
+    // The link pairs checked for self-collision (the SRDF's complement).
+    let mut self_pairs: Vec<(usize, usize)> = Vec::new();
+    for &(i, j) in &robot.self_pairs {
+        let name = |c: usize| robot.capsules[c].link.as_str();
+        let (a, b) = (mesh_of(&meshes, name(i)), mesh_of(&meshes, name(j)));
+        if let (Some(a), Some(b)) = (a, b) {
+            if !self_pairs.contains(&(a, b)) {
+                self_pairs.push((a, b));
             }
-            valid += 1;
+        }
+    }
+    assert!(!self_pairs.is_empty());
+    for family in FAMILIES {
+        for problem in problems_in(&mbm(family)).unwrap() {
+            total += 1;
+            let record = run_problem(&robot, &problem, &options);
+            // Every start and goal is free for the meshes: none is refused.
+            assert!(
+                record.valid,
+                "{family}/{}: refused: {:?}",
+                problem.name, record.invalid
+            );
             let plan = record.plan.unwrap();
             if !plan.solved {
                 unsolved.push(format!("{family}/{}", problem.name));
@@ -174,12 +205,32 @@ fn every_valid_development_problem_is_solved_and_mesh_free() {
                     let frames = robot.forward_kinematics(&q).unwrap();
                     let links = robot.link_poses(&frames);
                     states += 1;
-                    for (name, local, mesh) in &meshes {
-                        let i = robot.links.iter().position(|l| &l.name == name).unwrap();
-                        let pose = to_gpose(&links[i]) * *local;
+                    let placed: Vec<GPose> = meshes
+                        .iter()
+                        .map(|(name, local, _)| {
+                            let i = robot.links.iter().position(|l| &l.name == name).unwrap();
+                            to_gpose(&links[i]) * *local
+                        })
+                        .collect();
+                    for &(a, b) in &self_pairs {
+                        let hit = parry3d_f64::query::intersection_test(
+                            &placed[a],
+                            meshes[a].2.as_ref(),
+                            &placed[b],
+                            meshes[b].2.as_ref(),
+                        )
+                        .unwrap()
+                        .intersecting;
+                        assert!(
+                            !hit,
+                            "{family}/{}: meshes of {} and {} touch at s = {s} of a segment",
+                            problem.name, meshes[a].0, meshes[b].0
+                        );
+                    }
+                    for ((name, _, mesh), pose) in meshes.iter().zip(&placed) {
                         for (obstacle, opose, shape) in &obstacles {
                             let hit = parry3d_f64::query::intersection_test(
-                                &pose,
+                                pose,
                                 mesh.as_ref(),
                                 opose,
                                 shape.as_ref(),
@@ -198,8 +249,10 @@ fn every_valid_development_problem_is_solved_and_mesh_free() {
         }
     }
     println!(
-        "solved {solved} of {valid} valid problems (40 in all); {states} states mesh-checked; unsolved: {unsolved:?}"
+        "solved {solved} of {total} problems, none refused; {states} states mesh-checked ({} self pairs); unsolved: {unsolved:?}",
+        self_pairs.len()
     );
+    assert_eq!(total, 140);
     assert!(unsolved.is_empty(), "unsolved valid problems: {unsolved:?}");
 }
 

@@ -219,7 +219,29 @@ const TWO_LINKS: &str = r#"<robot name="r"><link name="a"/><link name="b">
 #[tokio::test]
 async fn bad_robots_are_4xx_naming_the_field_or_file() {
     use base64::Engine;
-    let stl = base64::engine::general_purpose::STANDARD.encode(b"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0.1 0 0\nvertex 0 0.1 0.1\nendloop\nendfacet\nendsolid x\n");
+    // A closed tetrahedron (a solid), and a single triangle (no volume).
+    let facet = |a: [f64; 3], b: [f64; 3], c: [f64; 3]| {
+        format!(
+            "facet normal 0 0 0\nouter loop\nvertex {} {} {}\nvertex {} {} {}\nvertex {} {} {}\nendloop\nendfacet\n",
+            a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]
+        )
+    };
+    let (o, x, y, z) = (
+        [0.0, 0.0, 0.0],
+        [0.1, 0.0, 0.0],
+        [0.0, 0.1, 0.0],
+        [0.0, 0.0, 0.1],
+    );
+    let tetra = format!(
+        "solid t\n{}{}{}{}endsolid t\n",
+        facet(o, y, x),
+        facet(o, x, z),
+        facet(o, z, y),
+        facet(x, y, z)
+    );
+    let stl = base64::engine::general_purpose::STANDARD.encode(tetra);
+    let flat = base64::engine::general_purpose::STANDARD
+        .encode(format!("solid f\n{}endsolid f\n", facet(o, x, y)));
     let junk = base64::engine::general_purpose::STANDARD.encode(b"this is not a mesh");
     let good =
         json!({"urdf": TWO_LINKS, "base_link": "a", "tip_link": "b", "meshes": {"m.stl": stl}});
@@ -258,6 +280,21 @@ async fn bad_robots_are_4xx_naming_the_field_or_file() {
             with(&|v| v["meshes"]["m.stl"] = json!(junk)),
             "meshes.m.stl",
             "m.stl",
+        ),
+        (
+            with(&|v| v["meshes"]["m.stl"] = json!(flat)),
+            "meshes.m.stl",
+            "no volume",
+        ),
+        (
+            with(&|v| {
+                v["urdf"] = json!(TWO_LINKS.replace(
+                    r#"<geometry><mesh"#,
+                    r#"<origin xyz="0 NaN 0"/><geometry><mesh"#
+                ))
+            }),
+            "urdf",
+            "origin must be finite",
         ),
         (
             with(&|v| v["meshes"] = json!({})),

@@ -28,6 +28,11 @@ pub(crate) struct PlannerArgs {
     /// Random shortcut attempts of the simplification.
     #[arg(long)]
     simplify_attempts: Option<usize>,
+    /// The geometry motions are certified on: exact (the links' real
+    /// collision shapes, the default) or capsules (their bounding capsules
+    /// alone).
+    #[arg(long)]
+    collision_model: Option<nullpath::collision::CollisionModel>,
 }
 
 /// Benchmark settings on the command line.
@@ -62,6 +67,9 @@ impl PlannerArgs {
         }
         if let Some(a) = self.simplify_attempts {
             o.simplify_attempts = a;
+        }
+        if let Some(m) = self.collision_model {
+            o.collision_model = m;
         }
         // The library's ranges, as the service checks them.
         o.check().map_err(|e| {

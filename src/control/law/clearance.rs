@@ -1,6 +1,7 @@
 //! The clearance criterion V(q): minimum and soft-min over the link-obstacle
 //! and link-link pairs, evaluated on scratch memory.
 
+use crate::collision::SolidDistances;
 use crate::geometry::query::{closest_self_pair, self_pair, self_pairs_below};
 use crate::geometry::{ClosestPair, Counterpart, ObstacleId, Pair, ProximityCache, World};
 use crate::math::{Pose, Vec3};
@@ -61,6 +62,25 @@ impl ClearanceEval {
     pub fn closest(&self, world: &World, hint: Option<(usize, ObstacleId)>) -> Option<Pair> {
         let w = world.closest_pair(&self.segments_w, &self.radii, hint);
         self.with_self(w.map(Pair::from))
+    }
+
+    /// The closest pair at the last update on the links' real solids when
+    /// `exact` is given (the robot has them), else [`Self::closest`] on the
+    /// capsules. The pair is named by capsules (a link's first).
+    pub fn closest_real(
+        &self,
+        robot: &Robot,
+        world: &World,
+        exact: Option<&mut SolidDistances>,
+    ) -> Option<Pair> {
+        match exact {
+            Some(e) => {
+                e.next_state();
+                e.closest(robot, world, &self.poses_w, &self.segments_w, f64::INFINITY)
+                    .map(|(p, _)| p)
+            }
+            None => self.closest(world, None),
+        }
     }
 
     /// `best` or the closest self pair, whichever is closer (a self pair
