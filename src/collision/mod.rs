@@ -212,7 +212,13 @@ mod tests {
             .collect();
         let (mut apart, mut deep) = (0.0_f64, 0.0_f64);
         let (mut free_ours, mut free_coal, mut agree) = (0, 0, 0);
-        let mut capsules = crate::plan::MotionValidator::new(&robot, &world, Default::default());
+        let capsule_model = crate::plan::ValidatorOptions {
+            collision_model: CollisionModel::Capsules,
+            ..Default::default()
+        };
+        let mut capsules = crate::plan::MotionValidator::new(&robot, &world, capsule_model);
+        let mut exact = crate::plan::MotionValidator::new(&robot, &world, Default::default());
+        let mut free_exact = 0;
         let mut free_capsules = 0;
         let configurations = data["configurations"].as_array().unwrap();
         for c in configurations {
@@ -270,26 +276,35 @@ mod tests {
                 "capsules free where the shapes touch: {q:?}"
             );
             free_capsules += usize::from(capsule_free);
+            // The validator's exact model: the same verdict as Coal, but for
+            // a configuration within the error bound of a contact.
+            let exact_free = exact.clearance(&q) > 0.0;
+            assert!(
+                !exact_free || coal_free,
+                "exact free where the shapes touch: {q:?}"
+            );
+            free_exact += usize::from(exact_free);
             free_ours += usize::from(free);
             free_coal += usize::from(coal_free);
             agree += usize::from(free == coal_free);
         }
         println!(
-            "{} configurations: free {free_ours} (Coal {free_coal}, the capsules {free_capsules}), the same verdict in {agree}; |ours - Coal| <= {apart:.1e} m apart, {deep:.1e} m penetrating",
+            "{} configurations: free {free_ours} (Coal {free_coal}, the validator's exact model {free_exact}, the capsules {free_capsules}), the same verdict in {agree}; |ours - Coal| <= {apart:.1e} m apart, {deep:.1e} m penetrating",
             configurations.len()
         );
         assert_eq!(agree, configurations.len());
+        assert_eq!(free_exact, free_coal);
         // parry's GJK on a cylinder (a curved support map) stops about 1e-5 m
         // from the exact distance; Coal's default tolerance is 1.4e-6 m.
         assert!(apart <= 2e-5, "{apart}");
         assert!(deep <= 1e-4, "{deep}");
         // q = 0, whose shapes are apart, is free.
         assert!(configurations[0]["free"].as_bool().unwrap());
-        // The pairs nullpath disables itself (sampled on the capsules:
-        // adjacent, and never or always in contact) are printed for the
-        // record: the capsules' contacts are not the shapes'.
+        // The pairs nullpath disables itself (adjacent, and never or always
+        // in contact, sampled on the shapes): only the adjacent ones here.
+        assert!(robot.disabled_pairs.iter().all(|p| p.reason == "Adjacent"));
         println!(
-            "disabled pairs sampled on the capsules: {:?}",
+            "disabled pairs sampled on the shapes: {:?}",
             robot
                 .disabled_pairs
                 .iter()

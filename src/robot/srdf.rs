@@ -81,37 +81,60 @@ pub(crate) fn sample_disabled_pairs(
             }
         }
     }
+    // Pairs already disabled (adjacent) need no samples.
     let pairs: Vec<(usize, usize)> = (0..robot.capsules.len())
         .flat_map(|i| (i + 1..robot.capsules.len()).map(move |j| (i, j)))
-        .filter(|&(i, j)| matches!((cap_link[i], cap_link[j]), (Some(a), Some(b)) if a != b))
+        .filter(|&(i, j)| {
+            matches!((cap_link[i], cap_link[j]), (Some(a), Some(b)) if a != b && reason[a][b].is_none())
+        })
         .collect();
-    let contacts = |q: &[f64], poses: &mut Vec<crate::math::Pose>, hit: &mut Vec<bool>| {
-        robot.forward_kinematics_into(q, poses);
-        hit.iter_mut().for_each(|h| *h = false);
-        let seg = |c: usize| {
-            let cap = &robot.capsules[c];
-            let p = &poses[cap.frame];
-            (
-                p.rotation * cap.a_frame + p.translation.vector,
-                p.rotation * cap.b_frame + p.translation.vector,
-            )
-        };
-        for &(i, j) in &pairs {
-            let (la, lb) = (cap_link[i].unwrap_or(0), cap_link[j].unwrap_or(0));
-            if hit[la * n + lb] {
-                continue;
-            }
-            let ((a1, b1), (a2, b2)) = (seg(i), seg(j));
-            let (_, _, p1, p2) = closest_points_segment_segment(&a1, &b1, &a2, &b2);
-            if (p1 - p2).norm() < robot.capsules[i].radius + robot.capsules[j].radius {
-                hit[la * n + lb] = true;
-                hit[lb * n + la] = true;
-            }
-        }
+    // Where both links have real solids, a contact is their solids'
+    // (parry's intersection test); the capsules, which contain them, only
+    // rule contacts out. Elsewhere the capsules are the geometry.
+    let solids_of = |l: usize| robot.solids.iter().filter(move |s| s.link_index == l);
+    let has_solids: Vec<bool> = (0..n).map(|l| solids_of(l).next().is_some()).collect();
+    let solids_touch = |poses: &[crate::math::Pose], a: usize, b: usize| {
+        solids_of(a).any(|sa| {
+            let pa = poses[sa.frame] * sa.pose_frame_link;
+            solids_of(b).any(|sb| {
+                let pb = poses[sb.frame] * sb.pose_frame_link;
+                sa.solid.intersects_solid(&pa, &sb.solid, &pb)
+            })
+        })
     };
+    // A pair seen both in contact and apart is neither Never nor Always:
+    // it needs no more samples (`decided`).
+    let contacts =
+        |q: &[f64], poses: &mut Vec<crate::math::Pose>, hit: &mut Vec<bool>, decided: &[bool]| {
+            robot.forward_kinematics_into(q, poses);
+            hit.iter_mut().for_each(|h| *h = false);
+            let seg = |c: usize| {
+                let cap = &robot.capsules[c];
+                let p = &poses[cap.frame];
+                (
+                    p.rotation * cap.a_frame + p.translation.vector,
+                    p.rotation * cap.b_frame + p.translation.vector,
+                )
+            };
+            for &(i, j) in &pairs {
+                let (la, lb) = (cap_link[i].unwrap_or(0), cap_link[j].unwrap_or(0));
+                if hit[la * n + lb] || decided[la * n + lb] {
+                    continue;
+                }
+                let ((a1, b1), (a2, b2)) = (seg(i), seg(j));
+                let (_, _, p1, p2) = closest_points_segment_segment(&a1, &b1, &a2, &b2);
+                if (p1 - p2).norm() < robot.capsules[i].radius + robot.capsules[j].radius
+                    && (!(has_solids[la] && has_solids[lb]) || solids_touch(poses, la, lb))
+                {
+                    hit[la * n + lb] = true;
+                    hit[lb * n + la] = true;
+                }
+            }
+        };
     let mut poses = Vec::new();
     let mut hit = vec![false; n * n];
     let mut count = vec![0usize; n * n];
+    let mut decided = vec![false; n * n];
     let mut rng = Lcg::new(options.seed);
     let mut q = vec![0.0; robot.dof()];
     for k in 0..options.samples {
@@ -126,9 +149,10 @@ pub(crate) fn sample_disabled_pairs(
             };
             *v = rng.uniform(lo, hi);
         }
-        contacts(&q, &mut poses, &mut hit);
-        for (c, h) in count.iter_mut().zip(&hit) {
+        contacts(&q, &mut poses, &mut hit, &decided);
+        for ((c, h), d) in count.iter_mut().zip(&hit).zip(decided.iter_mut()) {
             *c += usize::from(*h);
+            *d |= *c > 0 && *c <= k;
         }
     }
     let mut out = Vec::new();

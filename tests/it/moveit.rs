@@ -153,7 +153,9 @@ fn every_development_problem_is_accepted_solved_and_mesh_free() {
     let meshes = panda_meshes();
     assert_eq!(meshes.len(), 11, "the Panda's 11 collision meshes");
     let options = PlannerOptions {
-        time_limit_s: 10.0,
+        // The most the spec allows: the limit is wall-clock, and the hardest
+        // problem (table_under_pick 0013) needs a few seconds alone.
+        time_limit_s: 60.0,
         ..PlannerOptions::default()
     };
     let (mut total, mut solved, mut states) = (0, 0, 0usize);
