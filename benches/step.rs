@@ -16,10 +16,12 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::Criterion;
+use nullpath::collision::CollisionModel;
 use nullpath::control::{solve_task_ik, ControlMode, Controller, GradientMode};
 use nullpath::geometry::shape::{PointCloud, TriMesh};
 use nullpath::geometry::{Obstacle, ObstacleId, ObstacleShape, World};
 use nullpath::math::{rot_from_rpy, Jac3, Pose, Vec3, VecN};
+use nullpath::plan::{MotionValidator, ValidatorOptions};
 use nullpath::scenes::scale_scene;
 use nullpath::sim;
 use nullpath::task::{self, Limits, Start, Task, TaskSpec};
@@ -257,6 +259,32 @@ fn panda(c: &mut Criterion) {
     });
     let mut lp = Loop::new(&task, task.control.mode, GradientMode::Analytic);
     group.bench_function("step_20_obstacles", |b| b.iter(|| lp.advance()));
+    // The planner's clearance at the same configurations (no gradient):
+    // on the real solids (capsules as bounds, each pair that they put
+    // within reach evaluated on the meshes' hulls) and on the capsules.
+    for (name, model) in [
+        (
+            "validator_clearance_exact_20_obstacles",
+            CollisionModel::Exact,
+        ),
+        (
+            "validator_clearance_capsules_20_obstacles",
+            CollisionModel::Capsules,
+        ),
+    ] {
+        let options = ValidatorOptions {
+            collision_model: model,
+            ..ValidatorOptions::default()
+        };
+        let mut v = MotionValidator::new(&task.robot, &task.world, options);
+        let mut i = 0;
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                i = (i + 1) % qs.len();
+                v.clearance(black_box(&qs[i]))
+            })
+        });
+    }
     group.finish();
 }
 

@@ -68,16 +68,16 @@ impl SolidDistances {
             by_link[s.link_index].push(i);
         }
         let index_of = |name: &str| robot.links.iter().position(|l| l.name == name);
+        // Every capsule names a link of the robot (a robot built otherwise
+        // is answered on its capsules).
         let capsule_link: Vec<usize> = robot
             .capsules
             .iter()
-            .map(|c| index_of(&c.link).unwrap_or(usize::MAX))
-            .collect();
+            .map(|c| index_of(&c.link))
+            .collect::<Option<_>>()?;
         let mut first_capsule = vec![usize::MAX; n_links];
         for (c, &l) in capsule_link.iter().enumerate().rev() {
-            if l < n_links {
-                first_capsule[l] = c;
-            }
+            first_capsule[l] = c;
         }
         Some(Self {
             by_link,

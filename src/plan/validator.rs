@@ -621,27 +621,44 @@ impl<'a> MotionValidator<'a> {
     pub fn clearance(&mut self, q: &[f64]) -> f64 {
         self.update(q);
         self.evaluations += 1;
-        let mut best = f64::INFINITY;
+        // Every pair's capsule lower bound first, then the pairs in its
+        // order, each evaluated (and refined on the solids) until the next
+        // bound is no lower than the smallest clearance found.
+        let mut order: Vec<(f64, usize)> = Vec::new();
+        let n_obs = self.world.len();
         for c in 0..self.segments_w.len() {
-            let (a, b) = self.segments_w[c];
-            let r = self.radii[c];
-            for o in 0..self.world.len() {
-                let id = ObstacleId(o);
-                if self.world.lower_bound(&a, &b, r, id) >= best {
-                    continue;
-                }
-                let d = self.world.proximity(&a, &b, r, id).distance;
-                best = best.min(self.refined_obstacle(c, o, d, f64::INFINITY));
+            let (a, b) = &self.segments_w[c];
+            for o in 0..n_obs {
+                let lb = self.world.lower_bound(a, b, self.radii[c], ObstacleId(o));
+                order.push((lb, c * n_obs + o));
             }
         }
-        for k in 0..self.self_pairs.len() {
-            let (i, j) = self.self_pairs[k];
+        let offset = self.segments_w.len() * n_obs;
+        for (k, &(i, j)) in self.self_pairs.iter().enumerate() {
             let (si, sj) = (&self.segments_w[i], &self.segments_w[j]);
-            if lower_bound_capsules(si, self.radii[i], sj, self.radii[j]) >= best {
-                continue;
+            let lb = lower_bound_capsules(si, self.radii[i], sj, self.radii[j]);
+            order.push((lb, offset + k));
+        }
+        order.sort_by(|x, y| x.0.total_cmp(&y.0));
+        let mut best = f64::INFINITY;
+        for (lb, index) in order {
+            if lb >= best {
+                break;
             }
-            let d = self.capsule_pair_distance(k);
-            best = best.min(self.refined_pair(k, d, f64::INFINITY));
+            let d = if index < offset {
+                let (c, o) = (index / n_obs, index % n_obs);
+                let (a, b) = self.segments_w[c];
+                let d = self
+                    .world
+                    .proximity(&a, &b, self.radii[c], ObstacleId(o))
+                    .distance;
+                self.refined_obstacle(c, o, d, f64::INFINITY)
+            } else {
+                let k = index - offset;
+                let d = self.capsule_pair_distance(k);
+                self.refined_pair(k, d, f64::INFINITY)
+            };
+            best = best.min(d);
         }
         best
     }
